@@ -1,0 +1,23 @@
+# engine: scene, Embree adapter, camera, film, materials, lights, the render
+# loop and the reference path tracer. Knows nothing of photons or gathers.
+add_library(gspm_engine
+  bsdf.cpp
+  camera.cpp
+  direct_light.cpp
+  embree_scene.cpp
+  film.cpp
+  image_io.cpp
+  json_reader.cpp
+  light_sampler.cpp
+  mesh_loader.cpp
+  path_tracer.cpp
+  progress.cpp
+  renderer.cpp
+  scene.cpp
+  scene_loader.cpp
+  stats.cpp
+)
+target_include_directories(gspm_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gspm_engine
+  PUBLIC glm::glm nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader gspm_options)

@@ -1,0 +1,32 @@
+#include "engine/direct_light.hpp"
+
+#include "engine/bsdf.hpp"
+
+namespace gspm {
+
+Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
+                  float eps, Rng& rng) {
+  const float u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+  return directLight(embree, lights, s, eps, u0, u1, u2);
+}
+
+Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
+                  float eps, float u0, float u1, float u2) {
+  if (lights.empty() || !s.material->isDiffuse()) return Color(0.0f);
+  const LightSample ls = lights.sample(u0, u1, u2);
+  const Vec3 origin = s.p + eps * s.n;
+  const Vec3 toLight = ls.p - origin;
+  const float dist2 = glm::dot(toLight, toLight);
+  if (dist2 <= 0.0f) return Color(0.0f);
+  const float dist = std::sqrt(dist2);
+  const Vec3 wi = toLight / dist;
+  const float cosSurface = glm::dot(s.n, wi);
+  const float cosLight = -glm::dot(ls.n, wi);  // front face only
+  if (cosSurface <= 0.0f || cosLight <= 0.0f) return Color(0.0f);
+  Ray shadow{origin, wi, 0.0f, dist * (1.0f - 1e-4f)};
+  if (embree.occluded(shadow)) return Color(0.0f);
+  const float geometry = cosSurface * cosLight / dist2;
+  return diffuseBrdf(*s.material) * ls.radiance * (geometry / ls.pdfArea);
+}
+
+}  // namespace gspm

@@ -1,0 +1,63 @@
+// Errors that the apps turn into one line and exit code 2. Library code
+// throws; it never exits, so every error can be tested in-process.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace gspm {
+
+// Bad input: names the file, the JSON path (e.g. "/shapes/3/size") and, where
+// known, the line, then says what is wrong.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string jsonPath, std::string message, int line = 0)
+      : std::runtime_error(format(file, jsonPath, message, line)),
+        file_(std::move(file)),
+        jsonPath_(std::move(jsonPath)),
+        line_(line) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& jsonPath() const { return jsonPath_; }
+  int line() const { return line_; }
+
+ private:
+  static std::string format(const std::string& file, const std::string& path,
+                            const std::string& message, int line) {
+    std::string s = file;
+    if (line > 0) s += ":" + std::to_string(line);
+    if (!path.empty()) s += ": " + path;
+    return s + ": " + message;
+  }
+  std::string file_, jsonPath_;
+  int line_;
+};
+
+// A violated internal invariant: a bug in gspm, not in the input.
+class InternalError : public std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+}  // namespace gspm
+
+// CHECK-style assertions that print both operands. GSPM_DCHECK is debug-only.
+#define GSPM_CHECK(cond)                                                              \
+  do {                                                                                \
+    if (!(cond))                                                                      \
+      throw ::gspm::InternalError(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
+                                  ": check failed: " #cond);                          \
+  } while (0)
+#define GSPM_CHECK_OP(a, op, b)                                                           \
+  do {                                                                                    \
+    if (!((a)op(b)))                                                                      \
+      throw ::gspm::InternalError(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
+                                  ": check failed: " #a " " #op " " #b " (" +             \
+                                  std::to_string(a) + " vs " + std::to_string(b) + ")");  \
+  } while (0)
+#ifdef GSPM_DEBUG_CHECKS
+#define GSPM_DCHECK(cond) GSPM_CHECK(cond)
+#else
+#define GSPM_DCHECK(cond) \
+  do {                    \
+  } while (0)
+#endif

@@ -1,0 +1,25 @@
+// An integrator turns a camera ray into radiance. prepare() runs the passes
+// it needs before the image (photon tracing, caches) and records them.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "engine/math.hpp"
+#include "engine/rng.hpp"
+#include "engine/stats.hpp"
+
+namespace gspm {
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual std::string name() const = 0;
+  // Runs the pre-passes (photon maps, ...) and records them in stats.
+  virtual void prepare(RenderStats& /*stats*/) {}
+  // Radiance along the camera ray. Must be thread-safe and use only `rng`
+  // for randomness, so images do not depend on the thread count.
+  virtual Color radiance(const Ray& ray, Rng& rng) const = 0;
+};
+
+}  // namespace gspm

@@ -1,0 +1,99 @@
+// The scene as every pass sees it: one flat triangle soup (the triangle index
+// is the Embree primitive id, the projection gather's z-buffer id and the
+// photon map's surface id), materials, camera and render settings.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/math.hpp"
+
+namespace gspm {
+
+enum class MaterialType { Diffuse, Emissive, Mirror, Dielectric };
+
+struct Material {
+  std::string name;
+  MaterialType type = MaterialType::Diffuse;
+  Color albedo{0.0f};    // diffuse reflectance; mirror/dielectric tint
+  Color radiance{0.0f};  // emitted radiance (Emissive only), front side only
+  float ior = 1.5f;      // Dielectric only
+
+  bool isSpecular() const { return type == MaterialType::Mirror || type == MaterialType::Dielectric; }
+  bool isEmissive() const { return type == MaterialType::Emissive && maxComponent(radiance) > 0.0f; }
+  // Surfaces where light is stored and gathered (diffuse reflection; emitters reflect diffusely too).
+  bool isDiffuse() const { return type == MaterialType::Diffuse || type == MaterialType::Emissive; }
+};
+
+struct CameraDesc {
+  Vec3 position{0.0f, 0.0f, 0.0f};
+  Vec3 lookAt{0.0f, 0.0f, 1.0f};
+  Vec3 up{0.0f, 1.0f, 0.0f};
+  float fovYDegrees = 40.0f;  // vertical field of view
+  int width = 512;
+  int height = 512;
+};
+
+// Settings a scene may carry under "render"; command-line flags override them.
+// Later passes (photons, gather, sweeps) read their knobs from here.
+struct RenderSettings {
+  std::string integrator = "path";  // path | photon
+  int spp = 16;
+  uint64_t seed = 0;
+  int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
+  // photon integrator
+  std::string indirect = "photons";  // photons | single-bounce | none
+  std::string gather = "projection";  // projection | rays | none
+  std::string samples = "geodesic:145";
+  int64_t photons = 200000;
+  int64_t causticPhotons = 100000;
+  int k = 64;
+  float maxRadius = 0.0f;  // 0: relative to scene size (photon map decides)
+};
+
+struct Bounds {
+  Vec3 lo{kInfinity};
+  Vec3 hi{-kInfinity};
+  void extend(const Vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  bool empty() const { return lo.x > hi.x; }
+  float diagonal() const { return empty() ? 0.0f : glm::length(hi - lo); }
+};
+
+class Scene {
+ public:
+  std::string sourcePath;  // file it was loaded from, for messages and stats
+  std::vector<Vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  std::vector<uint32_t> triangleMaterial;  // index into materials
+  std::vector<uint32_t> triangleShape;     // index into shapeNames
+  std::vector<std::string> shapeNames;
+  std::vector<Material> materials;
+  std::optional<CameraDesc> camera;
+  RenderSettings settings;
+
+  // Derived by finalize(): unit face normals (from the winding), areas, bounds.
+  std::vector<Vec3> faceNormal;
+  std::vector<float> triangleArea;
+  Bounds bounds;
+
+  // Adds a triangle of material `material` belonging to shape `shape`.
+  void addTriangle(const Vec3& a, const Vec3& b, const Vec3& c, uint32_t material, uint32_t shape);
+  // Computes the derived data; call after the last addTriangle.
+  void finalize();
+
+  size_t triangleCount() const { return triangles.size(); }
+  const Material& materialOf(uint32_t tri) const { return materials[triangleMaterial[tri]]; }
+  Vec3 vertex(uint32_t tri, int k) const { return positions[triangles[tri][k]]; }
+  // Point on triangle `tri` at barycentrics (b1, b2) (Embree's u, v).
+  Vec3 pointOn(uint32_t tri, float b1, float b2) const;
+  float size() const { return bounds.diagonal(); }
+  // Offset that lifts a point off a surface: relative to the scene's extent
+  // and position so it works from 1e-4 to 1e6 scale (DESIGN.md §2).
+  float surfaceEpsilon() const;
+  bool hasSpecular() const;
+  bool hasEmitters() const;
+};
+
+}  // namespace gspm

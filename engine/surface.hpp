@@ -1,0 +1,42 @@
+// What a ray found: the hit point, the face normal turned toward the viewer,
+// the material, and the emitted radiance toward the viewer.
+#pragma once
+
+#include "engine/embree_scene.hpp"
+#include "engine/math.hpp"
+#include "engine/scene.hpp"
+
+namespace gspm {
+
+struct SurfaceHit {
+  Vec3 p{0.0f};
+  Vec3 n{0.0f, 0.0f, 1.0f};  // unit face normal turned toward wo (two-sided shading)
+  Vec3 wo{0.0f};             // unit direction back toward where the ray came from
+  uint32_t triangle = kNoTriangle;
+  const Material* material = nullptr;
+  bool frontFace = true;  // wo is on the side the stored face normal points to
+
+  // Emitters emit from their front face only.
+  Color emitted() const {
+    return (frontFace && material && material->isEmissive()) ? material->radiance : Color(0.0f);
+  }
+};
+
+inline SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit) {
+  SurfaceHit s;
+  s.triangle = hit.triangle;
+  s.p = scene.pointOn(hit.triangle, hit.b1, hit.b2);
+  s.wo = -glm::normalize(ray.dir);
+  const Vec3 ng = scene.faceNormal[hit.triangle];
+  s.frontFace = glm::dot(ng, s.wo) >= 0.0f;
+  s.n = s.frontFace ? ng : -ng;
+  s.material = &scene.materialOf(hit.triangle);
+  return s;
+}
+
+// Origin for rays leaving the surface on the side of `n` (offset = scene epsilon).
+inline Vec3 offsetOrigin(const SurfaceHit& s, const Vec3& dir, float eps) {
+  return s.p + (glm::dot(dir, s.n) >= 0.0f ? eps : -eps) * s.n;
+}
+
+}  // namespace gspm

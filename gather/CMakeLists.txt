@@ -1,0 +1,3 @@
+# gather: gradient-space projection and the ray gather (issue 4). Placeholder.
+add_library(gspm_gather INTERFACE)
+target_link_libraries(gspm_gather INTERFACE gspm_engine)

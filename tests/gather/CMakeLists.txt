@@ -1,0 +1,1 @@
+# gather tests (issue 4)

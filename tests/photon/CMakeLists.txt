@@ -1,0 +1,1 @@
+# photon tests (issue 3)
