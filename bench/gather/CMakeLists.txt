@@ -1,0 +1,1 @@
+# gather benchmarks (issue 4)

@@ -1,0 +1,1 @@
+# photon benchmarks (issue 3)
