@@ -1,3 +1,9 @@
 # apps: the gspm command line. Parses flags and calls the libraries.
-add_executable(gspm main.cpp)
-target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather CLI11::CLI11 gspm_options)
+add_executable(gspm
+  main.cpp
+  integrators.cpp
+  render_command.cpp
+  scene_flags.cpp
+)
+target_include_directories(gspm PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather CLI11::CLI11 TBB::tbb gspm_options)

@@ -1,1 +1,43 @@
-int main() { return 0; }
+// gspm: photon mapping with a gradient-space-projection final gather.
+// main only dispatches to the subcommands and turns errors into exit codes:
+// 2 for bad input (one line naming the file and the field), 1 for failures.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "apps/command.hpp"
+#include "engine/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gspm — a photon-mapping global-illumination renderer whose final gather projects\n"
+      "the scene onto the gradient space of the hemisphere (Yuksel) instead of casting rays.\n"
+      "Run `gspm <command> --help` for the flags of a command."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gspm 0.1.0");
+  std::vector<gspm::app::Command> commands = {gspm::app::addRenderCommand(app)};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "gspm: %s (see gspm --help)\n", e.what());
+    return 2;
+  }
+  try {
+    for (const auto& c : commands)
+      if (c.cli->parsed()) return c.run();
+  } catch (const gspm::InputError& e) {
+    std::fprintf(stderr, "gspm: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gspm: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -2,6 +2,7 @@
 // throws; it never exits, so every error can be tested in-process.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -24,10 +25,12 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, const std::string& path,
                             const std::string& message, int line) {
-    std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (!path.empty()) s += ": " + path;
-    return s + ": " + message;
+    std::ostringstream s;  // (string += chains trip a false -Wrestrict in GCC 12)
+    s << file;
+    if (line > 0) s << ':' << line;
+    if (!path.empty()) s << ": " << path;
+    s << ": " << message;
+    return s.str();
   }
   std::string file_, jsonPath_;
   int line_;

@@ -1,1 +1,82 @@
-// placeholder
+#include "engine/renderer.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_scheduler_observer.h>
+
+#include <functional>
+
+#include "engine/embree_scene.hpp"
+#include "engine/progress.hpp"
+
+namespace gspm {
+
+namespace {
+
+// Sets flush-to-zero in each worker that joins the arena (Embree needs it).
+class FlushToZeroObserver : public tbb::task_scheduler_observer {
+ public:
+  explicit FlushToZeroObserver(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) {
+    observe(true);
+  }
+  ~FlushToZeroObserver() override { observe(false); }
+  void on_scheduler_entry(bool) override { enableFlushToZero(); }
+};
+
+}  // namespace
+
+void runWithThreads(int threads, const std::function<void()>& fn) {
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  FlushToZeroObserver observer(arena);
+  arena.execute([&] {
+    enableFlushToZero();
+    fn();
+  });
+}
+
+RenderResult renderImage(const Camera& camera, const Integrator& integrator,
+                         const RenderOptions& options) {
+  const int w = camera.width(), h = camera.height(), ts = options.tileSize;
+  const int tilesX = (w + ts - 1) / ts, tilesY = (h + ts - 1) / ts;
+  RenderResult result;
+  result.image = Image(w, h);
+  result.tilesTotal = tilesX * tilesY;
+  std::atomic<int> tilesDone{0};
+  std::atomic<bool> cancelled{false};
+  ProgressBar progress("render", result.tilesTotal, options.quiet);
+
+  runWithThreads(options.threads, [&] {
+    // grain 1: one tile per task; the result does not depend on the split.
+    tbb::parallel_for(tbb::blocked_range<int>(0, result.tilesTotal, 1), [&](const auto& range) {
+      for (int tile = range.begin(); tile != range.end(); ++tile) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+          cancelled = true;
+          return;
+        }
+        const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
+        for (int y = y0; y < std::min(y0 + ts, h); ++y) {
+          for (int x = x0; x < std::min(x0 + ts, w); ++x) {
+            // One stream per pixel, from the pixel's index: thread-count independent.
+            Rng rng(options.seed, RngDomain::Pixel, static_cast<uint64_t>(y) * w + x);
+            Color sum(0.0f);
+            for (int s = 0; s < options.spp; ++s) {
+              const float jx = rng.uniform(), jy = rng.uniform();
+              const Color L = integrator.radiance(camera.generateRay(x + jx, y + jy), rng);
+              // A NaN or Inf sample would poison the pixel: drop it (counted as black).
+              if (isFinite(L)) sum += L;
+            }
+            result.image.at(x, y) = sum / static_cast<float>(options.spp);
+          }
+        }
+        tilesDone.fetch_add(1);
+        progress.advance();
+      }
+    });
+  });
+  result.tilesDone = tilesDone.load();
+  result.cancelled = cancelled.load() || result.tilesDone < result.tilesTotal;
+  return result;
+}
+
+}  // namespace gspm

@@ -1,0 +1,18 @@
+// How gspm's subcommands plug into main: each adds its flags to the CLI11 app
+// and returns the function that runs it once the flags are parsed.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace gspm::app {
+
+struct Command {
+  CLI::App* cli = nullptr;
+  std::function<int()> run;  // returns the process exit code
+};
+
+Command addRenderCommand(CLI::App& app);
+
+}  // namespace gspm::app

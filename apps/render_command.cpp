@@ -1,0 +1,151 @@
+// gspm render: load a scene, run the integrator's passes, render the image,
+// write EXR + PNG (+ stats JSON) atomically. Ctrl-C keeps the finished tiles.
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "apps/command.hpp"
+#include "apps/integrators.hpp"
+#include "apps/scene_flags.hpp"
+#include "engine/error.hpp"
+#include "engine/image_io.hpp"
+#include "engine/renderer.hpp"
+
+namespace gspm::app {
+
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+
+struct RenderArgs {
+  std::string scene;
+  std::string output;
+  std::string statsPath;
+  SceneFlags flags;
+};
+
+std::string defaultOutput(const std::string& scenePath) {
+  return "out/" + std::filesystem::path(scenePath).stem().string() + ".exr";
+}
+
+// Fails before any work when the output cannot be written where asked.
+void checkOutputPath(const std::string& path, const std::string& flag) {
+  const std::filesystem::path p(path);
+  const std::string ext = p.extension().string();
+  if (flag == "-o" && ext != ".exr" && ext != ".png")
+    throw InputError(flag, "", "output must end in .exr or .png (both are written), got '" + path + "'");
+  const auto dir = p.parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw InputError(flag, "", "directory '" + dir.string() + "' does not exist");
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+int runRender(RenderArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RenderStats stats;
+  Scene scene = [&] {
+    StageTimer t(stats, "load");
+    return loadSceneWithFlags(a.scene, a.flags);
+  }();
+  const auto [width, height] = imageSize(scene, a.flags);
+  const bool defaultOut = a.output.empty();
+  if (defaultOut) a.output = defaultOutput(a.scene);
+  if (!defaultOut) checkOutputPath(a.output, "-o");
+  if (!a.statsPath.empty()) checkOutputPath(a.statsPath, "--stats");
+  const bool log = !a.flags.quiet;
+  if (!scene.hasEmitters())
+    std::fprintf(stderr, "gspm: warning: %s has no light (no emissive material): the image is black\n",
+                 a.scene.c_str());
+
+  const int threads = effectiveThreads(a.flags.threads);
+  std::unique_ptr<EmbreeScene> embree;
+  {
+    StageTimer t(stats, "bvh");
+    embree = std::make_unique<EmbreeScene>(scene, threads);
+  }
+  LightSampler lights(scene);
+  auto integrator = makeIntegrator(scene, *embree, lights, a.flags.quiet);
+  {
+    StageTimer t(stats, "prepare");
+    runWithThreads(threads, [&] { integrator->prepare(stats); });
+  }
+
+  RenderOptions opt;
+  opt.spp = scene.settings.spp;
+  opt.seed = scene.settings.seed;
+  opt.threads = threads;
+  opt.quiet = a.flags.quiet;
+  opt.cancel = &gInterrupted;
+  gInterrupted = false;
+  auto previous = std::signal(SIGINT, onInterrupt);
+  RenderResult result;
+  {
+    StageTimer t(stats, "render");
+    result = renderImage(Camera(*scene.camera, width, height), *integrator, opt);
+  }
+  std::signal(SIGINT, previous);
+
+  if (defaultOut) std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ImageMetadata meta = {{"scene", a.scene},
+                        {"integrator", integrator->name()},
+                        {"spp", std::to_string(opt.spp)},
+                        {"seed", std::to_string(opt.seed)},
+                        {"threads", std::to_string(threads)},
+                        {"resolution", std::to_string(width) + "x" + std::to_string(height)},
+                        {"render_time_s", fixed(stats.time("render"), 3)},
+                        {"complete", result.cancelled ? "no" : "yes"}};
+  std::pair<std::string, std::string> written;
+  {
+    StageTimer t(stats, "write");
+    written = writeExrAndPng(a.output, result.image, meta);
+  }
+  stats.addTime("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  (void)total;
+  if (!a.statsPath.empty()) {
+    nlohmann::json j = stats.toJson();
+    j["scene"] = a.scene;
+    j["integrator"] = integrator->name();
+    j["resolution"] = {width, height};
+    j["spp"] = opt.spp;
+    j["threads"] = threads;
+    j["seed"] = opt.seed;
+    j["complete"] = !result.cancelled;
+    j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
+    writeTextAtomically(a.statsPath, j.dump(2) + "\n");
+  }
+  if (log)
+    std::fprintf(stderr, "gspm: wrote %s and %s (%dx%d, %d spp, %.2f s)\n", written.first.c_str(),
+                 written.second.c_str(), width, height, opt.spp, stats.time("total"));
+  if (result.cancelled) {
+    std::fprintf(stderr, "gspm: interrupted: %d of %d tiles finished; the rest are black\n",
+                 result.tilesDone, result.tilesTotal);
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "render a scene to EXR (linear) and PNG (sRGB)");
+  cmd->add_option("scene", args->scene, "scene file (JSON), e.g. scenes/cornell-box.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output,
+                  "output image; FILE.exr and FILE.png are both written (default out/<scene>.exr)");
+  cmd->add_option("--stats", args->statsPath, "write run statistics (times, passes, settings) as JSON");
+  addSceneFlags(*cmd, args->flags, /*renderOnly=*/true);
+  return {cmd, [args] { return runRender(*args); }};
+}
+
+}  // namespace gspm::app

@@ -1,0 +1,40 @@
+// The image loop: tiles in parallel (TBB), a deterministic random stream per
+// pixel, a progress bar, and cancellation that keeps the finished tiles.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "engine/camera.hpp"
+#include "engine/film.hpp"
+#include "engine/integrator.hpp"
+
+namespace gspm {
+
+struct RenderOptions {
+  int spp = 16;
+  uint64_t seed = 0;
+  int threads = 0;  // 0: every core
+  bool quiet = false;
+  int tileSize = 16;
+  // Polled between tiles; when it becomes true the render stops and returns
+  // what it has (unfinished tiles black).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct RenderResult {
+  Image image;
+  int tilesDone = 0;
+  int tilesTotal = 0;
+  bool cancelled = false;
+};
+
+RenderResult renderImage(const Camera& camera, const Integrator& integrator,
+                         const RenderOptions& options);
+
+// Runs `fn` on an arena of `threads` workers (0: all cores), each with
+// flush-to-zero set for Embree. Every parallel pass of gspm goes through it.
+void runWithThreads(int threads, const std::function<void()>& fn);
+
+}  // namespace gspm

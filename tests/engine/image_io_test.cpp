@@ -1,0 +1,70 @@
+// Images round-trip through EXR, PNG gets written, and writes are atomic.
+#include "engine/image_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace gspm {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gspm-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Image gradient(int w, int h) {
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.at(x, y) = Color(x * 0.1f, y * 0.2f, 3.5f);
+  return img;
+}
+
+size_t filesIn(const fs::path& d) {
+  return static_cast<size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator()));
+}
+
+TEST(ImageIo, ExrRoundTripsLinearValuesAndPngIsWritten) {
+  const fs::path d = freshDir("roundtrip");
+  const Image img = gradient(7, 5);
+  const auto [exr, png] = writeExrAndPng((d / "a.exr").string(), img, {{"spp", "4"}});
+  const Image back = readImage(exr);
+  ASSERT_EQ(back.width, 7);
+  ASSERT_EQ(back.height, 5);
+  for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_EQ(back.pixels[i], img.pixels[i]);
+  const Image pngBack = readImage(png);
+  EXPECT_EQ(pngBack.width, 7);
+  EXPECT_NEAR(pngBack.at(0, 0).b, 1.0f, 1e-6f);  // 3.5 clamps to white
+  EXPECT_EQ(filesIn(d), 2u) << "no temporary files are left behind";
+}
+
+TEST(ImageIo, FailedWriteLeavesNoFileAndOldFileSurvives) {
+  const fs::path d = freshDir("atomic");
+  const std::string path = (d / "keep.txt").string();
+  writeTextAtomically(path, "old");
+  EXPECT_THROW(writeAtomically(path,
+                               [](const std::string& tmp) {
+                                 std::ofstream(tmp) << "half-written";
+                                 throw std::runtime_error("disk full");
+                               }),
+               std::runtime_error);
+  std::ifstream in(path);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "old");
+  EXPECT_EQ(filesIn(d), 1u) << "the temporary file is removed";
+}
+
+TEST(ImageIo, WriteIntoMissingDirectoryThrows) {
+  const fs::path d = freshDir("missing");
+  EXPECT_THROW(writeExr((d / "no" / "such" / "x.exr").string(), gradient(2, 2), {}), std::runtime_error);
+  EXPECT_EQ(filesIn(d), 0u);
+}
+
+}  // namespace
+}  // namespace gspm
