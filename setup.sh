@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# gspm's one set-up script (the README's two commands):
+#   ./setup.sh render   install what is missing, build, render scenes/cornell-box.json
+#   ./setup.sh test     install what is missing, build, run the whole test suite (ctest)
+# Idempotent: packages already installed are not touched; the build is incremental.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+mode="${1:-render}"
+case "$mode" in render|test) ;; *) echo "usage: $0 render|test" >&2; exit 2;; esac
+
+packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
+          libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libgtest-dev
+          libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  as_root=""
+  [ "$(id -u)" -eq 0 ] || as_root="sudo"
+  $as_root apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $as_root apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs="$(nproc)"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$jobs"
+
+if [ "$mode" = render ]; then
+  mkdir -p out
+  ./build/release/apps/gspm render scenes/cornell-box.json -o out/cornell-box.exr \
+    --stats out/cornell-box.json
+else
+  ctest --preset release -j "$jobs"
+fi

@@ -1,0 +1,148 @@
+// The gspm command line as a user meets it: bad input gives one line and exit
+// code 2 with no output file; a render writes EXR, PNG and stats; the image
+// does not depend on --threads; --help explains every flag.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/image_io.hpp"
+
+namespace gspm {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+CommandRun gspm(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / ("gspm-cli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
+  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
+  const std::string cmd = std::string("cd ") + GSPM_SOURCE_DIR + " && " + GSPM_GSPM_BINARY + " " +
+                          args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CommandRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gspm-cli-out-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+class BadInput : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BadInput, OneLineNamingFileAndFieldExitTwoNoOutput) {
+  const auto [file, field] = GetParam();
+  const fs::path d = scratch("bad");
+  const CommandRun r = gspm(std::string("render tests/data/") + file + " --quiet -o " + (d / "x.exr").string() +
+                     " --stats " + (d / "s.json").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(file), std::string::npos) << "names the file: " << r.err;
+  EXPECT_NE(r.err.find(field), std::string::npos) << "names the field '" << field << "': " << r.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SceneFiles, BadInput,
+    ::testing::Values(std::pair{"bad-syntax.json", "syntax"}, std::pair{"bad-misspelled-key.json", "unknown key"},
+                      std::pair{"bad-missing-mesh.json", "/file"}, std::pair{"bad-nan-obj.json", "nan-vertex.obj"},
+                      std::pair{"bad-inf-number.json", "finite"}, std::pair{"bad-albedo-range.json", "/albedo"},
+                      std::pair{"bad-no-camera.json", "/camera"}, std::pair{"bad-unknown-material.json", "/material"},
+                      std::pair{"bad-enum.json", "one of"}));
+
+TEST(Cli, BadFlagValuesExitTwo) {
+  EXPECT_EQ(gspm("render scenes/cornell-box.json --resolution 12by5 -q").exitCode, 2);
+  EXPECT_EQ(gspm("render scenes/cornell-box.json --spp 0 -q").exitCode, 2);
+  EXPECT_EQ(gspm("render scenes/cornell-box.json -o /no/such/dir/x.exr -q").exitCode, 2);
+  EXPECT_EQ(gspm("render no-such-scene.json -q").exitCode, 2);
+  EXPECT_EQ(gspm("render scenes/cornell-box.json --bogus-flag").exitCode, 2);
+}
+
+TEST(Cli, RenderWritesExrPngAndStats) {
+  const fs::path d = scratch("render");
+  const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 2 --resolution 48x32 -q -o " +
+                     (d / "img.exr").string() + " --stats " + (d / "s.json").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_TRUE(fs::exists(d / "img.exr"));
+  ASSERT_TRUE(fs::exists(d / "img.png"));
+  const Image img = readImage((d / "img.exr").string());
+  EXPECT_EQ(img.width, 48);
+  EXPECT_EQ(img.height, 32);
+  double sum = 0;
+  for (const Color& c : img.pixels) sum += c.r + c.g + c.b;
+  EXPECT_GT(sum, 0.0) << "the Cornell box is lit";
+  const auto j = nlohmann::json::parse(slurp(d / "s.json"));
+  for (const char* key : {"scene", "integrator", "resolution", "spp", "threads", "seed", "time_s", "passes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["resolution"], nlohmann::json({48, 32}));
+  EXPECT_EQ(j["spp"], 2);
+  EXPECT_TRUE(j["time_s"].contains("total"));
+  EXPECT_TRUE(j["time_s"].contains("render"));
+  for (const auto& p : j["passes"]) {
+    EXPECT_TRUE(p.contains("name") && p.contains("ran") && p.contains("why"));
+  }
+}
+
+TEST(Cli, ThreadCountDoesNotChangeTheImage) {
+  const fs::path d = scratch("threads");
+  for (int t : {1, 2}) {
+    const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 2 --resolution 40x40 -q --threads " +
+                       std::to_string(t) + " -o " + (d / ("t" + std::to_string(t) + ".exr")).string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const Image a = readImage((d / "t1.exr").string()), b = readImage((d / "t2.exr").string());
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
+}
+
+TEST(Cli, SceneWithoutLightRendersBlackWithAWarning) {
+  const fs::path d = scratch("dark");
+  const CommandRun r = gspm("render tests/data/no-emitters.json --spp 1 --resolution 8x8 -o " + (d / "k.exr").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  for (const Color& c : readImage((d / "k.exr").string()).pixels) EXPECT_EQ(c, Color(0.0f));
+}
+
+TEST(Cli, HelpExplainsEveryFlag) {
+  const CommandRun top = gspm("--help");
+  EXPECT_EQ(top.exitCode, 0);
+  EXPECT_NE(top.out.find("render"), std::string::npos);
+  const CommandRun r = gspm("render --help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* flag : {"--output", "--spp", "--resolution", "--seed", "--threads", "--stats", "--quiet",
+                           "--integrator", "--photons", "--gather", "--samples"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+}
+
+}  // namespace
+}  // namespace gspm
