@@ -1,1 +1,347 @@
-// placeholder
+// Scene file reading: JSON through the checked reader, meshes through the OBJ
+// loader, transforms applied in double precision, then Scene::finalize().
+#include "engine/scene_loader.hpp"
+
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/error.hpp"
+#include "engine/json_reader.hpp"
+#include "engine/mesh_loader.hpp"
+
+namespace gspm {
+
+namespace {
+
+constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+const Range kUnit = Range::closed(0.0, 1.0);
+
+// Scale, then rotate about +y, then translate; in double so a scene moved to
+// 1e6 or shrunk to 1e-4 loses nothing before the final rounding to float.
+struct Transform {
+  glm::dvec3 scale{1.0};
+  double cosY = 1.0, sinY = 0.0;
+  glm::dvec3 translate{0.0};
+
+  glm::dvec3 linear(const glm::dvec3& v) const {
+    const glm::dvec3 s = v * scale;
+    return {cosY * s.x + sinY * s.z, s.y, -sinY * s.x + cosY * s.z};
+  }
+  glm::dvec3 point(const glm::dvec3& p) const { return linear(p) + translate; }
+  bool mirrors() const { return scale.x * scale.y * scale.z < 0.0; }
+};
+
+Transform readTransform(const JsonValue& value) {
+  JsonObject o = value.asObject();
+  Transform t;
+  if (auto s = o.find("scale")) {
+    t.scale = s->raw().is_array() ? s->asVec3() : glm::dvec3(s->asNumber());
+    if (t.scale.x == 0.0 || t.scale.y == 0.0 || t.scale.z == 0.0)
+      s->fail("scale must be non-zero (it would flatten every shape)");
+  }
+  const double degrees = o.number("rotate_y", 0.0);
+  // Quarter turns exactly, so axis-aligned walls stay axis-aligned.
+  const double quarters = degrees / 90.0;
+  if (quarters == std::floor(quarters) && std::fabs(quarters) < 1e9) {
+    const int q = ((int(std::fmod(quarters, 4.0)) % 4) + 4) % 4;
+    const double c[4] = {1, 0, -1, 0}, s[4] = {0, 1, 0, -1};
+    t.cosY = c[q];
+    t.sinY = s[q];
+  } else {
+    const double r = degrees * (3.14159265358979323846 / 180.0);
+    t.cosY = std::cos(r);
+    t.sinY = std::sin(r);
+  }
+  t.translate = o.vec3("translate", glm::dvec3(0.0));
+  o.finish();
+  return t;
+}
+
+// Radiance and radii end up in float, where a finite double beyond about
+// 3.4e38 would become infinite.
+double fitFloat(const JsonValue& v, double x) {
+  if (std::fabs(x) > kFloatMax) v.fail(v.name() + " overflows single precision");
+  return x;
+}
+Color floatColor(const JsonValue& v, const Range& range) {
+  const glm::dvec3 c = v.asVec3(range);
+  for (int k = 0; k < 3; ++k) fitFloat(v, c[k]);
+  return Color(c);
+}
+
+std::string joinNames(const std::map<std::string, uint32_t>& names) {
+  std::string s;
+  for (const auto& [name, unused] : names) {
+    (void)unused;
+    s += (s.empty() ? "" : ", ") + name;
+  }
+  return s;
+}
+
+class SceneReader {
+ public:
+  SceneReader(const JsonDocument& doc, std::string baseDir)
+      : doc_(doc), baseDir_(std::move(baseDir)) {}
+
+  Scene read() {
+    JsonObject root(JsonValue(doc_, doc_.root(), "", "scene"));
+    if (auto t = root.find("transform")) sceneTransform_ = readTransform(*t);
+    if (!root.has("camera")) doc_.fail("/camera", "missing camera");
+    readCamera(root.get("camera"));
+    if (auto r = root.find("render")) readRender(*r);
+    if (auto m = root.find("materials")) readMaterials(*m);
+    if (auto shapes = root.find("shapes")) {
+      const std::vector<JsonValue> list = shapes->asArray();
+      for (size_t i = 0; i < list.size(); ++i) readShape(list[i], i);
+    }
+    root.finish();
+    scene_.sourcePath = doc_.fileName();
+    scene_.finalize();
+    return std::move(scene_);
+  }
+
+ private:
+  void readCamera(const JsonValue& value) {
+    JsonObject o = value.asObject();
+    CameraDesc cam;
+    const glm::dvec3 position = sceneTransform_.point(o.vec3("position"));
+    const glm::dvec3 lookAt = sceneTransform_.point(o.vec3("look_at"));
+    const glm::dvec3 up = sceneTransform_.linear(o.vec3("up", glm::dvec3(0, 1, 0)));
+    cam.fovYDegrees = float(o.number("fov", double(cam.fovYDegrees), Range::open(0.0, 180.0)));
+    if (auto res = o.find("resolution")) {
+      const std::vector<JsonValue> wh = res->asArray(2, 2);
+      cam.width = int(wh[0].asInt(1, 16384));
+      cam.height = int(wh[1].asInt(1, 16384));
+    }
+    o.finish();
+
+    const glm::dvec3 dir = lookAt - position;
+    if (!(glm::length(dir) > 0.0)) o.get("look_at").fail("look_at must differ from position");
+    if (!(glm::length(up) > 0.0) ||
+        glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
+      doc_.fail(o.pointer() + "/up", "up must not be zero or parallel to the viewing direction");
+    cam.position = Vec3(position);
+    cam.lookAt = Vec3(lookAt);
+    cam.up = Vec3(glm::normalize(up));
+    if (!isFinite(cam.position) || !isFinite(cam.lookAt))
+      o.fail("camera position/look_at overflow float after the scene transform");
+    scene_.camera = cam;
+  }
+
+  void readRender(const JsonValue& value) {
+    JsonObject o = value.asObject();
+    RenderSettings& s = scene_.settings;
+    s.integrator = o.enumeration("integrator", s.integrator, {"path", "photon"});
+    s.spp = int(o.integer("spp", s.spp, 1, INT_MAX));
+    s.seed = uint64_t(o.integer("seed", int64_t(s.seed), 0, INT64_MAX));
+    s.maxDepth = int(o.integer("max_depth", s.maxDepth, 1, INT_MAX));
+    s.indirect = o.enumeration("indirect", s.indirect, {"photons", "single-bounce", "none"});
+    s.gather = o.enumeration("gather", s.gather, {"projection", "rays", "none"});
+    if (auto samples = o.find("samples")) {
+      s.samples = samples->asString();
+      if (s.samples.empty()) samples->fail("samples must not be empty");
+    }
+    s.photons = o.integer("photons", s.photons, 0, INT64_MAX);
+    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, 0, INT64_MAX);
+    s.k = int(o.integer("k", s.k, 1, INT_MAX));
+    if (auto r = o.find("max_radius"))
+      s.maxRadius = float(fitFloat(*r, r->asNumber(Range::atLeast(0))));
+    o.finish();
+  }
+
+  void readMaterials(const JsonValue& value) {
+    JsonObject table = value.asObject();
+    for (auto& [name, entry] : table.members()) addMaterial(readMaterial(name, entry));
+  }
+
+  Material readMaterial(const std::string& name, const JsonValue& value) {
+    JsonObject o = value.asObject();
+    Material m;
+    m.name = name;
+    const std::string type = o.enumeration("type", {"diffuse", "emissive", "mirror", "dielectric"});
+    if (type == "diffuse") {
+      m.type = MaterialType::Diffuse;
+      m.albedo = Color(o.vec3("albedo", kUnit));
+    } else if (type == "emissive") {
+      m.type = MaterialType::Emissive;
+      m.radiance = floatColor(o.get("radiance"), Range::atLeast(0.0));
+      m.albedo = Color(o.vec3("albedo", glm::dvec3(0.0), kUnit));
+    } else if (type == "mirror") {
+      m.type = MaterialType::Mirror;
+      m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), kUnit));
+    } else {
+      m.type = MaterialType::Dielectric;
+      m.ior = float(o.number("ior", 1.5, Range::closed(1.0, 4.0)));
+      m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), kUnit));
+    }
+    o.finish();
+    return m;
+  }
+
+  // Returns the index of the material, adding it unless one of that name exists.
+  uint32_t addMaterial(const Material& m) {
+    const auto it = materialIndex_.find(m.name);
+    if (it != materialIndex_.end()) return it->second;
+    const uint32_t index = uint32_t(scene_.materials.size());
+    scene_.materials.push_back(m);
+    materialIndex_.emplace(m.name, index);
+    return index;
+  }
+
+  uint32_t materialReference(const JsonValue& ref) {
+    const std::string name = ref.asString();
+    const auto it = materialIndex_.find(name);
+    if (it != materialIndex_.end()) return it->second;
+    std::set<std::string> names;
+    for (const auto& [n, unused] : materialIndex_) {
+      (void)unused;
+      names.insert(n);
+    }
+    const std::string suggestion = closestMatch(name, names);
+    ref.fail("unknown material '" + name + "'" +
+             (!suggestion.empty() ? " (did you mean '" + suggestion + "'?)"
+              : names.empty()     ? " (the scene defines no materials)"
+                                  : " (defined: " + joinNames(materialIndex_) + ")"));
+  }
+
+  void readShape(const JsonValue& value, size_t index) {
+    JsonObject o = value.asObject();
+    const std::string type = o.enumeration("type", {"quad", "triangle", "box", "obj"});
+    const uint32_t shape = uint32_t(scene_.shapeNames.size());
+    scene_.shapeNames.push_back(o.string("name", type + std::to_string(index)));
+    Transform local;
+    if (auto t = o.find("transform")) local = readTransform(*t);
+    Placement place{local, o.pointer()};
+
+    if (type == "quad" || type == "triangle") {
+      const uint32_t material = materialReference(o.get("material"));
+      const size_t n = type == "quad" ? 4 : 3;
+      const std::vector<JsonValue> list = o.get("vertices").asArray(n, n);
+      std::vector<glm::dvec3> p;
+      for (const JsonValue& v : list) p.push_back(v.asVec3());
+      addTriangle(place, p[0], p[1], p[2], material, shape);
+      if (n == 4) addTriangle(place, p[0], p[2], p[3], material, shape);
+    } else if (type == "box") {
+      const uint32_t material = materialReference(o.get("material"));
+      const glm::dvec3 lo = o.vec3("min"), hi = o.vec3("max");
+      for (int k = 0; k < 3; ++k)
+        if (lo[k] > hi[k]) o.get("max").fail("max must be >= min in every component");
+      const bool inward = o.enumeration("normals", "out", {"out", "in"}) == "in";
+      addBox(place, lo, hi, inward, material, shape);
+    } else {
+      addObj(o, place, shape);
+    }
+    o.finish();
+  }
+
+  struct Placement {
+    Transform local;
+    std::string pointer;  // of the shape, for overflow errors
+  };
+
+  // Transforms and adds one triangle, keeping its winding's orientation
+  // relative to the surface when a transform mirrors.
+  void addTriangle(const Placement& place, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c,
+                   uint32_t material, uint32_t shape) {
+    const Vec3 pa(sceneTransform_.point(place.local.point(a)));
+    const Vec3 pb(sceneTransform_.point(place.local.point(b)));
+    const Vec3 pc(sceneTransform_.point(place.local.point(c)));
+    if (!isFinite(pa) || !isFinite(pb) || !isFinite(pc))
+      doc_.fail(place.pointer, "vertex coordinates overflow float after the transform");
+    if (place.local.mirrors() == sceneTransform_.mirrors())
+      scene_.addTriangle(pa, pb, pc, material, shape);
+    else
+      scene_.addTriangle(pa, pc, pb, material, shape);
+  }
+
+  // Axis-aligned box as 12 triangles. For the face normal to +axis a the
+  // edges e_(a+1) and e_(a+2) are taken in cyclic order (their cross product
+  // is e_a); the -a face and inward normals reverse that order.
+  void addBox(const Placement& place, const glm::dvec3& lo, const glm::dvec3& hi, bool inward,
+              uint32_t material, uint32_t shape) {
+    for (int a = 0; a < 3; ++a) {
+      const int u = (a + 1) % 3, v = (a + 2) % 3;
+      for (int side = 0; side < 2; ++side) {
+        glm::dvec3 p0 = lo;
+        p0[a] = side ? hi[a] : lo[a];
+        glm::dvec3 pu = p0, pv = p0, puv = p0;
+        pu[u] = hi[u];
+        pv[v] = hi[v];
+        puv[u] = hi[u];
+        puv[v] = hi[v];
+        const bool positive = (side == 1) != inward;
+        if (positive) {
+          addTriangle(place, p0, pu, puv, material, shape);
+          addTriangle(place, p0, puv, pv, material, shape);
+        } else {
+          addTriangle(place, p0, pv, puv, material, shape);
+          addTriangle(place, p0, puv, pu, material, shape);
+        }
+      }
+    }
+  }
+
+  void addObj(JsonObject& o, const Placement& place, uint32_t shape) {
+    const JsonValue fileValue = o.get("file");
+    const std::string file = fileValue.asString();
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = (std::filesystem::path(baseDir_) / path).lexically_normal();
+    const TriangleMesh mesh =
+        loadObj(path.string(), {doc_.fileName(), fileValue.pointer(), fileValue.line()});
+
+    std::optional<uint32_t> override;
+    if (auto m = o.find("material")) override = materialReference(*m);
+    std::vector<uint32_t> fromMtl;
+    if (!override) {
+      for (Material m : mesh.materials) {
+        m.name = file + ":" + m.name;
+        fromMtl.push_back(addMaterial(m));
+      }
+    }
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+      uint32_t material;
+      if (override) {
+        material = *override;
+      } else if (mesh.faceMaterial[f] >= 0) {
+        material = fromMtl[size_t(mesh.faceMaterial[f])];
+      } else {
+        fileValue.fail("face " + std::to_string(f + 1) + " of '" + file +
+                       "' has no MTL material; give the shape a \"material\"");
+      }
+      const glm::ivec3 face = mesh.faces[f];
+      addTriangle(place, mesh.vertices[size_t(face.x)], mesh.vertices[size_t(face.y)],
+                  mesh.vertices[size_t(face.z)], material, shape);
+    }
+  }
+
+  const JsonDocument& doc_;
+  std::string baseDir_;
+  Scene scene_;
+  Transform sceneTransform_;
+  std::map<std::string, uint32_t> materialIndex_;
+};
+
+}  // namespace
+
+Scene parseScene(const std::string& jsonText, const std::string& fileName,
+                 const std::string& baseDir) {
+  const JsonDocument doc(jsonText, fileName);
+  return SceneReader(doc, baseDir).read();
+}
+
+Scene loadScene(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file || std::filesystem::is_directory(path))
+    throw InputError(path, "", "cannot open scene file");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  std::string baseDir = std::filesystem::path(path).parent_path().string();
+  if (baseDir.empty()) baseDir = ".";
+  return parseScene(buffer.str(), path, baseDir);
+}
+
+}  // namespace gspm

@@ -1,0 +1,79 @@
+// Reads a gspm scene file (JSON, optionally referring to OBJ/MTL meshes) into
+// a finalized Scene. Every problem in the input is an InputError naming the
+// file, the JSON pointer and the line; nothing is silently defaulted.
+//
+// Scene file format (every number must be finite; unknown keys are errors):
+//
+// {
+//   "camera": {                              required ("/camera: missing camera")
+//     "position": [x, y, z],                 required
+//     "look_at":  [x, y, z],                 required, != position
+//     "up":       [x, y, z],                 default [0, 1, 0], not parallel to the view
+//     "fov":      39.3,                      vertical degrees in (0, 180), default 40
+//     "resolution": [w, h]                   each 1..16384, default [512, 512]
+//   },
+//   "render": {                              optional; defaults are RenderSettings'
+//     "integrator": "path" | "photon",       default "path"
+//     "spp": 16,                             >= 1
+//     "seed": 0,                             >= 0
+//     "max_depth": 64,                       >= 1
+//     "indirect": "photons" | "single-bounce" | "none",
+//     "gather": "projection" | "rays" | "none",
+//     "samples": "geodesic:145",             non-empty; the sample-set factory checks it
+//     "photons": 200000,                     >= 0 (integral floats like 2e5 are accepted)
+//     "caustic_photons": 100000,             >= 0
+//     "k": 64,                               >= 1
+//     "max_radius": 0                        >= 0; 0 lets the photon map choose
+//   },
+//   "materials": {                           optional; name -> material
+//     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required
+//             | {"type": "emissive",   "radiance": [r, g, b], "albedo": [r, g, b] (default 0)}
+//             | {"type": "mirror",     "albedo": [r, g, b] (default 1)}
+//             | {"type": "dielectric", "ior": 1.5, "albedo": [r, g, b] (default 1)}
+//     albedo components in [0, 1]; radiance components >= 0; ior in [1, 4].
+//   },
+//   "shapes": [                              optional; each entry one of
+//     {"type": "quad", "vertices": [p0, p1, p2, p3], "material": "<name>"}
+//         two triangles p0-p1-p2 and p0-p2-p3; the face normal follows the
+//         right-hand rule, normalize(cross(p1 - p0, p2 - p0)), and emission
+//         leaves the front side only,
+//     {"type": "triangle", "vertices": [p0, p1, p2], "material": "<name>"},
+//     {"type": "box", "min": [..], "max": [..], "material": "<name>",
+//      "normals": "out" | "in"}             12 triangles, default "out",
+//     {"type": "obj", "file": "mesh.obj", "material": "<name>"}
+//         file relative to the scene file's folder (or absolute); the
+//         optional "material" overrides the MTL, without it every face needs
+//         a usemtl material. MTL materials are named "<file>:<mtl name>";
+//         see mesh_loader.hpp for how MTL values map onto materials.
+//     Every shape may also carry "name" (default "<type><index>") and
+//     "transform".
+//   ],
+//   "transform": {...}                       optional; applied after each shape's
+//                                            own transform to every shape and to the
+//                                            camera position, look_at (and up)
+// }
+//
+// A transform is {"scale": s | [sx, sy, sz] (non-zero), "rotate_y": degrees,
+// "translate": [x, y, z]}, all optional, applied in that order: scale, then
+// rotate about +y (right-handed: +90 takes +x to -z), then translate. A
+// mirroring scale (negative determinant) reverses triangle winding so face
+// normals keep pointing out of the same side of each surface. Degenerate
+// (zero-area) triangles are legal; NaN/Inf coordinates are not, nor
+// coordinates that a transform pushes beyond float's range.
+#pragma once
+
+#include <string>
+
+#include "engine/scene.hpp"
+
+namespace gspm {
+
+// Reads the scene file at `path`; meshes are found relative to its folder.
+Scene loadScene(const std::string& path);
+
+// Parses scene JSON text. `fileName` is used in messages and as
+// scene.sourcePath; `baseDir` is where relative mesh paths start.
+Scene parseScene(const std::string& jsonText, const std::string& fileName,
+                 const std::string& baseDir);
+
+}  // namespace gspm

@@ -1,0 +1,418 @@
+// Scene loading: the Cornell box as shipped, OBJ/MTL meshes, transforms, and
+// that every kind of bad input is an InputError naming file, JSON path and line.
+#include "engine/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "engine/error.hpp"
+#include "engine/json_reader.hpp"
+
+namespace gspm {
+namespace {
+
+const std::string kSourceDir = GSPM_SOURCE_DIR;
+const std::string kData = kSourceDir + "/tests/data/";
+
+// What loading `file` throws; fails the test if it loads.
+std::string loadError(const std::string& file) {
+  try {
+    loadScene(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << " loaded without error";
+  return "";
+}
+
+std::string parseError(const std::string& json) {
+  try {
+    parseScene(json, "inline.json", kData);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "scene loaded without error:\n" << json;
+  return "";
+}
+
+const char* kCamera = R"("camera": {"position": [0, 1, 5], "look_at": [0, 1, 0]})";
+
+Vec3 centroid(const Scene& s, uint32_t tri) {
+  return (s.vertex(tri, 0) + s.vertex(tri, 1) + s.vertex(tri, 2)) / 3.0f;
+}
+
+// ---- the Cornell box ---------------------------------------------------------
+
+TEST(SceneLoaderCornellBox, Loads) {
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  // floor, back, 2 side walls, light: 1 quad each; ceiling: 4; blocks: 5 each.
+  EXPECT_EQ(s.triangleCount(), 2u * (5 + 4 + 5 + 5));
+  EXPECT_EQ(s.shapeNames.size(), 19u);
+  ASSERT_EQ(s.materials.size(), 4u);
+  EXPECT_TRUE(s.hasEmitters());
+  EXPECT_FALSE(s.hasSpecular());
+  EXPECT_EQ(s.settings.spp, 16);
+
+  ASSERT_TRUE(s.camera.has_value());
+  EXPECT_EQ(s.camera->position, Vec3(278, 273, -800));
+  EXPECT_EQ(s.camera->lookAt, Vec3(278, 273, 0));
+  EXPECT_EQ(s.camera->up, Vec3(0, 1, 0));
+  EXPECT_NEAR(s.camera->fovYDegrees, 39.3077f, 1e-4f);
+  EXPECT_EQ(s.camera->width, 512);
+  EXPECT_EQ(s.camera->height, 512);
+
+  int emissiveTriangles = 0;
+  for (uint32_t t = 0; t < s.triangleCount(); ++t) {
+    const Material& m = s.materialOf(t);
+    if (m.name == "light") {
+      ++emissiveTriangles;
+      EXPECT_EQ(m.type, MaterialType::Emissive);
+      EXPECT_EQ(m.radiance, Color(17, 12, 4));
+      EXPECT_EQ(m.albedo, Color(0.78f));
+      // Emission is front-face only: the light must face down into the room.
+      EXPECT_NEAR(s.faceNormal[t].y, -1.0f, 1e-6f);
+    }
+    if (m.name == "white") {
+      EXPECT_EQ(m.albedo, Color(0.725f, 0.71f, 0.68f));
+    }
+  }
+  EXPECT_EQ(emissiveTriangles, 2);
+}
+
+TEST(SceneLoaderCornellBox, NormalsPointIntoTheRoomAndOutOfTheBlocks) {
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  const Vec3 room(278.0f, 274.4f, 279.6f);
+  const Vec3 shortBlock(186.0f, 82.5f, 168.5f), tallBlock(368.5f, 165.0f, 351.5f);
+  for (uint32_t t = 0; t < s.triangleCount(); ++t) {
+    const std::string& name = s.shapeNames[s.triangleShape[t]];
+    const Vec3 c = centroid(s, t);
+    const Vec3 n = s.faceNormal[t];
+    EXPECT_GT(s.triangleArea[t], 0.0f) << name;
+    if (name.rfind("short-block", 0) == 0)
+      EXPECT_GT(glm::dot(n, c - shortBlock), 0.0f) << name;
+    else if (name.rfind("tall-block", 0) == 0)
+      EXPECT_GT(glm::dot(n, c - tallBlock), 0.0f) << name;
+    else
+      EXPECT_GT(glm::dot(n, room - c), 0.0f) << name;
+  }
+}
+
+TEST(SceneLoaderCornellBox, LightFillsAHoleInTheCeiling) {
+  // The light is not coplanar-overlapping the ceiling: no ceiling triangle's
+  // interior reaches into the light's rectangle x 213..343, z 227..332.
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  float ceilingArea = 0.0f;
+  for (uint32_t t = 0; t < s.triangleCount(); ++t) {
+    const std::string& name = s.shapeNames[s.triangleShape[t]];
+    if (name.rfind("ceiling", 0) != 0) continue;
+    ceilingArea += s.triangleArea[t];
+    const Vec3 c = centroid(s, t);
+    EXPECT_FALSE(c.x > 213 && c.x < 343 && c.z > 227 && c.z < 332) << name;
+    EXPECT_NEAR(s.faceNormal[t].y, -1.0f, 1e-6f) << name;
+  }
+  EXPECT_NEAR(ceilingArea, 556.0f * 559.2f - 130.0f * 105.0f, 1.0f);
+}
+
+// ---- meshes, defaults, transforms --------------------------------------------
+
+TEST(SceneLoaderMesh, ObjAndMtl) {
+  const Scene s = loadScene(kData + "mesh-scene.json");
+  // tiny.obj: a quad (2 triangles) and 3 triangles; no-material.obj: 1.
+  ASSERT_EQ(s.triangleCount(), 6u);
+  std::set<std::string> names;
+  for (const Material& m : s.materials) names.insert(m.name);
+  EXPECT_TRUE(names.count("tiny.obj:matte"));
+  auto byName = [&](const std::string& n) -> const Material& {
+    for (const Material& m : s.materials)
+      if (m.name == n) return m;
+    throw std::runtime_error("no material " + n);
+  };
+  EXPECT_EQ(byName("tiny.obj:matte").type, MaterialType::Diffuse);
+  EXPECT_EQ(byName("tiny.obj:matte").albedo, Color(0.5f, 0.25f, 0.125f));
+  EXPECT_EQ(byName("tiny.obj:lamp").type, MaterialType::Emissive);
+  EXPECT_EQ(byName("tiny.obj:lamp").radiance, Color(2, 3, 4));
+  EXPECT_EQ(byName("tiny.obj:glass").type, MaterialType::Dielectric);
+  EXPECT_FLOAT_EQ(byName("tiny.obj:glass").ior, 1.33f);
+  EXPECT_EQ(byName("tiny.obj:chrome").type, MaterialType::Mirror);
+  EXPECT_EQ(byName("tiny.obj:chrome").albedo, Color(0.9f));
+  EXPECT_TRUE(s.hasEmitters());
+  EXPECT_TRUE(s.hasSpecular());
+  // The first quad's triangles keep the OBJ's winding: normal +z.
+  EXPECT_EQ(s.faceNormal[0], Vec3(0, 0, 1));
+  EXPECT_EQ(s.materialOf(0).name, "tiny.obj:matte");
+  // The second shape uses the override material and its own transform.
+  EXPECT_EQ(s.materialOf(5).name, "grey");
+  EXPECT_EQ(s.vertex(5, 0), Vec3(10, 0, 0));
+  EXPECT_EQ(s.shapeNames[0], "tiny");
+  EXPECT_EQ(s.shapeNames[1], "obj1");
+}
+
+TEST(SceneLoaderDefaults, NoEmittersLoadsAndRenderDefaultsApply) {
+  const Scene s = loadScene(kData + "no-emitters.json");
+  EXPECT_FALSE(s.hasEmitters());
+  EXPECT_EQ(s.triangleCount(), 12u);
+  const RenderSettings defaults;
+  EXPECT_EQ(s.settings.integrator, defaults.integrator);
+  EXPECT_EQ(s.settings.spp, defaults.spp);
+  EXPECT_EQ(s.settings.photons, defaults.photons);
+  EXPECT_EQ(s.settings.samples, defaults.samples);
+  EXPECT_EQ(s.camera->width, 512);
+  EXPECT_FLOAT_EQ(s.camera->fovYDegrees, CameraDesc{}.fovYDegrees);
+}
+
+TEST(SceneLoaderDefaults, EmptySceneLoads) {
+  const Scene s = parseScene(std::string("{") + kCamera + "}", "inline.json", kData);
+  EXPECT_EQ(s.triangleCount(), 0u);
+  EXPECT_FALSE(s.hasEmitters());
+}
+
+TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
+  const Scene s = parseScene(std::string("{") + kCamera + R"(, "render": {
+      "integrator": "photon", "spp": 3, "seed": 7, "max_depth": 5, "indirect": "single-bounce",
+      "gather": "rays", "samples": "uniform:64", "photons": 2e5, "caustic_photons": 0,
+      "k": 8, "max_radius": 0.25}})",
+                             "inline.json", kData);
+  const RenderSettings& r = s.settings;
+  EXPECT_EQ(r.integrator, "photon");
+  EXPECT_EQ(r.spp, 3);
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.maxDepth, 5);
+  EXPECT_EQ(r.indirect, "single-bounce");
+  EXPECT_EQ(r.gather, "rays");
+  EXPECT_EQ(r.samples, "uniform:64");
+  EXPECT_EQ(r.photons, 200000);
+  EXPECT_EQ(r.causticPhotons, 0);
+  EXPECT_EQ(r.k, 8);
+  EXPECT_FLOAT_EQ(r.maxRadius, 0.25f);
+}
+
+TEST(SceneLoaderBox, NormalsOutAndIn) {
+  for (const char* mode : {"out", "in"}) {
+    const Scene s =
+        parseScene(std::string("{") + kCamera +
+                       R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}},
+          "shapes": [{"type": "box", "min": [-1, -2, -3], "max": [1, 2, 3], "material": "m",
+                      "normals": ")" +
+                       mode + R"("}]})",
+                   "inline.json", kData);
+    ASSERT_EQ(s.triangleCount(), 12u);
+    float area = 0.0f;
+    for (uint32_t t = 0; t < 12; ++t) {
+      const float outward = glm::dot(s.faceNormal[t], centroid(s, t));
+      EXPECT_GT(std::string(mode) == "out" ? outward : -outward, 0.0f) << mode << " " << t;
+      area += s.triangleArea[t];
+    }
+    EXPECT_FLOAT_EQ(area, 2.0f * (2 * 4 + 2 * 6 + 4 * 6));
+  }
+}
+
+TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
+  const Scene plain = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  for (const auto& [scale, shift] :
+       {std::pair{1e-4, 0.0}, std::pair{1e6, 0.0}, std::pair{1.0, 1e6}, std::pair{-2.0, 3.0}}) {
+    // Splice a scene-wide transform into the Cornell box.
+    std::ifstream in(kSourceDir + "/scenes/cornell-box.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string json = text.str();
+    json.insert(json.find('{') + 1, "\"transform\": {\"scale\": " + std::to_string(scale) +
+                                        ", \"translate\": [" + std::to_string(shift) + ", 0, 0]},");
+    const Scene s = parseScene(json, "scaled.json", kSourceDir + "/scenes");
+    ASSERT_EQ(s.triangleCount(), plain.triangleCount());
+    auto moved = [&](const Vec3& p) {
+      return Vec3(glm::dvec3(p) * scale + glm::dvec3(shift, 0.0, 0.0));
+    };
+    const float tol = 1e-6f * float(std::fabs(scale) * 1000.0 + std::fabs(shift));
+    auto near = [&](const Vec3& a, const Vec3& b) { return glm::length(a - b) <= tol; };
+    EXPECT_TRUE(near(s.camera->position, moved(plain.camera->position))) << scale;
+    EXPECT_TRUE(near(s.camera->lookAt, moved(plain.camera->lookAt))) << scale;
+    for (uint32_t t = 0; t < s.triangleCount(); ++t) {
+      // A mirroring scale swaps two corners to keep the normal's sense.
+      EXPECT_TRUE(near(s.vertex(t, 0), moved(plain.vertex(t, 0)))) << scale << " " << t;
+      EXPECT_NEAR(glm::dot(s.faceNormal[t], plain.faceNormal[t]), scale < 0 ? -1.0f : 1.0f, 1e-5f)
+          << scale << " " << t;
+    }
+    const double size = double(plain.size()) * std::fabs(scale);
+    EXPECT_NEAR(double(s.size()), size, 1e-5 * size);
+  }
+}
+
+TEST(SceneLoaderTransform, ShapeTransformScaleRotateTranslate) {
+  const Scene s = parseScene(std::string("{") + kCamera +
+                                 R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}},
+        "shapes": [{"type": "triangle", "material": "m", "vertices": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                    "transform": {"scale": [2, 3, 4], "rotate_y": 90, "translate": [10, 20, 30]}}]})",
+                             "inline.json", kData);
+  // (1,0,0) -> scale (2,0,0) -> rotate +90 about y (x -> -z) -> (0,0,-2) -> +t.
+  EXPECT_EQ(s.vertex(0, 0), Vec3(10, 20, 28));
+  EXPECT_EQ(s.vertex(0, 1), Vec3(10, 23, 30));
+  EXPECT_EQ(s.vertex(0, 2), Vec3(14, 20, 30));
+}
+
+// ---- bad input -----------------------------------------------------------------
+
+TEST(SceneLoaderErrors, JsonSyntaxError) {
+  const std::string e = loadError(kData + "bad-syntax.json");
+  EXPECT_NE(e.find("bad-syntax.json:4: "), std::string::npos) << e;
+  EXPECT_NE(e.find("syntax error"), std::string::npos) << e;
+}
+
+TEST(SceneLoaderErrors, MisspelledKeyIsNamedWithSuggestion) {
+  const std::string e = loadError(kData + "bad-misspelled-key.json");
+  EXPECT_NE(e.find("bad-misspelled-key.json:5: /materials/white/albdo: unknown key 'albdo' "
+                   "(did you mean 'albedo'?)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneLoaderErrors, UnknownOptionalKeyIsNamed) {
+  const std::string e = parseError(std::string("{") + kCamera + R"(, "render": {"spp": 4,
+    "photns": 10}})");
+  EXPECT_NE(e.find("inline.json:2: /render/photns: unknown key 'photns' (did you mean 'photons'?)"),
+            std::string::npos)
+      << e;
+  const std::string far = parseError(std::string("{") + kCamera + R"(, "colour": 1})");
+  EXPECT_NE(far.find("/colour: unknown key 'colour' (known keys here:"), std::string::npos) << far;
+}
+
+TEST(SceneLoaderErrors, MissingMeshFileNamesTheSceneAndKey) {
+  const std::string e = loadError(kData + "bad-missing-mesh.json");
+  EXPECT_NE(e.find("bad-missing-mesh.json:6: /shapes/0/file: cannot open mesh file"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("does-not-exist.obj"), std::string::npos) << e;
+}
+
+TEST(SceneLoaderErrors, NanVertexInObj) {
+  const std::string e = loadError(kData + "bad-nan-obj.json");
+  EXPECT_NE(e.find("nan-vertex.obj:4: vertex 3 has a non-finite coordinate 'nan'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("bad-nan-obj.json /shapes/0/file"), std::string::npos) << e;
+}
+
+TEST(SceneLoaderErrors, OverflowingNumberIsRejected) {
+  const std::string e = loadError(kData + "bad-inf-number.json");
+  EXPECT_NE(e.find("bad-inf-number.json:5: /materials/lamp/radiance/1: number overflows a double"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneLoaderErrors, AlbedoOutOfRange) {
+  const std::string e = loadError(kData + "bad-albedo-range.json");
+  EXPECT_NE(
+      e.find("bad-albedo-range.json:4: /materials/white/albedo/1: albedo[1] must be in [0, 1], "
+             "got 1.5"),
+      std::string::npos)
+      << e;
+}
+
+TEST(SceneLoaderErrors, NoCamera) {
+  const std::string e = loadError(kData + "bad-no-camera.json");
+  EXPECT_NE(e.find("bad-no-camera.json:1: /camera: missing camera"), std::string::npos) << e;
+}
+
+TEST(SceneLoaderErrors, UnknownMaterialReference) {
+  const std::string e = loadError(kData + "bad-unknown-material.json");
+  EXPECT_NE(e.find("bad-unknown-material.json:7: /shapes/1/material: unknown material 'whte' "
+                   "(did you mean 'white'?)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneLoaderErrors, BadEnumString) {
+  const std::string e = loadError(kData + "bad-enum.json");
+  EXPECT_NE(e.find("bad-enum.json:5: /render/integrator: integrator must be one of path, photon, "
+                   "got 'bidir'"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
+  const std::string cam = std::string("{") + kCamera;
+  const std::string mat = R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}})";
+  struct Case {
+    std::string json, expected;
+  };
+  const Case cases[] = {
+      {cam + R"(, "render": {"spp": 0}})", "/render/spp: spp must be >= 1, got 0"},
+      {cam + R"(, "render": {"k": 2.5}})", "/render/k: k must be an integer, got 2.5"},
+      {cam + R"(, "render": {"photons": -1}})", "photons must be >= 0"},
+      {cam + R"(, "render": {"gather": "ray"}})", "gather must be one of projection, rays, none"},
+      {cam + R"(, "materials": {"g": {"type": "dielectric", "ior": 0.5}}})",
+       "/materials/g/ior: ior must be in [1, 4], got 0.5"},
+      {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [-1, 0, 0]}}})",
+       "/materials/l/radiance/0: radiance[0] must be >= 0"},
+      {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [1e300, 0, 0]}}})",
+       "/materials/l/radiance: radiance overflows single precision"},
+      {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be <= 2147483647"},
+      {cam + R"(, "render": {"samples": ""}})", "/render/samples: samples must not be empty"},
+      {cam + R"(, "render": {"spp": "16"}})", "spp must be an integer, not a string"},
+      {cam + R"(, "materials": {"l": {"type": "lambert"}}})",
+       "type must be one of diffuse, emissive, mirror, dielectric"},
+      {R"({"camera": {"position": [0, 0, 0], "look_at": [0, 0, 1], "fov": 180}})",
+       "/camera/fov: fov must be in (0, 180), got 180"},
+      {R"({"camera": {"position": [0, 0, 0], "look_at": [0, 0, 1], "resolution": [0, 5]}})",
+       "/camera/resolution/0: resolution[0] must be in 1..16384, got 0"},
+      {R"({"camera": {"position": [0, 0, 0], "look_at": [0, 0, 0]}})",
+       "/camera/look_at: look_at must differ from position"},
+      {R"({"camera": {"position": [0, 0, 0], "look_at": [0, 1, 0]}})",
+       "/camera/up: up must not be zero or parallel"},
+      {R"({"camera": {"position": [0, 0], "look_at": [0, 1, 0]}})",
+       "/camera/position: position must be an array of 3 numbers"},
+      {cam + mat + R"(, "shapes": [{"type": "quad", "material": "m",
+          "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0]]}]})",
+       "/shapes/0/vertices: vertices must have 4 elements, has 3"},
+      {cam + mat + R"(, "shapes": [{"type": "triangle", "material": "m",
+          "vertices": [[0, 0, 0], [1, 0, 0], [1, 1e999, 0]]}]})",
+       "inline.json:2: /shapes/0/vertices/2/1: number overflows a double"},
+      {cam + mat + R"(, "shapes": [{"type": "triangle", "material": "m",
+          "vertices": [[0, 0, 0], [1, 0, 0], [1, 1e38, 0]], "transform": {"scale": 1e3}}]})",
+       "/shapes/0: vertex coordinates overflow float"},
+      {cam + mat + R"(, "shapes": [{"type": "box", "material": "m", "min": [0, 0, 0],
+          "max": [1, 1, 1], "transform": {"scale": 0}}]})",
+       "/shapes/0/transform/scale: scale must be non-zero"},
+      {cam + mat + R"(, "shapes": [{"type": "sphere"}]})", "/shapes/0/type: type must be one of"},
+      {cam + mat + R"(, "shapes": [{"type": "obj", "file": "no-material.obj"}]})",
+       "/shapes/0/file: face 1 of 'no-material.obj' has no MTL material"},
+      {cam + R"(, "shapes": {}})", "/shapes: shapes must be an array, not an object"},
+      {"[1, 2]", "inline.json:1: scene must be an object, not an array"},
+      {"", "inline.json:1: JSON syntax error"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = parseError(c.json);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "got: " << e << "\nwant: " << c.expected;
+  }
+}
+
+TEST(SceneLoaderErrors, MissingSceneFile) {
+  const std::string e = loadError(kData + "no-such-scene.json");
+  EXPECT_NE(e.find("no-such-scene.json: cannot open scene file"), std::string::npos) << e;
+}
+
+// ---- the checked reader on its own ---------------------------------------------
+
+TEST(JsonReader, LinesOfNestedValues) {
+  const JsonDocument doc("{\n \"a\": [\n  1,\n  {\"b/c\": \"x\"}\n ],\n \"d\": {}\n}", "t.json");
+  EXPECT_EQ(doc.lineOf(""), 1);
+  EXPECT_EQ(doc.lineOf("/a"), 2);
+  EXPECT_EQ(doc.lineOf("/a/0"), 3);
+  EXPECT_EQ(doc.lineOf("/a/1/b~1c"), 4);
+  EXPECT_EQ(doc.lineOf("/d"), 6);
+  EXPECT_EQ(doc.lineOf("/d/missing"), 6);  // falls back to the enclosing object
+}
+
+TEST(JsonReader, ClosestMatch) {
+  EXPECT_EQ(closestMatch("albdo", {"albedo", "radiance", "type"}), "albedo");
+  EXPECT_EQ(closestMatch("albeod", {"albedo", "type"}), "albedo");  // swapped neighbours
+  EXPECT_EQ(closestMatch("colour", {"albedo", "type"}), "");
+  EXPECT_EQ(closestMatch("x", {"k"}), "");
+}
+
+}  // namespace
+}  // namespace gspm
