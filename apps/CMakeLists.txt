@@ -2,6 +2,7 @@
 add_executable(gspm
   main.cpp
   integrators.cpp
+  compare_command.cpp
   render_command.cpp
   scene_flags.cpp
 )

@@ -14,5 +14,6 @@ struct Command {
 };
 
 Command addRenderCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
 
 }  // namespace gspm::app

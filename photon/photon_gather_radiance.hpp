@@ -1,0 +1,32 @@
+// The final gather's default hit radiance: Lo(y) read from the photon map's
+// precomputed-irradiance atlas (O(1) per sample, no k-NN search). This is the
+// one bridge between photon/ and gather/.
+#pragma once
+
+#include "gather/hit_radiance.hpp"
+#include "photon/precomputed_irradiance.hpp"
+
+namespace gspm {
+
+class PhotonMapRadiance final : public HitRadiance {
+ public:
+  // `lookup` must outlive this and be built (PassPlan ran irradiance_precompute).
+  explicit PhotonMapRadiance(const RadianceLookup& lookup) : lookup_(lookup) {}
+
+  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
+                 Rng&) const override {
+    return lookup_.outgoing(triangle, point, towardOrigin);
+  }
+  Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
+                   Rng&) const override {
+    // The lookup only needs the side of the surface: -direction points back to o.
+    return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
+      return lookup_.outgoing(h.triangle, h.point, -h.direction);
+    });
+  }
+
+ private:
+  const RadianceLookup& lookup_;
+};
+
+}  // namespace gspm
