@@ -1,3 +1,12 @@
-# photon: photon tracing, photon maps, estimates (issue 3). Placeholder.
-add_library(gspm_photon INTERFACE)
-target_link_libraries(gspm_photon INTERFACE gspm_engine)
+# photon: photon emission and tracing, photon maps (nanoflann), estimates,
+# precomputed irradiance and the "photon" integrator (issue 3).
+add_library(gspm_photon
+  pass_plan.cpp
+  photon_integrator.cpp
+  photon_map.cpp
+  photon_tracer.cpp
+  precomputed_irradiance.cpp
+)
+target_link_libraries(gspm_photon
+  PUBLIC gspm_engine nanoflann::nanoflann TBB::tbb
+  PRIVATE gspm_options)

@@ -1,1 +1,3 @@
-# photon benchmarks (issue 3)
+# photon benchmarks (issue 3): photon tracing vs a raw Embree loop, PhotonMap
+# build and k-NN vs raw nanoflann, RadianceLookup, all in one run.
+gspm_benchmark(photon_bench photon_bench.cpp LIBS gspm_photon)

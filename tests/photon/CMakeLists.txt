@@ -1,1 +1,5 @@
 # photon tests (issue 3)
+gspm_test(photon_map_test photon_map_test.cpp LIBS gspm_photon)
+gspm_test(photon_tracer_test photon_tracer_test.cpp LIBS gspm_photon)
+gspm_test(pass_plan_test pass_plan_test.cpp LIBS gspm_photon)
+gspm_test(photon_integrator_test photon_integrator_test.cpp LIBS gspm_photon)

@@ -1,0 +1,33 @@
+// The plan of photon passes: which ones this scene and these settings need,
+// with the reason for every pass left out (DESIGN.md §1: leave out what a
+// scene does not need). The plan goes to the log and to the stats.
+#pragma once
+
+#include <string>
+
+#include "engine/scene.hpp"
+#include "engine/stats.hpp"
+
+namespace gspm {
+
+struct PlannedPass {
+  std::string name;
+  bool run = false;
+  std::string why;  // why it runs, or why it is skipped
+};
+
+struct PassPlan {
+  PlannedPass globalPhotons{"photon_global"};
+  PlannedPass causticPhotons{"photon_caustic"};
+  // Christensen's precomputed irradiance + the gather's radiance lookup.
+  PlannedPass irradiancePrecompute{"irradiance_precompute"};
+};
+
+// Decides from the scene and the settings (integrator "photon" assumed).
+PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings);
+
+// Adds the passes to stats.passes() and, unless quiet, prints one line per
+// pass to stderr.
+void recordPlan(const PassPlan& plan, RenderStats& stats, bool quiet);
+
+}  // namespace gspm

@@ -1,0 +1,165 @@
+#include "photon/photon_integrator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/bsdf.hpp"
+#include "engine/direct_light.hpp"
+#include "photon/photon_tracer.hpp"
+
+namespace gspm {
+
+namespace {
+
+void warn(const PhotonSettings& s, nlohmann::json& section, const std::string& message) {
+  section["warnings"].push_back(message);
+  if (!s.quiet) std::fprintf(stderr, "gspm: warning: %s\n", message.c_str());
+}
+
+void checkMap(const PhotonSettings& s, nlohmann::json& section, const char* which, size_t stored) {
+  if (stored == 0) {
+    warn(s, section, std::string("no photons were stored in the ") + which +
+                         " map; its light will be missing (dark)");
+  } else if (stored < static_cast<size_t>(s.k)) {
+    warn(s, section, "k = " + std::to_string(s.k) + " is larger than the " + std::to_string(stored) +
+                         " photons stored in the " + which +
+                         " map; estimates use every photon inside the max radius");
+  }
+}
+
+class ScopedNanos {
+ public:
+  explicit ScopedNanos(std::atomic<uint64_t>& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedNanos() {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::steady_clock::now() - start_).count();
+    sink_.fetch_add(static_cast<uint64_t>(ns), std::memory_order_relaxed);
+  }
+
+ private:
+  std::atomic<uint64_t>& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeScene& embree,
+                                   const LightSampler& lights, const RenderSettings& settings,
+                                   bool quiet)
+    : scene_(scene),
+      embree_(embree),
+      lights_(lights),
+      render_(settings),
+      settings_(PhotonSettings::fromRender(settings, scene, quiet)),
+      eps_(scene.surfaceEpsilon()) {}
+
+EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
+  EstimateParams p;
+  p.k = settings_.k;
+  p.maxRadius = settings_.maxRadius;
+  p.normalCosine = settings_.normalCosine;
+  p.coneK = settings_.coneK;
+  p.pathMask = pathMask;
+  return p;
+}
+
+void PhotonIntegrator::prepare(RenderStats& stats) {
+  plan_ = planPhotonPasses(scene_, render_);
+  recordPlan(plan_, stats, settings_.quiet);
+  nlohmann::json& section = stats.section("photons");
+  section["warnings"] = nlohmann::json::array();
+
+  PhotonTraceResult globalTrace, causticTrace;
+  {
+    StageTimer timer(stats, "photon_trace");
+    enableFlushToZero();
+    if (plan_.globalPhotons.run)
+      globalTrace = tracePhotons(scene_, embree_, lights_, PhotonPass::Global,
+                                 static_cast<uint64_t>(settings_.globalPhotons), settings_);
+    if (plan_.causticPhotons.run)
+      causticTrace = tracePhotons(scene_, embree_, lights_, PhotonPass::Caustic,
+                                  static_cast<uint64_t>(settings_.causticPhotons), settings_);
+  }
+  {
+    StageTimer timer(stats, "photon_build");
+    global_.build(std::move(globalTrace.photons));
+    caustic_.build(std::move(causticTrace.photons));
+  }
+  // Without a caustic map the global map's caustic photons stand in for it.
+  indirectMask_ = PhotonFilter::kIndirectOnly |
+                  (plan_.causticPhotons.run ? 0u : PhotonFilter::bit(PhotonPath::Caustic));
+  if (plan_.globalPhotons.run) checkMap(settings_, section, "global", global_.size());
+  if (plan_.causticPhotons.run) checkMap(settings_, section, "caustic", caustic_.size());
+
+  if (plan_.irradiancePrecompute.run && !global_.empty()) {
+    StageTimer timer(stats, "irradiance_precompute");
+    const int stride = settings_.resolvedPrecomputeStride();
+    precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths), stride);
+    // Texels about as far apart as the precomputed points: the k-NN radius
+    // from the mean photon density on diffuse surfaces, shrunk by sqrt(stride).
+    double area = 0.0;
+    for (uint32_t t = 0; t < scene_.triangleCount(); ++t)
+      if (scene_.materialOf(t).isDiffuse()) area += double(scene_.triangleArea[t]);
+    const double knnRadius = std::sqrt(double(settings_.k) * area / (double(kPi) * double(global_.size())));
+    const float texel = static_cast<float>(std::min<double>(settings_.maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
+    lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
+    section["precomputed_points"] = precomputed_.size();
+    section["lookup_texels"] = lookup_.texelCount();
+    section["lookup_texel_size"] = lookup_.texelSize();
+  }
+
+  section["emitted"] = globalTrace.emitted;
+  section["emitted_caustic"] = causticTrace.emitted;
+  section["stored_global"] = global_.size();
+  section["stored_caustic"] = caustic_.size();
+  section["bytes"] = global_.bytes() + caustic_.bytes() + precomputed_.bytes() + lookup_.bytes();
+  section["rays_cast"] = globalTrace.raysCast + causticTrace.raysCast;
+  section["k"] = settings_.k;
+  section["max_radius"] = settings_.maxRadius;
+}
+
+Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
+  Ray ray = cameraRay;
+  Color throughput(1.0f);
+  for (int depth = 0; depth < settings_.maxDepth; ++depth) {
+    const RayHit hit = embree_.intersect(ray);
+    if (!hit.hit()) return Color(0.0f);
+    const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
+    if (s.material->isDiffuse()) return throughput * shadeDiffuse(s, rng);
+    const BsdfSample bs = sampleBsdf(s, rng);
+    if (!bs.valid) return Color(0.0f);
+    throughput *= bs.weight;
+    if (maxComponent(throughput) <= 0.0f) return Color(0.0f);
+    ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi, 0.0f, kInfinity};
+  }
+  return Color(0.0f);
+}
+
+Color PhotonIntegrator::shadeDiffuse(const SurfaceHit& s, Rng& rng) const {
+  return s.emitted() + direct(s, rng) + caustic(s) + indirect(s, rng);
+}
+
+Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
+  return directLight(embree_, lights_, s, eps_, rng);
+}
+
+Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
+  if (caustic_.empty()) return Color(0.0f);
+  ScopedNanos timer(estimateNanos_);
+  return caustic_.radiance(s.p, s.n, s.material->albedo, estimateParams(PhotonFilter::kAllPaths));
+}
+
+Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& /*rng*/) const {
+  if (global_.empty()) return Color(0.0f);
+  ScopedNanos timer(estimateNanos_);
+  return global_.radiance(s.p, s.n, s.material->albedo, estimateParams(indirectMask_));
+}
+
+std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,
+                                                 const LightSampler& lights,
+                                                 const RenderSettings& settings, bool quiet) {
+  return std::make_unique<PhotonIntegrator>(scene, embree, lights, settings, quiet);
+}
+
+}  // namespace gspm

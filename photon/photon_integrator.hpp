@@ -1,0 +1,83 @@
+// Integrator "photon": camera paths follow specular bounces to the first
+// diffuse hit x, where
+//   L(x) = Le + direct (light sampling, shadow rays)
+//        + caustic (caustic map, if the plan built one)
+//        + indirect.
+// With --gather none the indirect term is read straight from the global map,
+// restricted to photons that made at least one diffuse bounce before x: the
+// direct and caustic parts of the global map are already counted by light
+// sampling and the caustic map. The final gather (gather/) replaces
+// indirect() and reads the FULL global map's Lo(y) through radianceLookup().
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "engine/embree_scene.hpp"
+#include "engine/integrator.hpp"
+#include "engine/light_sampler.hpp"
+#include "engine/scene.hpp"
+#include "engine/surface.hpp"
+#include "photon/pass_plan.hpp"
+#include "photon/photon_map.hpp"
+#include "photon/photon_settings.hpp"
+#include "photon/precomputed_irradiance.hpp"
+
+namespace gspm {
+
+class PhotonIntegrator : public Integrator {
+ public:
+  // The scene, BVH and light sampler must outlive the integrator.
+  PhotonIntegrator(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                   const RenderSettings& settings, bool quiet = false);
+
+  std::string name() const override { return "photon"; }
+  // Plans the passes, traces and builds the maps, precomputes irradiance when
+  // a gather will need it; records passes, times and stats.section("photons").
+  void prepare(RenderStats& stats) override;
+  Color radiance(const Ray& ray, Rng& rng) const override;
+
+  // The terms at a diffuse hit x (s.material->isDiffuse()).
+  Color shadeDiffuse(const SurfaceHit& s, Rng& rng) const;  // Le + direct + caustic + indirect
+  Color direct(const SurfaceHit& s, Rng& rng) const;
+  Color caustic(const SurfaceHit& s) const;
+  // Indirect light at x. Gather none: the global map's k-NN estimate over the
+  // photons with a diffuse bounce before x. (The gathered variant goes here.)
+  Color indirect(const SurfaceHit& s, Rng& rng) const;
+
+  const PassPlan& plan() const { return plan_; }
+  const PhotonSettings& settings() const { return settings_; }
+  const PhotonMap& globalMap() const { return global_; }
+  const PhotonMap& causticMap() const { return caustic_; }
+  bool hasCausticMap() const { return plan_.causticPhotons.run; }
+  const PrecomputedIrradiance& precomputedIrradiance() const { return precomputed_; }
+  // O(1) Lo(y) = albedo/pi * E(y) from the full global map; empty unless the
+  // plan ran irradiance_precompute.
+  const RadianceLookup& radianceLookup() const { return lookup_; }
+  EstimateParams estimateParams(uint32_t pathMask) const;
+  // Photon paths the indirect term reads from the global map.
+  uint32_t indirectPathMask() const { return indirectMask_; }
+  // CPU seconds spent in photon estimates while rendering, summed over threads.
+  double estimateSeconds() const { return 1e-9 * static_cast<double>(estimateNanos_.load()); }
+
+ private:
+  const Scene& scene_;
+  const EmbreeScene& embree_;
+  const LightSampler& lights_;
+  RenderSettings render_;
+  PhotonSettings settings_;
+  PassPlan plan_;
+  PhotonMap global_, caustic_;
+  PrecomputedIrradiance precomputed_;
+  RadianceLookup lookup_;
+  uint32_t indirectMask_ = PhotonFilter::kIndirectOnly;
+  float eps_;
+  mutable std::atomic<uint64_t> estimateNanos_{0};
+};
+
+std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,
+                                                 const LightSampler& lights,
+                                                 const RenderSettings& settings, bool quiet = false);
+
+}  // namespace gspm

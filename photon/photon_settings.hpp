@@ -1,0 +1,59 @@
+// The photon mapper's knobs, read from the render settings (scene "render"
+// block, overridden by --photons, --caustic-photons, --k, --max-radius).
+#pragma once
+
+#include <cstdint>
+
+#include "engine/scene.hpp"
+
+namespace gspm {
+
+struct PhotonSettings {
+  int64_t globalPhotons = 200000;   // emitted in the global pass
+  int64_t causticPhotons = 100000;  // emitted in the caustic pass
+  int k = 64;                       // photons per estimate
+  float maxRadius = 0.0f;           // search radius cap, world units (resolved, > 0)
+  // Photons whose stored normal is further than this from the query normal
+  // are rejected (cos 25 deg): keeps a wall's photons off the floor at corners.
+  float normalCosine = 0.9f;
+  // Jensen's cone filter constant: weight 1 - d / (coneK r).
+  float coneK = 1.1f;
+  int maxDepth = 64;  // path length cap; Russian roulette ends most paths first
+  uint64_t seed = 0;
+  // Photons per batch: fixed, independent of the thread count, so the map is
+  // the same for any number of threads.
+  int batchSize = 4096;
+  // Christensen's precomputation: irradiance at one photon in `precomputeStride`.
+  // 0 picks it from k (one per k/4 photons: the estimate's footprint holds k
+  // photons, so the precomputed points stay several per footprint).
+  int precomputeStride = 0;
+  bool quiet = false;
+
+  // Default max radius: 5% of the scene's bounding-box diagonal. In a room-sized
+  // scene that lets k = 64 photons be found on lit surfaces from ~1e4 photons
+  // up, while capping the blur (and corner leaks) where photons are sparse and
+  // bounding the cost of searches in dark regions.
+  static constexpr float kDefaultRadiusFraction = 0.05f;
+
+  static PhotonSettings fromRender(const RenderSettings& rs, const Scene& scene, bool quiet = false) {
+    PhotonSettings s;
+    s.globalPhotons = rs.photons < 0 ? 0 : rs.photons;
+    s.causticPhotons = rs.causticPhotons < 0 ? 0 : rs.causticPhotons;
+    s.k = rs.k < 1 ? 1 : rs.k;
+    s.maxRadius = rs.maxRadius > 0.0f ? rs.maxRadius : defaultMaxRadius(scene);
+    s.maxDepth = rs.maxDepth < 1 ? 1 : rs.maxDepth;
+    s.seed = rs.seed;
+    s.quiet = quiet;
+    return s;
+  }
+  static float defaultMaxRadius(const Scene& scene) {
+    const float size = scene.size();
+    return size > 0.0f ? kDefaultRadiusFraction * size : 1.0f;
+  }
+  int resolvedPrecomputeStride() const {
+    if (precomputeStride > 0) return precomputeStride;
+    return k / 4 < 1 ? 1 : k / 4;
+  }
+};
+
+}  // namespace gspm

@@ -1,0 +1,131 @@
+#include "photon/photon_tracer.hpp"
+
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "engine/bsdf.hpp"
+#include "engine/rng.hpp"
+#include "engine/surface.hpp"
+
+namespace gspm {
+
+namespace {
+
+// Cosine-distributed direction about n without trigonometry: a uniform
+// point of the unit disc by rejection (on average 2.5 uniforms), lifted to
+// the hemisphere (Malley). Cheaper than sincos on the photon hot path.
+inline Vec3 cosineDirection(const Vec3& n, Rng& rng) {
+  float x, y, r2;
+  do {
+    x = 2.0f * rng.uniform() - 1.0f;
+    y = 2.0f * rng.uniform() - 1.0f;
+    r2 = x * x + y * y;
+  } while (r2 >= 1.0f);
+  return Frame::fromNormal(n).toWorld(Vec3(x, y, std::sqrt(1.0f - r2)));
+}
+
+struct BatchResult {
+  std::vector<Photon> photons;
+  uint64_t rays = 0;
+};
+
+void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                    PhotonPass pass, float invEmitted, float eps, int maxDepth, Rng& rng,
+                    BatchResult& out) {
+  const LightSample ls = lights.sample(rng.uniform(), rng.uniform(), rng.uniform());
+  if (ls.pdfArea <= 0.0f) return;
+  // Lambertian emitter: power pi L per unit area, cosine-distributed directions.
+  Color power = ls.radiance * (kPi * invEmitted / ls.pdfArea);
+  Ray ray{ls.p + eps * ls.n, cosineDirection(ls.n, rng), 0.0f, kInfinity};
+
+  bool sawDiffuse = false, sawSpecular = false;
+  uint32_t diffuseBounces = 0;
+  for (int depth = 0; depth < maxDepth; ++depth) {
+    const RayHit hit = embree.intersect(ray);
+    ++out.rays;
+    if (!hit.hit()) return;
+    const Material& m = scene.materialOf(hit.triangle);
+    if (m.isDiffuse()) {
+      // The hot path, without the general SurfaceHit: ray.dir is unit, the
+      // hit point is origin + t dir, the normal the face normal turned
+      // toward where the photon came from.
+      const Vec3 p = ray.origin + hit.t * ray.dir;
+      const Vec3 ng = scene.faceNormal[hit.triangle];
+      const Vec3 wo = -ray.dir;
+      const Vec3 n = glm::dot(ng, wo) >= 0.0f ? ng : -ng;
+      ++diffuseBounces;
+      const PhotonPath path = sawDiffuse ? PhotonPath::Indirect
+                              : sawSpecular ? PhotonPath::Caustic
+                                            : PhotonPath::Direct;
+      if (pass == PhotonPass::Caustic && path != PhotonPath::Caustic) return;
+      Photon& stored = out.photons.emplace_back();
+      stored.position = p;
+      stored.power = power;
+      stored.setDirection(wo);
+      stored.setNormalAndPath(n, path, diffuseBounces);
+      if (pass == PhotonPass::Caustic) return;  // a caustic path ends at its first diffuse surface
+      sawDiffuse = true;
+      // Russian roulette on the largest component of the albedo: a grey
+      // surface keeps the photon's power unchanged, a coloured one tints it.
+      const float survive = std::min(1.0f, maxComponent(m.albedo));
+      if (survive <= 0.0f || rng.uniform() >= survive) return;
+      power *= m.albedo / survive;
+      ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
+      continue;
+    }
+    sawSpecular = true;
+    const SurfaceHit s = makeSurfaceHit(scene, ray, hit);
+    const BsdfSample bs = sampleBsdf(s, rng);
+    if (!bs.valid) return;
+    const float survive = std::min(1.0f, maxComponent(bs.weight));
+    if (survive <= 0.0f || rng.uniform() >= survive) return;
+    power *= bs.weight / survive;
+    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+  }
+}
+
+}  // namespace
+
+PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
+                               const LightSampler& lights, PhotonPass pass, uint64_t emitted,
+                               const PhotonSettings& settings) {
+  PhotonTraceResult result;
+  result.emitted = emitted;
+  if (emitted == 0 || lights.empty()) return result;
+
+  const uint64_t batchSize = static_cast<uint64_t>(std::max(1, settings.batchSize));
+  const uint64_t batchCount = (emitted + batchSize - 1) / batchSize;
+  const RngDomain domain = pass == PhotonPass::Global ? RngDomain::Photon : RngDomain::CausticPhoton;
+  const float invEmitted = static_cast<float>(1.0 / static_cast<double>(emitted));
+  const float eps = scene.surfaceEpsilon();
+  std::vector<BatchResult> batches(batchCount);
+
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, batchCount, 1),
+                    [&](const tbb::blocked_range<uint64_t>& range) {
+                      enableFlushToZero();
+                      for (uint64_t b = range.begin(); b != range.end(); ++b) {
+                        Rng rng(settings.seed, domain, b);
+                        const uint64_t first = b * batchSize;
+                        const uint64_t last = std::min(emitted, first + batchSize);
+                        BatchResult& out = batches[b];
+                        out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
+                        for (uint64_t i = first; i < last; ++i)
+                          traceOnePhoton(scene, embree, lights, pass, invEmitted, eps,
+                                         settings.maxDepth, rng, out);
+                      }
+                    });
+
+  size_t total = 0;
+  for (const BatchResult& b : batches) total += b.photons.size();
+  result.photons.reserve(total);
+  for (BatchResult& b : batches) {
+    result.photons.insert(result.photons.end(), b.photons.begin(), b.photons.end());
+    result.raysCast += b.rays;
+    std::vector<Photon>().swap(b.photons);
+  }
+  return result;
+}
+
+}  // namespace gspm

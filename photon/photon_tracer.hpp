@@ -1,0 +1,40 @@
+// Photon emission and tracing: photons leave emissive triangles chosen by
+// power, from a uniform point, in a cosine-distributed direction; Embree traces
+// them; diffuse hits are stored; Russian roulette on the surface's reflectance
+// continues paths through diffuse, mirror and dielectric surfaces.
+//
+// Determinism: photons are traced in fixed batches (PhotonSettings::batchSize),
+// each batch with its own generator seeded from its index, and the batches are
+// concatenated in order, so the map is the same for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/embree_scene.hpp"
+#include "engine/light_sampler.hpp"
+#include "engine/scene.hpp"
+#include "photon/photon.hpp"
+#include "photon/photon_settings.hpp"
+
+namespace gspm {
+
+enum class PhotonPass {
+  Global,   // every diffuse hit of every path
+  Caustic,  // only light -> specular+ -> diffuse hits; the path ends there
+};
+
+struct PhotonTraceResult {
+  std::vector<Photon> photons;
+  uint64_t emitted = 0;
+  uint64_t raysCast = 0;  // every Embree intersect call, for the rays/s figures
+};
+
+// Traces `emitted` photons of pass `pass`. Each carries (in expectation) the
+// lights' total power / emitted. Uses TBB; the result does not depend on the
+// number of threads.
+PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
+                               const LightSampler& lights, PhotonPass pass, uint64_t emitted,
+                               const PhotonSettings& settings);
+
+}  // namespace gspm

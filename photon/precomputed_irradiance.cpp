@@ -1,0 +1,184 @@
+#include "photon/precomputed_irradiance.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "engine/rng.hpp"
+
+namespace gspm {
+
+void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params, int stride) {
+  const std::vector<Photon>& photons = global.photons();
+  const size_t step = static_cast<size_t>(std::max(1, stride));
+  const size_t count = (photons.size() + step - 1) / step;
+  std::vector<Photon> points(count);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const Photon& src = photons[i * step];
+      Photon& dst = points[i];
+      dst.position = src.position;
+      dst.packedDirection = src.packedDirection;
+      dst.packedNormal = src.packedNormal;
+      dst.power = global.irradiance(src.position, src.normal(), params);
+    }
+  });
+  points_.build(std::move(points));
+}
+
+bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, float maxRadius,
+                                    float normalCosine, Color& E) const {
+  PhotonFilter filter;
+  filter.useNormal = true;
+  filter.normal = n;
+  filter.normalCosine = normalCosine;
+  PhotonNeighbor nb;
+  if (points_.nearest(p, 1, maxRadius, filter, &nb) == 0) {
+    E = Color(0.0f);
+    return false;
+  }
+  E = points_.photons()[nb.index].power;
+  return true;
+}
+
+void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
+                           float searchRadius, float normalCosine) {
+  constexpr uint32_t kMaxResolution = 64;
+  constexpr size_t kMaxTexels = size_t(1) << 25;  // 32M texels (384 MB): a hard cap
+  texelSize_ = texelSize > 0.0f ? texelSize : 1.0f;
+  tris_.assign(scene.triangleCount(), Tri{});
+  size_t total = 0;
+  for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
+    const Material& m = scene.materialOf(t);
+    Tri& tri = tris_[t];
+    if (!m.isDiffuse()) continue;
+    const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a, e2 = scene.vertex(t, 2) - a;
+    const double e11 = glm::dot(e1, e1), e12 = glm::dot(e1, e2), e22 = glm::dot(e2, e2);
+    const double det = e11 * e22 - e12 * e12;
+    tri.origin = a;
+    tri.normal = scene.faceNormal[t];
+    tri.albedoOverPi = m.albedo * kInvPi;
+    if (det > 0.0 && std::isfinite(det)) {
+      tri.dual1 = Vec3((e22 * glm::dvec3(e1) - e12 * glm::dvec3(e2)) / det);
+      tri.dual2 = Vec3((e11 * glm::dvec3(e2) - e12 * glm::dvec3(e1)) / det);
+    }
+    const float longest = std::sqrt(static_cast<float>(std::max({e11, e22, double(glm::dot(e2 - e1, e2 - e1))})));
+    const float want = std::ceil(longest / texelSize_);
+    tri.resolution = static_cast<uint32_t>(std::clamp(want, 1.0f, float(kMaxResolution)));
+    tri.offset = static_cast<uint32_t>(total);
+    total += 2u * tri.resolution * tri.resolution;
+  }
+  if (total > kMaxTexels) {
+    // Too fine for the memory cap: fall back to a single texel per side.
+    total = 0;
+    for (Tri& tri : tris_) {
+      if (tri.resolution == 0) continue;
+      tri.resolution = 1;
+      tri.offset = static_cast<uint32_t>(total);
+      total += 2;
+    }
+  }
+  texels_.assign(total, Color(0.0f));
+
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(scene.triangleCount()), 4),
+                    [&](const tbb::blocked_range<uint32_t>& range) {
+    for (uint32_t t = range.begin(); t != range.end(); ++t) {
+      const Tri& tri = tris_[t];
+      if (tri.resolution == 0) continue;
+      const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a, e2 = scene.vertex(t, 2) - a;
+      const uint32_t res = tri.resolution;
+      const float inv = 1.0f / static_cast<float>(res);
+      for (uint32_t side = 0; side < 2; ++side) {
+        const Vec3 n = side == 0 ? tri.normal : -tri.normal;
+        Color* out = texels_.data() + tri.offset + side * res * res;
+        for (uint32_t j = 0; j < res; ++j)
+          for (uint32_t i = 0; i < res; ++i) {
+            float b1 = (static_cast<float>(i) + 0.5f) * inv, b2 = (static_cast<float>(j) + 0.5f) * inv;
+            // Texels past the hypotenuse are read by bilinear interpolation
+            // near it: give them the value at the nearest edge point, pulled
+            // a hair inside.
+            const float s = b1 + b2;
+            const float limit = 1.0f - 0.25f * inv;
+            if (s > limit) {
+              b1 *= limit / s;
+              b2 *= limit / s;
+            }
+            const Vec3 p = a + b1 * e1 + b2 * e2;
+            Color E;
+            pre.nearest(p, n, searchRadius, normalCosine, E);
+            out[j * res + i] = E;
+          }
+      }
+    }
+  });
+}
+
+LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
+                               const RadianceLookup& lookup, const EstimateParams& params,
+                               int samples, uint64_t seed, int referenceK) {
+  LookupError err;
+  std::vector<uint32_t> diffuse;
+  std::vector<double> cdf;
+  double area = 0.0;
+  for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
+    if (!scene.materialOf(t).isDiffuse() || scene.triangleArea[t] <= 0.0f) continue;
+    area += double(scene.triangleArea[t]);
+    diffuse.push_back(t);
+    cdf.push_back(area);
+  }
+  if (diffuse.empty() || samples <= 0) return err;
+  struct Query {
+    uint32_t tri;
+    Vec3 p, n;
+  };
+  std::vector<Query> queries;
+  Rng rng(seed, RngDomain::Test, 0);
+  for (int i = 0; i < samples; ++i) {
+    const double u = rng.uniformDouble() * area;
+    const size_t idx = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()),
+                                diffuse.size() - 1);
+    const uint32_t t = diffuse[idx];
+    const float su = std::sqrt(rng.uniform()), u2 = rng.uniform();
+    const Vec3 p = scene.pointOn(t, su * (1.0f - u2), su * u2);
+    const Vec3 n = scene.faceNormal[t];
+    const bool back = luminance(lookup.irradiance(t, p, -n)) > luminance(lookup.irradiance(t, p, n));
+    queries.push_back({t, p, back ? -n : n});
+  }
+  std::vector<Color> knn(queries.size()), fast(queries.size()), ref(queries.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < queries.size(); ++i)
+    knn[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo, params);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < queries.size(); ++i)
+    fast[i] = lookup.outgoing(queries[i].tri, queries[i].p, queries[i].n);
+  const auto t2 = std::chrono::steady_clock::now();
+  EstimateParams refParams = params;
+  refParams.k = referenceK > 0 ? referenceK : 8 * params.k;
+  for (size_t i = 0; i < queries.size(); ++i)
+    ref[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo, refParams);
+  double sumAbs = 0.0, sumRef = 0.0, sumSq = 0.0, sumRefSq = 0.0;
+  double lookupRefAbs = 0.0, knnRefAbs = 0.0, refSum = 0.0;
+  for (size_t i = 0; i < queries.size(); ++i) {
+    const double a = double(luminance(fast[i])), b = double(luminance(knn[i])), c = double(luminance(ref[i]));
+    if (a == 0.0 && b == 0.0 && c == 0.0) continue;
+    ++err.points;
+    sumAbs += std::abs(a - b);
+    sumRef += b;
+    sumSq += (a - b) * (a - b);
+    sumRefSq += b * b;
+    lookupRefAbs += std::abs(a - c);
+    knnRefAbs += std::abs(b - c);
+    refSum += c;
+  }
+  err.meanRelative = sumRef > 0.0 ? sumAbs / sumRef : 0.0;
+  err.rmsRelative = sumRefSq > 0.0 ? std::sqrt(sumSq / sumRefSq) : 0.0;
+  err.lookupVsReference = refSum > 0.0 ? lookupRefAbs / refSum : 0.0;
+  err.knnVsReference = refSum > 0.0 ? knnRefAbs / refSum : 0.0;
+  err.knnSeconds = std::chrono::duration<double>(t1 - t0).count() / double(queries.size());
+  err.lookupSeconds = std::chrono::duration<double>(t2 - t1).count() / double(queries.size());
+  return err;
+}
+
+}  // namespace gspm

@@ -1,0 +1,120 @@
+// Irradiance precomputed from the global photon map, for the final gather's
+// Lo(y) (DESIGN.md §5).
+//
+// PrecomputedIrradiance is Christensen's (1999) step: the irradiance estimate
+// (k nearest photons, cone filter) evaluated once at every stride-th photon;
+// a lookup is then the nearest precomputed point with an agreeing normal.
+// That nearest search is still a kd-tree query (~1 us), far too slow for a
+// gather of 2113 samples, so RadianceLookup resamples it once into a
+// per-triangle atlas: a few texels per triangle and side, on a grid over the
+// barycentric square, read bilinearly from (triangle, point, normal) in a few
+// tens of nanoseconds and no search at all.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "engine/math.hpp"
+#include "engine/scene.hpp"
+#include "photon/photon_map.hpp"
+
+namespace gspm {
+
+class PrecomputedIrradiance {
+ public:
+  // Estimates irradiance at photons 0, stride, 2 stride, ... of `global`
+  // (parallel, deterministic).
+  void build(const PhotonMap& global, const EstimateParams& params, int stride);
+
+  size_t size() const { return points_.size(); }
+  size_t bytes() const { return points_.bytes(); }
+  // Irradiance of the nearest precomputed point within maxRadius whose normal
+  // agrees with n (cosine >= normalCosine); false (and E = 0) if none.
+  bool nearest(const Vec3& p, const Vec3& n, float maxRadius, float normalCosine, Color& E) const;
+  // The precomputed points; `power` holds the irradiance at `position`.
+  const std::vector<Photon>& points() const { return points_.photons(); }
+
+ private:
+  PhotonMap points_;
+};
+
+class RadianceLookup {
+ public:
+  // texelSize: world-space spacing of the atlas texels (the precomputed
+  // points' spacing is a good choice); searchRadius and normalCosine are
+  // passed to PrecomputedIrradiance::nearest when filling texels.
+  void build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
+             float searchRadius, float normalCosine);
+
+  bool empty() const { return tris_.empty(); }
+  // Outgoing radiance albedo/pi * E at a point of triangle `triangle` seen
+  // from the side of `normal` (the face normal turned toward the viewer).
+  // Zero for non-diffuse triangles: a mirror's or glass's Lo is not a
+  // function of its irradiance. No search: O(1).
+  Color outgoing(uint32_t triangle, const Vec3& point, const Vec3& normal) const {
+    const Tri& t = tris_[triangle];
+    if (t.resolution == 0) return Color(0.0f);
+    return t.albedoOverPi * irradianceAt(t, point, normal);
+  }
+  Color irradiance(uint32_t triangle, const Vec3& point, const Vec3& normal) const {
+    const Tri& t = tris_[triangle];
+    if (t.resolution == 0) return Color(0.0f);
+    return irradianceAt(t, point, normal);
+  }
+
+  size_t texelCount() const { return texels_.size(); }
+  size_t bytes() const { return texels_.capacity() * sizeof(Color) + tris_.capacity() * sizeof(Tri); }
+  float texelSize() const { return texelSize_; }
+
+ private:
+  struct Tri {
+    Vec3 origin{0.0f};  // vertex 0
+    Vec3 dual1{0.0f};   // b1 = dot(p - origin, dual1)
+    Vec3 dual2{0.0f};   // b2 = dot(p - origin, dual2)
+    Vec3 normal{0.0f};  // unit face normal (front side)
+    Color albedoOverPi{0.0f};
+    uint32_t offset = 0;     // first texel of the front side; the back follows
+    uint32_t resolution = 0; // texels per barycentric axis; 0: not diffuse
+  };
+
+  Color irradianceAt(const Tri& t, const Vec3& p, const Vec3& n) const {
+    const Vec3 d = p - t.origin;
+    const int res = static_cast<int>(t.resolution);
+    const float fr = static_cast<float>(res);
+    const float x = std::clamp(glm::dot(d, t.dual1) * fr - 0.5f, 0.0f, fr - 1.0f);
+    const float y = std::clamp(glm::dot(d, t.dual2) * fr - 0.5f, 0.0f, fr - 1.0f);
+    const int x0 = std::min(static_cast<int>(x), res - 1), y0 = std::min(static_cast<int>(y), res - 1);
+    const int x1 = std::min(x0 + 1, res - 1), y1 = std::min(y0 + 1, res - 1);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const uint32_t side = glm::dot(n, t.normal) >= 0.0f ? 0u : t.resolution * t.resolution;
+    const Color* texel = texels_.data() + t.offset + side;
+    const Color a = texel[y0 * res + x0], b = texel[y0 * res + x1];
+    const Color c = texel[y1 * res + x0], e = texel[y1 * res + x1];
+    return (1.0f - fy) * ((1.0f - fx) * a + fx * b) + fy * ((1.0f - fx) * c + fx * e);
+  }
+
+  std::vector<Tri> tris_;
+  std::vector<Color> texels_;  // irradiance
+  float texelSize_ = 0.0f;
+};
+
+// Error of RadianceLookup against the direct k-NN estimate of the same map, at
+// `samples` random points on diffuse triangles (area-weighted; on the side the
+// lookup sees more light; points where everything is zero are skipped).
+// The k-NN estimate is itself noisy (~1/sqrt(k)), so both are also compared
+// with a low-noise estimate from referenceK (default 8k) photons: if the lookup
+// is about as close to it as the k-NN estimate is, the lookup loses nothing.
+struct LookupError {
+  int points = 0;
+  double meanRelative = 0.0;  // lookup vs k-NN: sum |L_lookup - L_knn| / sum L_knn (luminance)
+  double rmsRelative = 0.0;   // lookup vs k-NN: sqrt(sum (L_lookup - L_knn)^2 / sum L_knn^2)
+  double lookupVsReference = 0.0;  // mean relative, lookup vs the referenceK estimate
+  double knnVsReference = 0.0;     // mean relative, k-NN vs the referenceK estimate
+  double knnSeconds = 0.0, lookupSeconds = 0.0;  // per query, one thread
+};
+LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
+                               const RadianceLookup& lookup, const EstimateParams& params,
+                               int samples, uint64_t seed, int referenceK = 0);
+
+}  // namespace gspm

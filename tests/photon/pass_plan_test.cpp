@@ -1,0 +1,68 @@
+// The plan of photon passes: what runs for which scene and settings, and why.
+#include "photon/pass_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+RenderSettings photonSettings() {
+  RenderSettings rs;
+  rs.integrator = "photon";
+  return rs;
+}
+
+TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
+  RenderSettings rs = photonSettings();
+  rs.gather = "none";
+  const PassPlan plan = planPhotonPasses(testing::cornellRoom(false), rs);
+  EXPECT_TRUE(plan.globalPhotons.run);
+  EXPECT_FALSE(plan.causticPhotons.run);
+  EXPECT_NE(plan.causticPhotons.why.find("no specular"), std::string::npos);
+  EXPECT_FALSE(plan.irradiancePrecompute.run);
+  EXPECT_NE(plan.irradiancePrecompute.why.find("--gather none"), std::string::npos);
+}
+
+TEST(PassPlan, GlassOrMirrorGetsCausticMap) {
+  const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), photonSettings());
+  EXPECT_TRUE(plan.globalPhotons.run);
+  EXPECT_TRUE(plan.causticPhotons.run);
+  EXPECT_TRUE(plan.irradiancePrecompute.run);  // default gather: projection
+}
+
+TEST(PassPlan, IndirectNoneAndSingleBounceRunNoPhotonPass) {
+  for (const char* mode : {"none", "single-bounce"}) {
+    RenderSettings rs = photonSettings();
+    rs.indirect = mode;
+    const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), rs);
+    EXPECT_FALSE(plan.globalPhotons.run) << mode;
+    EXPECT_FALSE(plan.causticPhotons.run) << mode;
+    EXPECT_FALSE(plan.irradiancePrecompute.run) << mode;
+    EXPECT_NE(plan.globalPhotons.why.find(mode), std::string::npos) << plan.globalPhotons.why;
+  }
+}
+
+TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
+  RenderSettings rs = photonSettings();
+  rs.photons = 0;
+  rs.causticPhotons = 0;
+  const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), rs);
+  EXPECT_FALSE(plan.globalPhotons.run);
+  EXPECT_EQ(plan.globalPhotons.why, "--photons 0");
+  EXPECT_FALSE(plan.causticPhotons.run);
+  EXPECT_EQ(plan.causticPhotons.why, "--caustic-photons 0");
+}
+
+TEST(PassPlan, RecordsEveryPassInStats) {
+  RenderStats stats;
+  recordPlan(planPhotonPasses(testing::cornellRoom(false), photonSettings()), stats, true);
+  ASSERT_EQ(stats.passes().size(), 3u);
+  EXPECT_EQ(stats.passes()[1].name, "photon_caustic");
+  EXPECT_FALSE(stats.passes()[1].ran);
+  EXPECT_FALSE(stats.passes()[1].why.empty());
+}
+
+}  // namespace
+}  // namespace gspm

@@ -1,0 +1,287 @@
+// The photon integrator (gather none) against analytic and path-traced
+// answers, its stats, the edge cases (k > photons, no photons), and the
+// precomputed radiance lookup against the direct k-NN estimate.
+#include "photon/photon_integrator.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include "engine/bsdf.hpp"
+#include "engine/direct_light.hpp"
+#include "test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+struct Setup {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+  std::unique_ptr<LightSampler> lights;
+};
+
+std::unique_ptr<Setup> setUp(Scene scene) {
+  auto t = std::make_unique<Setup>();
+  t->scene = std::move(scene);
+  t->embree = std::make_unique<EmbreeScene>(t->scene);
+  t->lights = std::make_unique<LightSampler>(t->scene);
+  return t;
+}
+
+RenderSettings gatherNone(int64_t photons) {
+  RenderSettings rs;
+  rs.integrator = "photon";
+  rs.gather = "none";
+  rs.photons = photons;
+  rs.causticPhotons = photons / 2;
+  return rs;
+}
+
+// Closed box, walls emitting Le with albedo a: radiance Le / (1 - a) everywhere.
+TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
+  const float Le = 1.0f, a = 0.5f;
+  auto t = setUp(testing::furnaceBox(Le, a));
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(300000), true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  enableFlushToZero();
+  Rng dirs(1, RngDomain::Test, 0);
+  double sum = 0.0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const float z = 2.0f * dirs.uniform() - 1.0f, phi = 2.0f * kPi * dirs.uniform();
+    const float r = std::sqrt(1.0f - z * z);
+    Rng rng(2, RngDomain::Pixel, uint64_t(i));
+    sum += double(integrator.radiance(Ray{Vec3(0.5f), Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
+  }
+  const double mean = sum / n;
+  std::printf("furnace: mean radiance %.4f, expected %.4f\n", mean, double(Le / (1.0f - a)));
+  EXPECT_NEAR(mean, double(Le / (1.0f - a)), 0.03);
+}
+
+TEST(PhotonIntegrator, StatsAndPlanWithoutSpecular) {
+  auto t = setUp(testing::cornellRoom(false));
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(20000), true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  const nlohmann::json j = stats.toJson();
+  const nlohmann::json& ph = j.at("photons");
+  EXPECT_EQ(ph.at("emitted"), 20000);
+  EXPECT_GT(ph.at("stored_global").get<int64_t>(), 20000);
+  EXPECT_EQ(ph.at("stored_caustic"), 0);
+  EXPECT_GT(ph.at("bytes").get<int64_t>(), 0);
+  bool sawCausticSkip = false;
+  for (const PassRecord& p : stats.passes())
+    if (p.name == "photon_caustic") sawCausticSkip = !p.ran && !p.why.empty();
+  EXPECT_TRUE(sawCausticSkip);
+  EXPECT_TRUE(j.at("time_s").contains("photon_trace"));
+  EXPECT_TRUE(j.at("time_s").contains("photon_build"));
+}
+
+TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
+  auto t = setUp(testing::cornellRoom(true));
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(20000), true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  EXPECT_TRUE(integrator.hasCausticMap());
+  EXPECT_GT(integrator.causticMap().size(), 0u);
+  EXPECT_EQ(stats.section("photons").at("stored_caustic").get<size_t>(), integrator.causticMap().size());
+  // The indirect term must not count the global map's caustic photons again.
+  EXPECT_EQ(integrator.indirectPathMask(), PhotonFilter::kIndirectOnly);
+}
+
+// A single upward-facing light with nothing above: every photon escapes.
+TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
+  Scene s;
+  const uint32_t floor = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
+  const uint32_t light = testing::addMaterial(s, MaterialType::Emissive, Color(0.0f), Color(5.0f));
+  testing::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
+  testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f}, {-0.1f, 0.5f, 0.1f},
+                   {0, 1, 0}, light);  // faces up, away from the floor
+  s.finalize();
+  auto t = setUp(std::move(s));
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(5000), true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  EXPECT_EQ(integrator.globalMap().size(), 0u);
+  EXPECT_FALSE(stats.section("photons").at("warnings").empty());
+  Rng rng(1, RngDomain::Pixel, 0);
+  const Color floorSeen = integrator.radiance(Ray{{0.5f, 1.0f, 0.5f}, {0, -1, 0}}, rng);
+  EXPECT_EQ(floorSeen, Color(0.0f));  // the light faces away: no direct light either
+  const Color lightSeen = integrator.radiance(Ray{{0.0f, 2.0f, 0.0f}, {0, -1, 0}}, rng);
+  EXPECT_EQ(lightSeen, Color(5.0f));
+}
+
+TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
+  auto t = setUp(testing::closedBoxWithLight(Color(0.5f), Color(10.0f)));
+  RenderSettings rs = gatherNone(10);
+  rs.k = 1000;
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  EXPECT_LT(integrator.globalMap().size(), 1000u);
+  EXPECT_FALSE(stats.section("photons").at("warnings").empty());
+  for (int i = 0; i < 100; ++i) {
+    Rng rng(1, RngDomain::Pixel, uint64_t(i));
+    const Color c = integrator.radiance(Ray{Vec3(0.5f), glm::normalize(Vec3(0.3f, -1.0f, 0.01f * float(i)))}, rng);
+    EXPECT_TRUE(isFinite(c));
+    EXPECT_GE(c.r, 0.0f);
+  }
+}
+
+TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
+  auto t = setUp(testing::cornellRoom(true));
+  RenderSettings rs = gatherNone(10000);
+  rs.indirect = "none";
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  EXPECT_TRUE(integrator.globalMap().empty());
+  EXPECT_TRUE(integrator.causticMap().empty());
+  for (const PassRecord& p : stats.passes()) EXPECT_FALSE(p.ran) << p.name;
+}
+
+// Reference: a plain path tracer with next-event estimation.
+Color pathTrace(const Setup& t, Ray ray, Rng& rng) {
+  const float eps = t.scene.surfaceEpsilon();
+  Color L(0.0f), T(1.0f);
+  bool countEmission = true;
+  for (int depth = 0; depth < 64; ++depth) {
+    const RayHit hit = t.embree->intersect(ray);
+    if (!hit.hit()) break;
+    const SurfaceHit s = makeSurfaceHit(t.scene, ray, hit);
+    if (countEmission) L += T * s.emitted();
+    if (s.material->isDiffuse()) L += T * directLight(*t.embree, *t.lights, s, eps, rng);
+    const BsdfSample bs = sampleBsdf(s, rng);
+    if (!bs.valid) break;
+    countEmission = bs.specular;
+    T *= bs.weight;
+    if (depth > 2) {
+      const float q = std::min(0.95f, maxComponent(T));
+      if (rng.uniform() >= q) break;
+      T /= q;
+    }
+    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+  }
+  return L;
+}
+
+// The --gather none image against a path-traced reference: the error falls as
+// photons grow from 1e4 to 1e6.
+TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
+  auto t = setUp(testing::cornellRoom(false));
+  constexpr int W = 24, H = 24;
+  std::vector<Ray> rays;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float u = (float(x) + 0.5f) / W * 1.6f - 0.8f, v = (float(y) + 0.5f) / H * 1.6f - 0.8f;
+      rays.push_back(Ray{{0.5f, 0.5f, 0.02f}, glm::normalize(Vec3(u, v, 1.0f))});
+    }
+  std::vector<Color> reference(rays.size());
+  tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
+    enableFlushToZero();
+    Color sum(0.0f);
+    const int spp = 2048;
+    for (int s = 0; s < spp; ++s) {
+      Rng rng(9, RngDomain::Pixel, i * spp + s);
+      sum += pathTrace(*t, rays[i], rng);
+    }
+    reference[i] = sum / float(spp);
+  });
+  double refMean = 0.0;
+  for (const Color& c : reference) refMean += double(luminance(c));
+  refMean /= double(rays.size());
+
+  std::vector<double> errors;
+  for (int64_t photons : {int64_t(10000), int64_t(100000), int64_t(1000000)}) {
+    PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(photons), true);
+    RenderStats stats;
+    integrator.prepare(stats);
+    std::vector<Color> image(rays.size());
+    tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
+      enableFlushToZero();
+      Rng rng(3, RngDomain::Pixel, i);
+      const RayHit hit = t->embree->intersect(rays[i]);
+      if (!hit.hit()) return;
+      const SurfaceHit s = makeSurfaceHit(t->scene, rays[i], hit);
+      // Direct light averaged well, so that the photon map's error shows.
+      Color direct(0.0f);
+      for (int k = 0; k < 512; ++k) direct += integrator.direct(s, rng);
+      image[i] = s.emitted() + direct / 512.0f + integrator.indirect(s, rng);
+    });
+    double se = 0.0, imgMean = 0.0;
+    for (const Color& c : image) imgMean += double(luminance(c));
+    imgMean /= double(rays.size());
+    std::printf("mean image %.4f reference %.4f\n", imgMean, refMean);
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const double d = double(luminance(image[i]) - luminance(reference[i]));
+      se += d * d;
+    }
+    const double rel = std::sqrt(se / double(rays.size())) / refMean;
+    std::printf("photons %8lld: relative RMS error vs path tracing %.4f\n",
+                static_cast<long long>(photons), rel);
+    errors.push_back(rel);
+  }
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+}
+
+// RadianceLookup (precomputed irradiance, per-triangle atlas) against the
+// direct k-NN estimate of the same map.
+TEST(RadianceLookup, CloseToDirectEstimateAndCheap) {
+  auto t = setUp(testing::cornellRoom(true));
+  RenderSettings rs = gatherNone(300000);
+  rs.gather = "projection";
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  ASSERT_FALSE(integrator.radianceLookup().empty());
+  const LookupError err = measureLookupError(t->scene, integrator.globalMap(), integrator.radianceLookup(),
+                                             integrator.estimateParams(PhotonFilter::kAllPaths), 4000, 5);
+  std::printf("lookup vs k-NN: %d points, mean relative %.4f, rms relative %.4f; against a k=%d "
+              "estimate: lookup %.4f, k-NN %.4f; k-NN %.2f us, lookup %.1f ns; %zu precomputed points, %zu texels\n",
+              err.points, err.meanRelative, err.rmsRelative, 8 * integrator.settings().k, err.lookupVsReference,
+              err.knnVsReference, err.knnSeconds * 1e6, err.lookupSeconds * 1e9,
+              integrator.precomputedIrradiance().size(), integrator.radianceLookup().texelCount());
+  EXPECT_GT(err.points, 1000);
+  // The k-NN estimate's own noise (~1/sqrt(k)) dominates the difference; the
+  // lookup must be about as close to a low-noise estimate as k-NN is.
+  EXPECT_LT(err.meanRelative, 0.15);
+  EXPECT_LT(err.lookupVsReference, 1.25 * err.knnVsReference + 0.01);
+  EXPECT_LT(err.lookupSeconds, 200e-9);
+}
+
+}  // namespace
+}  // namespace gspm
+
+#include <filesystem>
+
+#include "engine/scene_loader.hpp"
+
+namespace gspm {
+namespace {
+
+// The shipped Cornell box (diffuse only): no caustic pass, with its reason.
+TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
+  const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not there yet";
+  auto t = setUp(loadScene(path));
+  if (t->scene.hasSpecular()) GTEST_SKIP() << "the Cornell box has specular surfaces";
+  RenderSettings rs = gatherNone(200000);
+  rs.gather = "projection";  // also times the precomputation
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  const nlohmann::json j = stats.toJson();
+  std::printf("%s\n", j.dump().c_str());
+  EXPECT_EQ(j.at("photons").at("stored_caustic"), 0);
+  bool skipped = false;
+  for (const PassRecord& p : stats.passes())
+    if (p.name == "photon_caustic") skipped = !p.ran && p.why.find("specular") != std::string::npos;
+  EXPECT_TRUE(skipped);
+}
+
+}  // namespace
+}  // namespace gspm

@@ -1,0 +1,120 @@
+// Photon tracing: power conservation in a closed box, path tags, determinism.
+#include "photon/photon_tracer.hpp"
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include "test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+struct Traced {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+  std::unique_ptr<LightSampler> lights;
+};
+
+std::unique_ptr<Traced> setUp(Scene scene) {
+  auto t = std::make_unique<Traced>();
+  t->scene = std::move(scene);
+  t->embree = std::make_unique<EmbreeScene>(t->scene);
+  t->lights = std::make_unique<LightSampler>(t->scene);
+  return t;
+}
+
+// Closed box: every photon's first hit is stored with the power it left the
+// light with, so the first-bounce photons carry exactly the lights' power;
+// the second bounce carries albedo times that, up to Russian roulette noise.
+TEST(PhotonTracer, ClosedBoxConservesPowerPerBounce) {
+  const Color albedo(0.7f, 0.5f, 0.3f);
+  auto t = setUp(testing::closedBoxWithLight(albedo, Color(10.0f, 8.0f, 6.0f)));
+  PhotonSettings settings;
+  const uint64_t n = 200000;
+  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, n, settings);
+  EXPECT_EQ(r.emitted, n);
+  glm::dvec3 first(0.0), second(0.0);
+  uint64_t firstCount = 0;
+  for (const Photon& p : r.photons) {
+    if (p.bounce() == 1) {
+      first += glm::dvec3(p.power);
+      ++firstCount;
+      EXPECT_EQ(p.path(), PhotonPath::Direct);
+    } else {
+      EXPECT_EQ(p.path(), PhotonPath::Indirect);
+      if (p.bounce() == 2) second += glm::dvec3(p.power);
+    }
+  }
+  EXPECT_EQ(firstCount, n);  // closed: nothing escapes
+  const glm::dvec3 emitted(t->lights->totalPower());
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(first[c] / emitted[c], 1.0, 1e-4) << "channel " << c;
+  // Second bounce: survivors ~ Binomial(n, pmax) each carrying power * albedo / pmax.
+  const double pmax = 0.7;
+  const double relSigma = std::sqrt((1.0 - pmax) / (pmax * double(n)));
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(second[c] / (double(albedo[c]) * first[c]), 1.0, 5.0 * relSigma) << "channel " << c;
+}
+
+TEST(PhotonTracer, SameMapForAnyThreadCount) {
+  auto t = setUp(testing::cornellRoom(true));
+  PhotonSettings settings;
+  settings.batchSize = 1000;
+  auto run = [&](int threads) {
+    tbb::task_arena arena(threads);
+    PhotonTraceResult r;
+    arena.execute([&] { r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 30000, settings); });
+    return r;
+  };
+  const PhotonTraceResult one = run(1), two = run(2), four = run(4);
+  ASSERT_GT(one.photons.size(), 30000u);
+  ASSERT_EQ(one.photons.size(), two.photons.size());
+  ASSERT_EQ(one.photons.size(), four.photons.size());
+  EXPECT_EQ(0, std::memcmp(one.photons.data(), two.photons.data(), one.photons.size() * sizeof(Photon)));
+  EXPECT_EQ(0, std::memcmp(one.photons.data(), four.photons.data(), one.photons.size() * sizeof(Photon)));
+  EXPECT_EQ(one.raysCast, two.raysCast);
+}
+
+TEST(PhotonTracer, CausticPassKeepsOnlySpecularToDiffusePaths) {
+  auto t = setUp(testing::cornellRoom(true));
+  PhotonSettings settings;
+  const PhotonTraceResult caustic =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Caustic, 50000, settings);
+  ASSERT_GT(caustic.photons.size(), 100u);
+  for (const Photon& p : caustic.photons) {
+    EXPECT_EQ(p.path(), PhotonPath::Caustic);
+    EXPECT_EQ(p.bounce(), 1u);
+  }
+  // The global pass holds caustic paths too, in about the same total power.
+  const PhotonTraceResult global =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 50000, settings);
+  double causticInGlobal = 0.0, causticMap = 0.0;
+  for (const Photon& p : global.photons)
+    if (p.path() == PhotonPath::Caustic) causticInGlobal += double(luminance(p.power));
+  for (const Photon& p : caustic.photons) causticMap += double(luminance(p.power));
+  EXPECT_NEAR(causticInGlobal / causticMap, 1.0, 0.1);
+}
+
+TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
+  auto t = setUp(testing::cornellRoom(false));
+  PhotonSettings settings;
+  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 20000, settings);
+  for (const Photon& p : r.photons) EXPECT_NE(p.path(), PhotonPath::Caustic);
+  const PhotonTraceResult c = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Caustic, 20000, settings);
+  EXPECT_TRUE(c.photons.empty());
+}
+
+TEST(PhotonTracer, NoLightsNoPhotons) {
+  Scene s;
+  const uint32_t m = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
+  const uint32_t w[6] = {m, m, m, m, m, m};
+  testing::addBoxInward(s, Vec3(0.0f), Vec3(1.0f), w);
+  s.finalize();
+  auto t = setUp(std::move(s));
+  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
+  EXPECT_TRUE(r.photons.empty());
+}
+
+}  // namespace
+}  // namespace gspm
