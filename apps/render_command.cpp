@@ -92,6 +92,7 @@ int runRender(RenderArgs& a) {
     result = renderImage(Camera(*scene.camera, width, height), *integrator, opt);
   }
   std::signal(SIGINT, previous);
+  integrator->report(stats);
 
   if (defaultOut) std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

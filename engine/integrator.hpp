@@ -20,6 +20,9 @@ class Integrator {
   // Radiance along the camera ray. Must be thread-safe and use only `rng`
   // for randomness, so images do not depend on the thread count.
   virtual Color radiance(const Ray& ray, Rng& rng) const = 0;
+  // After the image: adds what the render itself measured (e.g. CPU time in
+  // estimates or gathers) to stats.
+  virtual void report(RenderStats& /*stats*/) const {}
 };
 
 }  // namespace gspm

@@ -8,5 +8,5 @@ add_library(gspm_photon
   precomputed_irradiance.cpp
 )
 target_link_libraries(gspm_photon
-  PUBLIC gspm_engine nanoflann::nanoflann TBB::tbb
+  PUBLIC gspm_engine gspm_gather nanoflann::nanoflann TBB::tbb
   PRIVATE gspm_options)

@@ -10,7 +10,18 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
     plan.globalPhotons.why = plan.causticPhotons.why = plan.irradiancePrecompute.why = why;
     return plan;
   };
-  if (settings.indirect == "none") return skipAll("--indirect none: no indirect light, so no photons");
+  if (settings.indirect == "none") {
+    plan.finalGather.why = "--indirect none: no indirect light to gather";
+    return skipAll("--indirect none: no indirect light, so no photons");
+  }
+  if (settings.gather == "none") {
+    plan.finalGather.why = "--gather none: indirect light is read from the global map directly";
+  } else {
+    plan.finalGather.run = true;
+    plan.finalGather.why = settings.gather + " gather over " + settings.samples + ", Lo(y) from " +
+                           (settings.indirect == "single-bounce" ? "direct light at the hits"
+                                                                 : "the photon map");
+  }
   if (settings.indirect == "single-bounce")
     return skipAll("--indirect single-bounce: the gather reads direct light at its hits, no photons");
   if (!scene.hasEmitters()) return skipAll("the scene has no emitters");
@@ -43,7 +54,8 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
 }
 
 void recordPlan(const PassPlan& plan, RenderStats& stats, bool quiet) {
-  for (const PlannedPass* p : {&plan.globalPhotons, &plan.causticPhotons, &plan.irradiancePrecompute}) {
+  for (const PlannedPass* p :
+       {&plan.globalPhotons, &plan.causticPhotons, &plan.irradiancePrecompute, &plan.finalGather}) {
     stats.addPass(p->name, p->run, p->why);
     if (!quiet)
       std::fprintf(stderr, "gspm: pass %-22s %-4s (%s)\n", p->name.c_str(), p->run ? "run" : "skip",

@@ -21,6 +21,8 @@ struct PassPlan {
   PlannedPass causticPhotons{"photon_caustic"};
   // Christensen's precomputed irradiance + the gather's radiance lookup.
   PlannedPass irradiancePrecompute{"irradiance_precompute"};
+  // The final gather at each shading point (projection or rays).
+  PlannedPass finalGather{"final_gather"};
 };
 
 // Decides from the scene and the settings (integrator "photon" assumed).

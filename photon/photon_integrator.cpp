@@ -6,6 +6,9 @@
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
+#include "gather/gather_frame.hpp"
+#include "gather/sample_set_factory.hpp"
+#include "photon/photon_gather_radiance.hpp"
 #include "photon/photon_tracer.hpp"
 
 namespace gspm {
@@ -109,6 +112,8 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
     section["lookup_texel_size"] = lookup_.texelSize();
   }
 
+  prepareGather();
+
   section["emitted"] = globalTrace.emitted;
   section["emitted_caustic"] = causticTrace.emitted;
   section["stored_global"] = global_.size();
@@ -117,6 +122,24 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   section["rays_cast"] = globalTrace.raysCast + causticTrace.raysCast;
   section["k"] = settings_.k;
   section["max_radius"] = settings_.maxRadius;
+}
+
+void PhotonIntegrator::prepareGather() {
+  if (!plan_.finalGather.run) return;
+  if (render_.indirect == "single-bounce") {
+    hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_, eps_);
+  } else if (!lookup_.empty()) {
+    hitRadiance_ = std::make_unique<PhotonMapRadiance>(lookup_);
+  } else {
+    return;  // no photons stored: nothing to gather (checkMap warned)
+  }
+  gather_ = makeGather(render_.gather, embree_, sampleSetFromSpec(render_.samples));
+}
+
+void PhotonIntegrator::report(RenderStats& stats) const {
+  // CPU seconds summed over threads, hence "_cpu".
+  stats.addTime("estimate_cpu", estimateSeconds());
+  if (gather_) stats.addTime("gather_cpu", 1e-9 * static_cast<double>(gatherNanos_.load()));
 }
 
 Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
@@ -150,8 +173,16 @@ Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
   return caustic_.radiance(s.p, s.n, s.material->albedo, estimateParams(PhotonFilter::kAllPaths));
 }
 
-Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& /*rng*/) const {
-  if (global_.empty()) return Color(0.0f);
+Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
+  if (gather_) {
+    ScopedNanos timer(gatherNanos_);
+    GatherContext& ctx = gatherContexts_.local();
+    const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, rng);
+    gather_->gather(frame, ctx);
+    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx.hits, rng);
+    return s.material->albedo * kInvPi * E;
+  }
+  if (global_.empty() || plan_.finalGather.run) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
   return global_.radiance(s.p, s.n, s.material->albedo, estimateParams(indirectMask_));
 }

@@ -6,9 +6,16 @@
 // With --gather none the indirect term is read straight from the global map,
 // restricted to photons that made at least one diffuse bounce before x: the
 // direct and caustic parts of the global map are already counted by light
-// sampling and the caustic map. The final gather (gather/) replaces
-// indirect() and reads the FULL global map's Lo(y) through radianceLookup().
+// sampling and the caustic map. With --gather projection|rays the indirect
+// term is rho/pi * sum_i w_i Lo(y_i) over the gather's hits y_i, with Lo read
+// from the FULL global map through radianceLookup() (O(1) per sample), or
+// with --indirect single-bounce, the direct light at y_i (no photons at all).
 #pragma once
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "gather/gather.hpp"
+#include "gather/hit_radiance.hpp"
 
 #include <atomic>
 #include <memory>
@@ -42,8 +49,8 @@ class PhotonIntegrator : public Integrator {
   Color shadeDiffuse(const SurfaceHit& s, Rng& rng) const;  // Le + direct + caustic + indirect
   Color direct(const SurfaceHit& s, Rng& rng) const;
   Color caustic(const SurfaceHit& s) const;
-  // Indirect light at x. Gather none: the global map's k-NN estimate over the
-  // photons with a diffuse bounce before x. (The gathered variant goes here.)
+  // Indirect light at x: the final gather, or with --gather none the global
+  // map's k-NN estimate over the photons with a diffuse bounce before x.
   Color indirect(const SurfaceHit& s, Rng& rng) const;
 
   const PassPlan& plan() const { return plan_; }
@@ -61,7 +68,11 @@ class PhotonIntegrator : public Integrator {
   // CPU seconds spent in photon estimates while rendering, summed over threads.
   double estimateSeconds() const { return 1e-9 * static_cast<double>(estimateNanos_.load()); }
 
+  void report(RenderStats& stats) const override;
+
  private:
+  void prepareGather();
+
   const Scene& scene_;
   const EmbreeScene& embree_;
   const LightSampler& lights_;
@@ -74,6 +85,12 @@ class PhotonIntegrator : public Integrator {
   uint32_t indirectMask_ = PhotonFilter::kIndirectOnly;
   float eps_;
   mutable std::atomic<uint64_t> estimateNanos_{0};
+  // The final gather (absent with --gather none), what it collects at its
+  // hits, and one scratch context per thread.
+  std::unique_ptr<Gather> gather_;
+  std::unique_ptr<HitRadiance> hitRadiance_;
+  mutable tbb::enumerable_thread_specific<GatherContext> gatherContexts_;
+  mutable std::atomic<uint64_t> gatherNanos_{0};
 };
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,
