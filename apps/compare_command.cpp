@@ -18,7 +18,7 @@ namespace gspm::app {
 namespace {
 
 struct CompareArgs {
-  std::string scene, jsonPath, radiance = "photons";
+  std::string scene, jsonPath, imagePath, radiance = "photons";
   size_t points = 10000;
   bool pixels = false;
   SceneFlags flags;
@@ -64,11 +64,51 @@ void printComparison(const GatherComparison& c, const std::string& radianceName)
               radianceName.c_str());
 }
 
+// Renders the scene with the photon integrator and each gather, and writes
+// both images and their absolute difference (PNG scaled so its maximum is white).
+void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                const CompareArgs& a, int threads) {
+  const auto [width, height] = imageSize(scene, a.flags);
+  const std::string stem = std::filesystem::path(a.imagePath).replace_extension("").string();
+  Image images[2];
+  const char* names[2] = {"projection", "rays"};
+  for (int i = 0; i < 2; ++i) {
+    RenderSettings s = scene.settings;
+    s.integrator = "photon";
+    s.gather = names[i];
+    PhotonIntegrator integrator(scene, embree, lights, s, /*quiet=*/true);
+    RenderStats stats;
+    runWithThreads(threads, [&] { integrator.prepare(stats); });
+    RenderOptions opt;
+    opt.spp = s.spp;
+    opt.seed = s.seed;
+    opt.threads = threads;
+    opt.quiet = a.flags.quiet;
+    images[i] = renderImage(Camera(*scene.camera, width, height), integrator, opt).image;
+    writeExrAndPng(stem + "-" + names[i] + ".exr", images[i], {{"gather", names[i]}});
+  }
+  Image diff(width, height), shown(width, height);
+  float peak = 0.0f;
+  for (size_t p = 0; p < diff.pixels.size(); ++p) {
+    diff.pixels[p] = glm::abs(images[0].pixels[p] - images[1].pixels[p]);
+    peak = std::max(peak, maxComponent(diff.pixels[p]));
+  }
+  for (size_t p = 0; p < diff.pixels.size(); ++p) shown.pixels[p] = diff.pixels[p] / std::max(peak, 1e-30f);
+  writeExr(stem + "-diff.exr", diff, {{"what", "|projection - rays|"}});
+  writePng(stem + "-diff.png", shown);
+  const ImageError e = compareImages(images[0], images[1]);
+  std::printf("images       %s-{projection,rays,diff}.{exr,png}: mean relative difference %.3g, "
+              "rmse %.3g, peak |difference| %.3g\n",
+              stem.c_str(), e.meanRelDiff, e.rmse, static_cast<double>(peak));
+}
+
 int runCompare(CompareArgs& a) {
   Scene scene = loadSceneWithFlags(a.scene, a.flags);
-  if (!a.jsonPath.empty() && std::filesystem::path(a.jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(a.jsonPath).parent_path()))
-    throw InputError("--json", "", "directory of '" + a.jsonPath + "' does not exist");
+  for (const auto& [flag, path] : {std::pair{"--json", a.jsonPath}, std::pair{"-o", a.imagePath}}) {
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    if (!path.empty() && !dir.empty() && !std::filesystem::is_directory(dir))
+      throw InputError(flag, "", "directory of '" + path + "' does not exist");
+  }
   const auto samples = sampleSetFromSpec(scene.settings.samples);
   const int threads = effectiveThreads(a.flags.threads);
   EmbreeScene embree(scene, threads);
@@ -103,6 +143,7 @@ int runCompare(CompareArgs& a) {
   opt.seed = scene.settings.seed;
   const GatherComparison c = compareGathers(embree, samples, points, opt);
   printComparison(c, radiance ? a.radiance : "emission only");
+  if (!a.imagePath.empty()) renderBoth(scene, embree, lights, a, threads);
   if (!a.jsonPath.empty()) {
     nlohmann::json j = toJson(c);
     j["scene"] = a.scene;
@@ -123,6 +164,9 @@ Command addCompareCommand(CLI::App& app) {
       ->check(CLI::Range(size_t(1), size_t(100000000)));
   cmd->add_flag("--pixels", args->pixels, "also gather at every pixel's first diffuse hit");
   cmd->add_option("--json", args->jsonPath, "write the results as JSON");
+  cmd->add_option("-o,--output", args->imagePath,
+                  "also render the scene with each gather (photon integrator) and write "
+                  "FILE-projection, FILE-rays and FILE-diff (.exr and .png)");
   cmd->add_option("--radiance", args->radiance,
                   "what the gathers collect besides emission: photons (the photon map's Lo, "
                   "default), direct (light reflected once at the hit) or emission")

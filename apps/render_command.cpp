@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "apps/command.hpp"
@@ -24,6 +25,7 @@ struct RenderArgs {
   std::string scene;
   std::string output;
   std::string statsPath;
+  std::string reference;
   SceneFlags flags;
 };
 
@@ -60,6 +62,19 @@ int runRender(RenderArgs& a) {
   if (defaultOut) a.output = defaultOutput(a.scene);
   if (!defaultOut) checkOutputPath(a.output, "-o");
   if (!a.statsPath.empty()) checkOutputPath(a.statsPath, "--stats");
+  // Read the reference before rendering: a bad one fails fast, not after the work.
+  std::optional<Image> reference;
+  if (!a.reference.empty()) {
+    try {
+      reference = readImage(a.reference);
+    } catch (const std::exception& e) {
+      throw InputError("--reference", "", e.what());
+    }
+    if (reference->width != width || reference->height != height)
+      throw InputError("--reference", "", a.reference + " is " + std::to_string(reference->width) + "x" +
+                                              std::to_string(reference->height) + ", the render is " +
+                                              std::to_string(width) + "x" + std::to_string(height));
+  }
   const bool log = !a.flags.quiet;
   if (!scene.hasEmitters())
     std::fprintf(stderr, "gspm: warning: %s has no light (no emissive material): the image is black\n",
@@ -121,7 +136,17 @@ int runRender(RenderArgs& a) {
     j["seed"] = opt.seed;
     j["complete"] = !result.cancelled;
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
+    if (reference) {
+      const ImageError e = compareImages(result.image, *reference);
+      j["error"] = {{"reference", a.reference}, {"rmse", e.rmse}, {"rel_mse", e.relMse},
+                    {"mean_rel_diff", e.meanRelDiff}};
+    }
     writeTextAtomically(a.statsPath, j.dump(2) + "\n");
+  }
+  if (log && reference) {
+    const ImageError e = compareImages(result.image, *reference);
+    std::fprintf(stderr, "gspm: against %s: rmse %.4g, relative mse %.4g, mean relative difference %.4g\n",
+                 a.reference.c_str(), e.rmse, e.relMse, e.meanRelDiff);
   }
   if (log)
     std::fprintf(stderr, "gspm: wrote %s and %s (%dx%d, %d spp, %.2f s)\n", written.first.c_str(),
@@ -145,6 +170,9 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "output image; FILE.exr and FILE.png are both written (default out/<scene>.exr)");
   cmd->add_option("--stats", args->statsPath, "write run statistics (times, passes, settings) as JSON");
+  cmd->add_option("--reference", args->reference,
+                  "score the render against this image (EXR of the same size, e.g. a path-traced "
+                  "render): errors go to the log and to --stats under \"error\"");
   addSceneFlags(*cmd, args->flags, /*renderOnly=*/true);
   return {cmd, [args] { return runRender(*args); }};
 }

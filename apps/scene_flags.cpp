@@ -11,9 +11,10 @@
 namespace gspm::app {
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
-  if (renderOnly) {
+  if (renderOnly)
     cmd.add_option("--integrator", f.integrator, "path (reference path tracer) or photon")
         ->check(CLI::IsMember({"path", "photon"}));
+  {
     cmd.add_option("--spp", f.spp, "samples per pixel (overrides the scene's render.spp)")
         ->check(CLI::Range(1, 1 << 20));
     cmd.add_option("--resolution", f.resolution, "image size WxH, e.g. 512x512 (overrides the camera)");

@@ -21,7 +21,7 @@ struct SceneFlags {
   bool quiet = false;
 };
 
-// Adds the flags; `renderOnly` adds the image flags (--spp, --resolution, --integrator).
+// Adds the flags; `renderOnly` adds --integrator (commands that choose their own leave it out).
 void addSceneFlags(CLI::App& cmd, SceneFlags& flags, bool renderOnly);
 // Loads the scene and applies the flags over its settings (throws InputError).
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& flags);
