@@ -39,6 +39,7 @@ include(cmake/Warnings.cmake)
 add_subdirectory(engine)
 add_subdirectory(gather)
 add_subdirectory(photon)
+add_subdirectory(verify)
 add_subdirectory(apps)
 
 if(GSPM_BUILD_TESTS)

@@ -5,6 +5,7 @@ add_executable(gspm
   compare_command.cpp
   render_command.cpp
   scene_flags.cpp
+  stability_command.cpp
 )
 target_include_directories(gspm PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather CLI11::CLI11 TBB::tbb gspm_options)
+target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather gspm_verify CLI11::CLI11 TBB::tbb gspm_options)

@@ -15,5 +15,6 @@ struct Command {
 
 Command addRenderCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
+Command addStabilityCommand(CLI::App& app);
 
 }  // namespace gspm::app

@@ -23,7 +23,10 @@ Color directLight(const EmbreeScene& embree, const LightSampler& lights, const S
   const float cosSurface = glm::dot(s.n, wi);
   const float cosLight = -glm::dot(ls.n, wi);  // front face only
   if (cosSurface <= 0.0f || cosLight <= 0.0f) return Color(0.0f);
-  Ray shadow{origin, wi, 0.0f, dist * (1.0f - 1e-4f)};
+  // Stop short of the light's plane by the surface offset too: far from the
+  // origin 1e-4 * dist is less than float's spacing and would hit the light.
+  Ray shadow{origin, wi, 0.0f, std::min(dist * (1.0f - 1e-4f), dist - eps)};
+  if (shadow.tfar <= 0.0f) return Color(0.0f);
   if (embree.occluded(shadow)) return Color(0.0f);
   const float geometry = cosSurface * cosLight / dist2;
   return diffuseBrdf(*s.material) * ls.radiance * (geometry / ls.pdfArea);

@@ -25,7 +25,7 @@ void Scene::finalize() {
     const glm::dvec3 a(vertex(uint32_t(i), 0)), b(vertex(uint32_t(i), 1)), c(vertex(uint32_t(i), 2));
     const glm::dvec3 cr = glm::cross(b - a, c - a);
     const double len = glm::length(cr);
-    triangleArea[i] = static_cast<float>(0.5 * len);
+    triangleArea[i] = static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
     faceNormal[i] = len > 0.0 ? Vec3(cr / len) : Vec3(0.0f, 0.0f, 1.0f);
   }
 }
@@ -37,11 +37,13 @@ Vec3 Scene::pointOn(uint32_t tri, float b1, float b2) const {
 
 float Scene::surfaceEpsilon() const {
   if (bounds.empty()) return 1e-4f;
-  const float extent = bounds.diagonal();
-  const float magnitude = std::max(glm::length(bounds.lo), glm::length(bounds.hi));
-  // 1e-5 of the scene's size, but never below what float can resolve at the
-  // coordinates' magnitude (a box translated by 1e6 needs a larger offset).
-  return std::max(1e-5f * extent, 64.0f * std::numeric_limits<float>::epsilon() * magnitude);
+  // 1e-5 of the scene's size, but never below 4 float ulps of the largest
+  // coordinate: a box translated by 1e6 needs an offset float can resolve
+  // there (0.25), not a multiple of its magnitude (docs/stability.md).
+  const Vec3 m = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+  const float largest = std::max(m.x, std::max(m.y, m.z));
+  const float ulp = std::nextafter(largest, kInfinity) - largest;
+  return std::max(1e-5f * bounds.diagonal(), 4.0f * ulp);
 }
 
 bool Scene::hasSpecular() const {

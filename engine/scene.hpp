@@ -3,6 +3,7 @@
 // photon map's surface id), materials, camera and render settings.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -58,7 +59,12 @@ struct Bounds {
   Vec3 hi{-kInfinity};
   void extend(const Vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
   bool empty() const { return lo.x > hi.x; }
-  float diagonal() const { return empty() ? 0.0f : glm::length(hi - lo); }
+  // In double and clamped: squares of coordinates near 1e30 overflow float.
+  float diagonal() const {
+    if (empty()) return 0.0f;
+    const double d = glm::length(glm::dvec3(hi) - glm::dvec3(lo));
+    return static_cast<float>(std::min(d, static_cast<double>(std::numeric_limits<float>::max())));
+  }
 };
 
 class Scene {

@@ -2,7 +2,13 @@
 // code 2 with no output file; a render writes EXR, PNG and stats; the image
 // does not depend on --threads; --help explains every flag.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -138,6 +144,37 @@ TEST(Cli, SceneWithoutLightRendersBlackWithAWarning) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
   for (const Color& c : readImage((d / "k.exr").string()).pixels) EXPECT_EQ(c, Color(0.0f));
+}
+
+TEST(Cli, InterruptWritesFinishedTilesAndExitsNonZero) {
+  const fs::path d = scratch("interrupt");
+  const std::string out = (d / "part.exr").string(), stats = (d / "s.json").string();
+  const std::string scene = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
+  std::vector<std::string> args = {GSPM_GSPM_BINARY, "render", scene, "--integrator", "path", "--spp",
+                                   "4096", "--resolution", "64x64", "--threads", "1", "-q", "-o", out,
+                                   "--stats", stats};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "gspm must exit, not die, on Ctrl-C";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(d / "part.png"));
+  const auto j = nlohmann::json::parse(slurp(stats));
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_LT(j["tiles"]["done"].get<int>(), j["tiles"]["total"].get<int>());
+  // The finished tiles hold light, the unfinished ones are black.
+  const Image img = readImage(out);
+  int lit = 0, black = 0;
+  for (const Color& c : img.pixels) (c == Color(0.0f) ? black : lit)++;
+  EXPECT_GT(lit, 0);
+  EXPECT_GT(black, 0);
 }
 
 TEST(Cli, HelpExplainsEveryFlag) {

@@ -1,1 +1,7 @@
-# gather tests (issue 4)
+# gather tests (issue 4): sample sets, Lambert's formula, clipping, the two
+# gathers against each other and against analytic irradiance.
+gspm_test(sample_set_test sample_set_test.cpp LIBS gspm_gather)
+gspm_test(lambert_test lambert_test.cpp LIBS gspm_gather)
+gspm_test(sample_window_clip_test sample_window_clip_test.cpp LIBS gspm_gather)
+gspm_test(gather_test gather_test.cpp LIBS gspm_gather)
+gspm_test(irradiance_test irradiance_test.cpp LIBS gspm_gather)

@@ -58,10 +58,11 @@ TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
 TEST(PassPlan, RecordsEveryPassInStats) {
   RenderStats stats;
   recordPlan(planPhotonPasses(testing::cornellRoom(false), photonSettings()), stats, true);
-  ASSERT_EQ(stats.passes().size(), 3u);
+  ASSERT_EQ(stats.passes().size(), 4u);  // global, caustic, irradiance precompute, final gather
   EXPECT_EQ(stats.passes()[1].name, "photon_caustic");
   EXPECT_FALSE(stats.passes()[1].ran);
   EXPECT_FALSE(stats.passes()[1].why.empty());
+  EXPECT_EQ(stats.passes()[3].name, "final_gather");
 }
 
 }  // namespace

@@ -1,0 +1,5 @@
+# verify tests (issue 6): the stability suite's Must-show properties per case,
+# and the bad-input scenes through the gspm binary.
+gspm_test(stability_suite_test stability_suite_test.cpp LIBS gspm_verify)
+gspm_test(stability_cli_test stability_cli_test.cpp LIBS gspm_engine)
+add_dependencies(stability_cli_test gspm)

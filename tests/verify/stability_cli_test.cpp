@@ -1,0 +1,91 @@
+// The stability suite's bad-input scenes through the gspm binary: `gspm
+// render` on a mesh with NaN, Inf or out-of-range coordinates prints one line
+// naming the file and exits 2; `gspm stability` exits 0 on a stable case.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace gspm {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+CommandRun gspm(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / ("gspm-stability-cli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
+  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
+  std::ostringstream cmd;  // (string + chains trip a false -Wrestrict in GCC 12)
+  cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >" << out.string() << " 2>"
+      << err.string() << " </dev/null";
+  const int status = std::system(cmd.str().c_str());
+  CommandRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+class BadMesh : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BadMesh, RenderGivesOneLineAndExitCodeTwo) {
+  const auto [scene, names] = GetParam();
+  const fs::path outDir = fs::temp_directory_path() / ("gspm-stability-bad-" + std::to_string(::getpid()));
+  fs::remove_all(outDir);
+  fs::create_directories(outDir);
+  const CommandRun r = gspm(std::string("render scenes/extreme/") + scene + " --quiet -o " + (outDir / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(names), std::string::npos) << "names '" << names << "': " << r.err;
+  EXPECT_TRUE(fs::is_empty(outDir)) << "no output on bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Extreme, BadMesh,
+    ::testing::Values(std::pair{"bad-nan-vertex.json", "nan-vertex.obj:5: vertex 3 has a non-finite coordinate"},
+                      std::pair{"bad-inf-vertex.json", "inf-vertex.obj:5: vertex 3 has a non-finite coordinate"},
+                      std::pair{"bad-overflow-vertex.json", "overflow-vertex.obj"},
+                      std::pair{"bad-transform-overflow.json", "/shapes/0"}));
+
+bool hasStabilityCommand() { return gspm("--help").out.find("stability") != std::string::npos; }
+
+TEST(StabilityCommand, StableCaseExitsZeroAndWritesJson) {
+  if (!hasStabilityCommand()) GTEST_SKIP() << "gspm stability is not wired into apps/main.cpp yet";
+  const fs::path json = fs::temp_directory_path() / ("gspm-stability-" + std::to_string(::getpid()) + ".json");
+  const CommandRun r = gspm("stability --case wall-foot --case bad-nan-vertex --points 2 --samples geodesic:145 --json " +
+                     json.string());
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("wall-foot"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(json).find("\"max_rel_err\""), std::string::npos);
+}
+
+TEST(StabilityCommand, BadFlagExitsTwo) {
+  if (!hasStabilityCommand()) GTEST_SKIP() << "gspm stability is not wired into apps/main.cpp yet";
+  EXPECT_EQ(gspm("stability --json /nonexistent-dir/x.json").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace gspm

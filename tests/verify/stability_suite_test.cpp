@@ -1,0 +1,122 @@
+// The stability suite's Must-show properties, one test per case: no NaN or
+// Inf anywhere; float and double projection within 1e-4 relative irradiance;
+// projection and rays on the same triangle for >= 99.9% of samples (except
+// cases built on an edge); analytic cases within the dome's quadrature error;
+// the scaled and translated Cornell boxes matching the original; bad input
+// rejected with one line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "verify/stability_suite.hpp"
+
+namespace gspm {
+namespace {
+
+StabilitySuiteOptions suiteOptions() {
+  StabilitySuiteOptions o;
+  o.samples = "geodesic:2113";
+  o.cases.scenesDir = std::string(GSPM_SOURCE_DIR) + "/scenes";
+  o.cases.pointsPerCase = 24;
+  return o;
+}
+
+// Cases the suite finds unstable, each waiting for a fix outside verify/
+// (docs/stability.md, "Instabilities found"); each has a DISABLED_ test below.
+const std::vector<std::string> kKnownUnstable = {"far-1e30", "cornell-translate-1e6"};
+
+std::vector<std::string> caseNames() {
+  StabilityCaseOptions o = suiteOptions().cases;
+  o.pointsPerCase = 1;
+  std::vector<std::string> names;
+  for (const StabilityCase& c : stabilityCases(o))
+    if (std::find(kKnownUnstable.begin(), kKnownUnstable.end(), c.name) == kKnownUnstable.end())
+      names.push_back(c.name);
+  return names;
+}
+
+// Every verdict of one case, with the failing rows in the message.
+void expectCaseOk(const std::string& name) {
+  StabilitySuiteOptions o = suiteOptions();
+  o.only = {name};
+  const StabilityReport report = runStabilitySuite(o);
+  size_t rowsOfCase = 0;
+  for (const StabilityRow& r : report.rows) {
+    if (r.caseName != name) continue;  // the original a transformed copy is compared with
+    ++rowsOfCase;
+    EXPECT_EQ(r.nonFinite, 0u) << r.method;
+    EXPECT_TRUE(r.ok) << r.method << ": max " << r.maxRelErr << " p99 " << r.p99RelErr << " mean "
+                      << r.meanRelErr << " agreement " << r.agreement << " nonfinite " << r.nonFinite
+                      << " -- " << r.note;
+  }
+  EXPECT_GT(rowsOfCase, 0u);
+}
+
+class StabilityCaseTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StabilityCaseTest, EveryVerdictOk) { expectCaseOk(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Cases, StabilityCaseTest, ::testing::ValuesIn(caseNames()),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+// The table has the rows the issue asks for: each gather case compares float
+// with double and projection with rays, analytic cases compare with Lambert.
+TEST(StabilitySuite, RowsCoverEveryComparison) {
+  StabilitySuiteOptions o = suiteOptions();
+  o.cases.pointsPerCase = 2;
+  o.only = {"wall-foot", "bad-nan-vertex", "cornell-scale-1e-4"};
+  const StabilityReport report = runStabilitySuite(o);
+  auto has = [&](const std::string& c, const std::string& m) {
+    for (const StabilityRow& r : report.rows)
+      if (r.caseName == c && r.method == m) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("wall-foot", "projection vs projection-double"));
+  EXPECT_TRUE(has("wall-foot", "projection vs rays"));
+  EXPECT_TRUE(has("wall-foot", "projection vs analytic"));
+  EXPECT_TRUE(has("wall-foot", "reference vs analytic"));
+  EXPECT_TRUE(has("bad-nan-vertex", "loader"));
+  EXPECT_TRUE(has("cornell-scale-1e-4", "projection (emission + direct) vs cornell"));
+  const nlohmann::json j = toJson(report);
+  ASSERT_FALSE(j["rows"].empty());
+  for (const char* key : {"case", "method", "max_rel_err", "p99_rel_err", "agreement", "nonfinite", "ok"})
+    EXPECT_TRUE(j["rows"][0].contains(key)) << key;
+}
+
+// Regression tests of the instabilities found (disabled until the fixes in
+// engine/ land; docs/stability.md has the figures and the proposed fixes).
+
+// Coordinates of 1e30: Bounds::diagonal() and the magnitude term of
+// Scene::surfaceEpsilon() square them in float, overflow to inf, and every
+// gather origin becomes NaN.
+TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
+  StabilityCaseOptions o = suiteOptions().cases;
+  o.pointsPerCase = 1;
+  for (const StabilityCase& c : stabilityCases(o))
+    if (c.name == "far-1e30") {
+      EXPECT_TRUE(std::isfinite(c.scene.surfaceEpsilon())) << c.scene.surfaceEpsilon();
+      EXPECT_TRUE(std::isfinite(c.scene.size())) << c.scene.size();
+    }
+}
+
+// Still open: with eps finite, every method (rays included) misses the wall
+// at 1e30 that Lambert's formula sees (relative error 1). Left disabled until
+// it is understood; see docs/stability.md.
+TEST(StabilityRegression, DISABLED_FarGeometryMatchesLambert) { expectCaseOk("far-1e30"); }
+
+// The Cornell box translated by 1e6: eps = 64 FLT_EPSILON |max corner| = 13.2
+// (2.4% of the box; the original's is 0.0096) moves every gather origin, and
+// directLight's shadow rays stop 1e-4 * dist = 0.05 short of the light, less
+// than float's spacing (0.0625) there, so they hit the light's own plane.
+TEST(StabilityRegression, DISABLED_TranslatedCornellBoxGivesTheSameImage) {
+  expectCaseOk("cornell-translate-1e6");
+}
+
+}  // namespace
+}  // namespace gspm

@@ -1,0 +1,11 @@
+# verify: checks that compare gspm's methods with each other and with
+# analytic answers -- the numerical stability suite behind `gspm stability`.
+add_library(gspm_verify
+  stability_cases.cpp
+  stability_suite.cpp
+)
+target_link_libraries(gspm_verify
+  PUBLIC gspm_engine gspm_gather gspm_photon
+  PRIVATE gspm_options)
+# The repository's scenes/, where the cases find cornell-box.json and extreme/.
+target_compile_definitions(gspm_verify PRIVATE GSPM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
