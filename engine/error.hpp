@@ -36,6 +36,14 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
+// Compact number for messages: "0.5", "1e+30", "inf".
+inline std::string formatNumber(double x) {
+  std::ostringstream s;
+  s.precision(9);
+  s << x;
+  return s.str();
+}
+
 // A violated internal invariant: a bug in gspm, not in the input.
 class InternalError : public std::logic_error {
   using std::logic_error::logic_error;

@@ -12,13 +12,6 @@ namespace gspm {
 
 namespace {
 
-// Compact number for messages: "0.5", "1e+30", "inf".
-std::string formatNumber(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
-
 std::string typeName(const nlohmann::json& j) {
   switch (j.type()) {
     case nlohmann::json::value_t::null:

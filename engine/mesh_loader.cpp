@@ -16,12 +16,6 @@ namespace gspm {
 
 namespace {
 
-std::string formatNumber(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
-
 // tinyobjloader reads a coordinate it cannot parse ("nan", "inf", "1,5") as 0
 // and an overflowing one as inf, silently. Scan the vertex lines ourselves so
 // such input is rejected with the vertex number and line.

@@ -11,57 +11,27 @@
 #include <thread>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/image_io.hpp"
+#include "tests/support/run_gspm.hpp"
 
 namespace gspm {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-CommandRun gspm(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("gspm-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
-  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string("cd ") + GSPM_SOURCE_DIR + " && " + GSPM_GSPM_BINARY + " " +
-                          args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  CommandRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using test::CommandRun;
+using test::lineCount;
+using test::slurp;
+CommandRun gspm(const std::string& args) { return test::runGspm(args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gspm-cli-out-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-int lineCount(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
 }
 
 class BadInput : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};

@@ -5,7 +5,10 @@
 
 #include <cmath>
 
+#include <filesystem>
+
 #include "engine/error.hpp"
+#include "engine/scene_loader.hpp"
 #include "gather/gather.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/gradient_space_gather.hpp"
@@ -173,6 +176,19 @@ TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   }
   EXPECT_GE(t.fraction(), 0.99999);
   EXPECT_EQ(t.badHeights, 0u);
+}
+
+TEST(Gather, CornellSceneFileAgreement) {
+  // The must-show of `gspm compare` on the shipped scene, on fewer points.
+  const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " missing";
+  const Scene scene = loadScene(path);
+  const EmbreeScene embree(scene, 1);
+  const GatherComparison c =
+      compareGathers(embree, sampleSetFromSpec("geodesic:2113"), randomSurfacePoints(scene, 2000, 0));
+  EXPECT_GE(c.agreement, 0.9999);
+  EXPECT_LE(c.emission.p99, 1e-3);
+  EXPECT_EQ(c.nonFinite, 0u);
 }
 
 TEST(Gather, NamesAndDegenerateScenes) {

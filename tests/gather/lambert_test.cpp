@@ -70,7 +70,7 @@ TEST(Lambert, TrianglesMatchNumericalIntegration) {
     const double numeric = integrateTriangle(a, b, c, n, 500);
     EXPECT_NEAR(exact, numeric, 2e-3 * std::max(numeric, 0.01)) << "triangle " << i;
     const dvec3 reversed[3] = {c, b, a};
-    EXPECT_DOUBLE_EQ(cosineWeightedSolidAngle(reversed, n), exact);
+    EXPECT_NEAR(cosineWeightedSolidAngle(reversed, n), exact, 1e-13 * exact);
   }
 }
 

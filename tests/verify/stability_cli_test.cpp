@@ -2,52 +2,19 @@
 // render` on a mesh with NaN, Inf or out-of-range coordinates prints one line
 // naming the file and exits 2; `gspm stability` exits 0 on a stable case.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "tests/support/run_gspm.hpp"
 
 namespace gspm {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-CommandRun gspm(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("gspm-stability-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
-  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
-  std::ostringstream cmd;  // (string + chains trip a false -Wrestrict in GCC 12)
-  cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >" << out.string() << " 2>"
-      << err.string() << " </dev/null";
-  const int status = std::system(cmd.str().c_str());
-  CommandRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using test::CommandRun;
+using test::lineCount;
+using test::slurp;
+CommandRun gspm(const std::string& args) { return test::runGspm(args); }
 
 class BadMesh : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
@@ -58,7 +25,7 @@ TEST_P(BadMesh, RenderGivesOneLineAndExitCodeTwo) {
   fs::create_directories(outDir);
   const CommandRun r = gspm(std::string("render scenes/extreme/") + scene + " --quiet -o " + (outDir / "x.exr").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(names), std::string::npos) << "names '" << names << "': " << r.err;
   EXPECT_TRUE(fs::is_empty(outDir)) << "no output on bad input";
 }

@@ -1,0 +1,82 @@
+// Microseconds per gather point for the projection gather (float) and the ray
+// gather at 145..2113 geodesic samples on the Cornell box, visibility only
+// and with emission-only radiance. One benchmark iteration = one gather point
+// (cycling through 1024 fixed random surface points), so the reported time
+// per iteration is the time per gather point. Run with
+//   gather_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "engine/scene_loader.hpp"
+#include "gather/gather.hpp"
+#include "gather/gather_comparison.hpp"
+#include "gather/hit_radiance.hpp"
+#include "gather/sample_set_factory.hpp"
+#include "tests/gather/test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+struct Fixture {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+  std::vector<GatherFrame> frames;
+  std::unique_ptr<EmissionOnlyRadiance> emission;
+
+  Fixture() {
+    const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
+    scene = std::filesystem::exists(path) ? loadScene(path) : test::cornellBox();
+    embree = std::make_unique<EmbreeScene>(scene);
+    for (const GatherPoint& p : randomSurfacePoints(scene, 1024, 0))
+      frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi));
+    emission = std::make_unique<EmissionOnlyRadiance>(scene);
+  }
+  static Fixture& get() {
+    static Fixture f;
+    return f;
+  }
+};
+
+const int kCounts[] = {145, 365, 685, 1301, 2113};
+
+void runGather(benchmark::State& state, const char* method, bool withRadiance) {
+  enableFlushToZero();
+  Fixture& f = Fixture::get();
+  const auto set = sampleSetFromSpec("geodesic:" + std::to_string(state.range(0)));
+  const auto gather = makeGather(method, *f.embree, set);
+  GatherContext ctx;
+  Rng rng(0, RngDomain::Test, 0);
+  size_t i = 0;
+  Color sum(0.0f);
+  for (auto _ : state) {
+    const GatherFrame& frame = f.frames[i++ & 1023];
+    gather->gather(frame, ctx);
+    if (withRadiance) sum += f.emission->irradiance(frame, *set, ctx.hits, rng);
+    benchmark::DoNotOptimize(ctx.hits.triangle.data());
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["samples"] = double(set->size());
+  state.counters["triangles"] = double(f.scene.triangleCount());
+}
+
+void BM_Projection(benchmark::State& s) { runGather(s, "projection", false); }
+void BM_Rays(benchmark::State& s) { runGather(s, "rays", false); }
+void BM_ProjectionWithRadiance(benchmark::State& s) { runGather(s, "projection", true); }
+void BM_RaysWithRadiance(benchmark::State& s) { runGather(s, "rays", true); }
+
+void counts(benchmark::internal::Benchmark* b) {
+  for (int c : kCounts) b->Arg(c);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK(BM_Projection)->Apply(counts);
+BENCHMARK(BM_Rays)->Apply(counts);
+BENCHMARK(BM_ProjectionWithRadiance)->Apply(counts);
+BENCHMARK(BM_RaysWithRadiance)->Apply(counts);
+
+}  // namespace
+}  // namespace gspm
+
+BENCHMARK_MAIN();

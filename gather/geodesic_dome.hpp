@@ -1,0 +1,33 @@
+// The paper's geodesic dome on the gradient space (DESIGN.md 3.1): the nodes
+// of a subdivided square pyramid, on vertical and horizontal lines, with
+// exact cell weights from Lambert's formula or the paper's plain cos weights.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gather/sample_set.hpp"
+
+namespace gspm {
+
+enum class DomeWeights { Exact, Plain };
+
+struct GeodesicDomeParams {
+  int frequency = 9;                       // n >= 2
+  double shape = 0.70710678118654752440;  // a: base corners at (+-a, +-a, 0); 1/sqrt(2) = octahedron
+  DomeWeights weights = DomeWeights::Exact;
+};
+
+// 2n(n-1)+1: 145, 365, 685, 1301, 2113 for n = 9, 14, 19, 26, 33.
+inline int geodesicDomeCount(int frequency) { return 2 * frequency * (frequency - 1) + 1; }
+// The frequency whose dome has `count` samples, if there is one.
+std::optional<int> geodesicDomeFrequency(int count);
+
+// Canonical spec of a dome, e.g. "geodesic:n=9,a=0.707106781,weights=exact".
+std::string geodesicDomeName(const GeodesicDomeParams& params);
+
+// Sample order: vertical lines by increasing u (each by increasing v), then
+// horizontal lines by increasing v (each by increasing u). Window W = a(n-1).
+SampleSet makeGeodesicDome(const GeodesicDomeParams& params);
+
+}  // namespace gspm

@@ -1,0 +1,99 @@
+// Clipping a triangle, in the gather's local 3D coordinates (origin o, z along
+// the normal), to the frustum of the sample window (DESIGN.md 2.1):
+//     x <= W' z,  -x <= W' z,  y <= W' z,  -y <= W' z,
+// four planes through the origin, so the clip is exact in direction and
+// implies z >= 0. Every new vertex is interpolated from the endpoint nearer
+// the plane and then snapped onto it, so that in float the window's outer
+// ring of samples (on x = +-W z) is not lost to cancellation.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace gspm {
+
+// Most vertices a triangle can have after four clipping planes.
+inline constexpr int kMaxClippedVertices = 7;
+
+// W' = W (1 + 1e-5): a hair wider than the window, so samples on its border
+// stay inside the clipped polygon.
+template <typename Real>
+Real widenedWindow(Real window) {
+  return window * (Real(1) + Real(1e-5));
+}
+
+// Clips the triangle (or convex polygon, count <= 3) in[0..count) against the four planes of window
+// `wide` (= W'); writes at most count + 4 vertices to out and returns how
+// many (0 when nothing is left). in and out must not overlap. `planes` may
+// name the planes some vertex is outside of (bit k: plane k in the order
+// x <= W'z, -x <= W'z, y <= W'z, -y <= W'z); the others are skipped.
+template <typename Real>
+int clipToSampleWindow(const glm::vec<3, Real>* in, int count, Real wide, glm::vec<3, Real>* out,
+                       unsigned planes = 15u) {
+  using V3 = glm::vec<3, Real>;
+  // Each vertex carries the set of planes it lies on: a vertex cut from an
+  // edge whose ends both lie on an earlier plane lies on it too, and is
+  // snapped onto it again (otherwise a window corner, cut from far-away
+  // vertices, drifts off the corner by their rounding and loses the
+  // outermost ring there).
+  V3 bufA[kMaxClippedVertices + 1], bufB[kMaxClippedVertices + 1];
+  unsigned onA[kMaxClippedVertices + 1], onB[kMaxClippedVertices + 1], onOut[kMaxClippedVertices + 1];
+  unsigned onIn[kMaxClippedVertices + 1] = {};
+  const V3* src = in;
+  const unsigned* srcOn = onIn;
+  int n = count;
+  planes &= 15u;
+  if (planes == 0u) {
+    for (int i = 0; i < n; ++i) out[i] = in[i];
+    return n;
+  }
+  const int lastPlane = 31 - __builtin_clz(planes);
+  bool toA = true;
+  for (int plane = 0; plane < 4; ++plane) {
+    if (!(planes & (1u << plane))) continue;
+    const int axis = plane >> 1;                         // 0: x, 1: y
+    const Real sign = (plane & 1) ? Real(-1) : Real(1);  // plane: sign * p[axis] <= wide * z
+    V3* dst = plane == lastPlane ? out : (toA ? bufA : bufB);
+    unsigned* dstOn = plane == lastPlane ? onOut : (toA ? onA : onB);
+    toA = !toA;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const int j = i + 1 == n ? 0 : i + 1;
+      const V3& p = src[i];
+      const V3& q = src[j];
+      const Real fp = wide * p.z - sign * p[axis];  // >= 0 inside
+      const Real fq = wide * q.z - sign * q[axis];
+      const bool pin = fp >= Real(0), qin = fq >= Real(0);
+      if (pin) {
+        dstOn[m] = srcOn[i];
+        dst[m++] = p;
+      }
+      if (pin != qin) {
+        V3 x = std::abs(fp) <= std::abs(fq) ? p + (fp / (fp - fq)) * (q - p)
+                                            : q + (fq / (fq - fp)) * (p - q);
+        const unsigned on = (srcOn[i] & srcOn[j]) | (1u << plane);
+        for (int k = 0; k < 4; ++k)  // onto the plane exactly, and onto the ones it shares
+          if (on & (1u << k)) x[k >> 1] = ((k & 1) ? -wide : wide) * x.z;
+        dstOn[m] = on;
+        dst[m++] = x;
+      }
+    }
+    n = m;
+    if (n < 3) return 0;
+    src = dst;
+    srcOn = dstOn;
+  }
+  // Interpolation on a later plane can move a vertex off an earlier one by
+  // rounding; pull every vertex back inside (|x|, |y| <= W' z exactly).
+  for (int k = 0; k < n; ++k) {
+    if (!(out[k].z >= Real(0))) out[k].z = Real(0);
+    const Real wz = wide * out[k].z;
+    out[k].x = std::max(-wz, std::min(out[k].x, wz));
+    out[k].y = std::max(-wz, std::min(out[k].y, wz));
+  }
+  return n;
+}
+
+}  // namespace gspm

@@ -1,0 +1,53 @@
+// Runs the gspm binary as a user would (from the source folder, no stdin) and
+// captures its exit code, stdout and stderr.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace gspm::test {
+
+struct CommandRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+inline int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// `args` as on a shell command line after `gspm`.
+inline CommandRun runGspm(const std::string& args) {
+  static int counter = 0;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gspm-run-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
+  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
+  std::ostringstream cmd;  // (string + chains trip a false -Wrestrict in GCC 12)
+  cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >" << out.string()
+      << " 2>" << err.string() << " </dev/null";
+  const int status = std::system(cmd.str().c_str());
+  CommandRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace gspm::test
