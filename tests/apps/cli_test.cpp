@@ -55,13 +55,7 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"bad-inf-number.json", "finite"}, std::pair{"bad-albedo-range.json", "/albedo"},
                       std::pair{"bad-no-camera.json", "/camera"}, std::pair{"bad-unknown-material.json", "/material"},
                       std::pair{"bad-enum.json", "one of"}),
-    [](const auto& info) {
-      std::string name = info.param.first;
-      name = name.substr(0, name.find('.'));
-      for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      return name;
-    });
+    test::FileStemName());
 
 TEST(Cli, BadFlagValuesExitTwo) {
   EXPECT_EQ(gspm("render scenes/cornell-box.json --resolution 12by5 -q").exitCode, 2);

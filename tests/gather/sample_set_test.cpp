@@ -114,7 +114,7 @@ TEST(SampleSetFactory, SpecsAndCache) {
 }
 
 TEST(SampleSetFactory, BadSpecsSayWhatIsWrong) {
-  for (const char* spec : {"geodesic:100", "geodesic", "geodesic:", "poisson:145", "geodesic:145,x=1",
+  for (const char* spec : {"geodesic:100", "geodesic", "geodesic:", "hammersley:145", "geodesic:145,x=1",
                            "geodesic:145,weights=fancy", "geodesic:n=1", "geodesic:145,a=-1", "geodesic:145,n=10",
                            "geodesic:14x", "geodesic:a=0.5"}) {
     try {

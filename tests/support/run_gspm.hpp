@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,5 +50,18 @@ inline CommandRun runGspm(const std::string& args) {
   r.err = slurp(err);
   return r;
 }
+
+// Test-name suffix from a parameter whose first member is a file name:
+// "bad-nan-vertex.json" -> "bad_nan_vertex".
+struct FileStemName {
+  template <typename Info>
+  std::string operator()(const Info& info) const {
+    std::string name = info.param.first;
+    name = name.substr(0, name.find('.'));
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+  }
+};
 
 }  // namespace gspm::test

@@ -35,12 +35,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::pair{"bad-nan-vertex.json", "nan-vertex.obj:5: vertex 3 has a non-finite coordinate"},
                       std::pair{"bad-inf-vertex.json", "inf-vertex.obj:5: vertex 3 has a non-finite coordinate"},
                       std::pair{"bad-overflow-vertex.json", "overflow-vertex.obj"},
-                      std::pair{"bad-transform-overflow.json", "/shapes/0"}));
-
-bool hasStabilityCommand() { return gspm("--help").out.find("stability") != std::string::npos; }
+                      std::pair{"bad-transform-overflow.json", "/shapes/0"}),
+    test::FileStemName());
 
 TEST(StabilityCommand, StableCaseExitsZeroAndWritesJson) {
-  if (!hasStabilityCommand()) GTEST_SKIP() << "gspm stability is not wired into apps/main.cpp yet";
   const fs::path json = fs::temp_directory_path() / ("gspm-stability-" + std::to_string(::getpid()) + ".json");
   const CommandRun r = gspm("stability --case wall-foot --case bad-nan-vertex --points 2 --samples geodesic:145 --json " +
                      json.string());
@@ -50,7 +48,6 @@ TEST(StabilityCommand, StableCaseExitsZeroAndWritesJson) {
 }
 
 TEST(StabilityCommand, BadFlagExitsTwo) {
-  if (!hasStabilityCommand()) GTEST_SKIP() << "gspm stability is not wired into apps/main.cpp yet";
   EXPECT_EQ(gspm("stability --json /nonexistent-dir/x.json").exitCode, 2);
 }
 
