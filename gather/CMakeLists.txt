@@ -1,4 +1,5 @@
-# gather: the final gather (issue 4) -- sample sets on the gradient space,
+# gather: the final gather (issues 4, 5) -- sample sets on the gradient space
+# (geodesic dome, Sillion & Puech, random, Poisson disc),
 # the gradient-space projection gather, the ray gather, the radiance gathered
 # at the hits, and the A/B comparison behind `gspm compare`.
 add_library(gspm_gather
@@ -8,9 +9,11 @@ add_library(gspm_gather
   gradient_space_gather.cpp
   hit_radiance.cpp
   lambert.cpp
+  random_sets.cpp
   ray_gather.cpp
   sample_set.cpp
   sample_set_factory.cpp
+  sillion_puech.cpp
 )
 target_link_libraries(gspm_gather PUBLIC gspm_engine PRIVATE gspm_options)
 # The projection rasterises 8 sample lines at once with vector extensions;

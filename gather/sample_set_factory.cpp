@@ -2,12 +2,16 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <vector>
 
 #include "engine/error.hpp"
 #include "gather/geodesic_dome.hpp"
+#include "gather/random_sets.hpp"
+#include "gather/sillion_puech.hpp"
 
 namespace gspm {
 
@@ -89,11 +93,101 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
   return p;
 }
 
+
+// One built set: its canonical name (the cache key) and how to build it.
+struct ParsedSpec {
+  std::string name;
+  std::function<SampleSet()> build;
+};
+
+// Positional count first, then key=value options; `keys` lists the options.
+struct SpecArgs {
+  std::optional<int> count;
+  std::map<std::string, std::string> options;
+};
+SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args,
+                   const std::vector<std::string>& keys) {
+  SpecArgs out;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const size_t eq = arg.find('=');
+    if (eq == std::string::npos) {
+      int c = 0;
+      if (i != 0 || !parseInt(arg, c)) bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
+      out.count = c;
+      continue;
+    }
+    const std::string key = arg.substr(0, eq);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      std::string list;
+      for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
+      bad(spec, "unknown option \"" + key + "\" (options: " + list + ")");
+    }
+    if (out.options.count(key)) bad(spec, "option \"" + key + "\" given twice");
+    out.options[key] = arg.substr(eq + 1);
+  }
+  return out;
+}
+
+int intOption(const std::string& spec, const SpecArgs& a, const std::string& key, int lo, int hi) {
+  int v = 0;
+  if (!parseInt(a.options.at(key), v) || v < lo || v > hi)
+    bad(spec, key + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+ParsedSpec parseSillionPuech(const std::string& spec, const std::vector<std::string>& args) {
+  const SpecArgs a = parseArgs(spec, args, {"mu", "mv", "weights"});
+  SillionPuechParams p;
+  GridWeights weights = GridWeights::Exact;
+  if (a.options.count("weights")) {
+    const std::string& w = a.options.at("weights");
+    if (w == "plain") weights = GridWeights::Plain;
+    else if (w != "exact") bad(spec, "weights must be exact or plain");
+  }
+  const bool mu = a.options.count("mu"), mv = a.options.count("mv");
+  if (a.count) {
+    if (mu || mv) bad(spec, "give a sample count or mu= and mv=, not both");
+    if (*a.count < 9 || *a.count > 1000000) bad(spec, "sample count must be in 9..1000000");
+    p = sillionPuechNearest(*a.count);
+  } else {
+    if (!mu || !mv) bad(spec, "needs a sample count or both mu= and mv=");
+    p.mu = intOption(spec, a, "mu", 1, 2000);
+    p.mv = intOption(spec, a, "mv", 1, 2000);
+  }
+  p.weights = weights;
+  return {sillionPuechName(p), [p] { return makeSillionPuech(p); }};
+}
+
+ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std::vector<std::string>& args) {
+  const SpecArgs a = parseArgs(spec, args, {"n", "seed"});
+  UnorderedSetParams p;
+  p.kind = kind;
+  if (a.options.count("n")) {
+    const int n = intOption(spec, a, "n", 1, 1000000);
+    if (a.count && *a.count != n) bad(spec, "count and n disagree");
+    p.count = n;
+  } else if (a.count) {
+    if (*a.count < 1 || *a.count > 1000000) bad(spec, "sample count must be in 1..1000000");
+    p.count = *a.count;
+  } else {
+    bad(spec, "needs a sample count");
+  }
+  if (a.options.count("seed")) {
+    const std::string& v = a.options.at("seed");
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), p.seed);
+    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) bad(spec, "seed must be a non-negative integer");
+  }
+  return {unorderedSetName(p), [p] { return makeUnorderedSet(p); }};
+}
+
 }  // namespace
 
 std::string sampleSetSpecHelp() {
   return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113; options ,a=<shape> ,weights=exact|plain";
+         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain; sillion-puech:<count> (the nearest "
+         "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option ,weights=exact|plain; random:<count> and "
+         "poisson:<count>, option ,seed=<seed>";
 }
 
 std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
@@ -102,19 +196,28 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   const std::vector<std::string> args =
       colon == std::string::npos ? std::vector<std::string>{} : split(spec.substr(colon + 1), ',');
 
-  GeodesicDomeParams params;
+  // The one table of kinds.
+  ParsedSpec parsed;
   if (kind == "geodesic") {
-    params = parseGeodesic(spec, args);
+    const GeodesicDomeParams params = parseGeodesic(spec, args);
+    parsed = {geodesicDomeName(params), [params] { return makeGeodesicDome(params); }};
+  } else if (kind == "sillion-puech") {
+    parsed = parseSillionPuech(spec, args);
+  } else if (kind == "random") {
+    parsed = parseUnordered(UnorderedKind::Random, spec, args);
+  } else if (kind == "poisson") {
+    parsed = parseUnordered(UnorderedKind::Poisson, spec, args);
   } else {
     bad(spec, "unknown kind \"" + kind + "\"");
   }
 
-  // Build once per canonical description; sets are immutable and shared.
+  // Build once per canonical description (count, seed, options); sets are
+  // immutable and shared.
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const SampleSet>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  std::shared_ptr<const SampleSet>& cached = cache[geodesicDomeName(params)];
-  if (!cached) cached = std::make_shared<const SampleSet>(makeGeodesicDome(params));
+  std::shared_ptr<const SampleSet>& cached = cache[parsed.name];
+  if (!cached) cached = std::make_shared<const SampleSet>(parsed.build());
   return cached;
 }
 

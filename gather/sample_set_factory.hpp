@@ -1,6 +1,6 @@
 // Sample sets by name: "geodesic:2113", "geodesic:n=33",
-// "geodesic:2113,a=0.6,weights=plain". One explicit table of kinds; later
-// kinds (Sillion & Puech, random, Poisson) are added to it.
+// "geodesic:2113,a=0.6,weights=plain", "sillion-puech:1301", "random:145",
+// "poisson:2113,seed=3". One explicit table of kinds.
 #pragma once
 
 #include <memory>
@@ -17,6 +17,12 @@ namespace gspm {
 //   geodesic:n=<frequency>[,...]
 //   options: a=<shape>   (default 0.70710678, the octahedron)
 //            weights=exact|plain   (default exact: Lambert cell weights)
+//   sillion-puech:<count>            the (2m+1)^2 or (2m+1)(2m+3) grid nearest to count
+//   sillion-puech:mu=<m>,mv=<m'>     (2m+1)(2m'+1) crossings (sillion_puech.hpp)
+//            option weights=exact|plain (default exact: Lambert cell weights)
+//   random:<count>[,seed=<s>]        cosine-distributed, weights pi/N (random_sets.hpp)
+//   poisson:<count>[,seed=<s>]       Poisson disc by dart throwing, weights pi/N
+//   (default seed 1; a set is the same for the same count and seed)
 std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec);
 
 // "Available sample sets: ..." for help texts and error messages.

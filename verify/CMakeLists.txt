@@ -1,6 +1,8 @@
 # verify: checks that compare gspm's methods with each other and with
-# analytic answers -- the numerical stability suite behind `gspm stability`.
+# analytic answers -- the numerical stability suite behind `gspm stability`
+# and the paper's tables behind `gspm tables`.
 add_library(gspm_verify
+  paper_tables.cpp
   stability_cases.cpp
   stability_suite.cpp
 )
