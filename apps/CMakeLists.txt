@@ -6,6 +6,7 @@ add_executable(gspm
   render_command.cpp
   scene_flags.cpp
   stability_command.cpp
+  tables_command.cpp
 )
 target_include_directories(gspm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather gspm_verify CLI11::CLI11 TBB::tbb gspm_options)

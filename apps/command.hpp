@@ -16,5 +16,6 @@ struct Command {
 Command addRenderCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
+Command addTablesCommand(CLI::App& app);
 
 }  // namespace gspm::app

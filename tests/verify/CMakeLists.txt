@@ -3,3 +3,6 @@
 gspm_test(stability_suite_test stability_suite_test.cpp LIBS gspm_verify)
 gspm_test(stability_cli_test stability_cli_test.cpp LIBS gspm_engine)
 add_dependencies(stability_cli_test gspm)
+# The paper's tables (issue 5): Lambert's irradiance on the Figure 6 scene
+# against numerical integration, small runs of both tables.
+gspm_test(paper_tables_test paper_tables_test.cpp LIBS gspm_verify)
