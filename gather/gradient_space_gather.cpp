@@ -4,6 +4,8 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <tuple>
 
 #include "engine/error.hpp"
 #include "gather/sample_window_clip.hpp"
@@ -13,7 +15,7 @@ namespace gspm {
 namespace {
 
 // Guard on the plane offset c, only against division by zero (DESIGN.md 2.2):
-// a triangle whose plane passes within eps of o is still projected.
+// a polygon whose plane passes within eps of o is still projected.
 template <typename Real>
 constexpr Real kTinyOffset = Real(1e-30);
 
@@ -24,40 +26,153 @@ constexpr Real kTinyOffset = Real(1e-30);
 template <typename Real>
 constexpr Real kEdgeSlack = Real(16) * std::numeric_limits<Real>::epsilon();
 
-// Lines processed together by rasterize (one AVX register of floats).
+// Two triangles merge into a quad only if the fourth vertex lies this close
+// to the first triangle's plane, relative to the quad's size.
+constexpr double kCoplanarTolerance = 1e-6;
+
+// Lines (or samples) processed together (one AVX register of floats).
 constexpr int kBlock = 8;
 
 // kBlock lanes of Real and of a same-width integer (GCC/Clang vector extensions).
 template <typename Real>
-struct LineBlock;
+struct Lanes;
 template <>
-struct LineBlock<float> {
-  using Int = int32_t;
+struct Lanes<float> {
   typedef float V __attribute__((vector_size(kBlock * sizeof(float))));
   typedef int32_t I __attribute__((vector_size(kBlock * sizeof(int32_t))));
-  static V load(const float* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
   static V lanes() { return V{0, 1, 2, 3, 4, 5, 6, 7}; }
 };
 template <>
-struct LineBlock<double> {
-  using Int = int64_t;
+struct Lanes<double> {
   typedef double V __attribute__((vector_size(kBlock * sizeof(double))));
   typedef int64_t I __attribute__((vector_size(kBlock * sizeof(int64_t))));
-  static V load(const double* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
   static V lanes() { return V{0, 1, 2, 3, 4, 5, 6, 7}; }
 };
+typedef int32_t I32 __attribute__((vector_size(kBlock * sizeof(int32_t))));
+typedef uint32_t U32 __attribute__((vector_size(kBlock * sizeof(uint32_t))));
+typedef float F32 __attribute__((vector_size(kBlock * sizeof(float))));
+
+template <typename T>
+T load(const void* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <typename T>
+void store(void* p, const T& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+template <typename I>
+I32 mask32(const I& m) {
+  if constexpr (sizeof(I) == sizeof(I32)) return m;
+  else return __builtin_convertvector(m, I32);
+}
 
 template <typename Real>
 Real clampTo(Real x, Real bound) {  // also maps NaN to -bound
   return x > -bound ? (x < bound ? x : bound) : -bound;
+}
+
+template <typename Real>
+Real slack(Real x) {
+  return kEdgeSlack<Real> * (Real(1) + std::abs(x));
+}
+
+}  // namespace
+
+// The projected polygon's edges as b = alpha + beta a over their a-span (a
+// hair wider), clamped to their b-extent; an edge along a line (da = 0) gives
+// its whole extent. interval() gives the polygon's [lo, hi] in b at kBlock
+// values of a at once (empty, lo > hi, where no edge spans a).
+template <typename Real>
+struct GradientSpaceGather<Real>::Edges {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  Real alphaLo[kMaxClippedPolygonVertices], alphaHi[kMaxClippedPolygonVertices], beta[kMaxClippedPolygonVertices];
+  Real min[kMaxClippedPolygonVertices], max[kMaxClippedPolygonVertices];
+  Real from[kMaxClippedPolygonVertices], to[kMaxClippedPolygonVertices];
+  int count = 0;
+  bool anyAlong = false;  // an edge along a line (da = 0)
+
+  Edges(const Real* a, const Real* b, int nv) : count(nv) {
+    for (int k = 0; k < nv; ++k) {
+      const int k1 = k + 1 == nv ? 0 : k + 1;
+      const Real a0 = a[k], b0 = b[k], a1 = a[k1], b1 = b[k1];
+      const Real ea = std::min(a0, a1), eb = std::max(a0, a1);
+      from[k] = ea - slack(ea);
+      to[k] = eb + slack(eb);
+      min[k] = std::min(b0, b1);
+      max[k] = std::max(b0, b1);
+      const Real da = a1 - a0;
+      if (da == Real(0)) {
+        beta[k] = Real(0);
+        alphaLo[k] = min[k];
+        alphaHi[k] = max[k];
+        anyAlong = true;
+      } else {
+        beta[k] = (b1 - b0) / da;
+        alphaLo[k] = alphaHi[k] = b0 - beta[k] * a0;
+      }
+    }
+  }
+
+  // [lo - slack, hi + slack] at a = p; ok: not empty.
+  void interval(const V& p, V& l, V& h, I& ok) const {
+    V lo = p * Real(0) + std::numeric_limits<Real>::max();
+    V hi = p * Real(0) - std::numeric_limits<Real>::max();
+    if (anyAlong) {
+      for (int k = 0; k < count; ++k) {
+        const V cmin = p * Real(0) + min[k], cmax = p * Real(0) + max[k];
+        V vl = alphaLo[k] + beta[k] * p, vh = alphaHi[k] + beta[k] * p;
+        vl = vl < cmin ? cmin : vl;
+        vl = vl > cmax ? cmax : vl;
+        vh = vh < cmin ? cmin : vh;
+        vh = vh > cmax ? cmax : vh;
+        const I in = (p >= from[k]) & (p <= to[k]);
+        lo = in & (vl < lo) ? vl : lo;
+        hi = in & (vh > hi) ? vh : hi;
+      }
+    } else {  // the same with alphaLo = alphaHi: one value per edge
+      for (int k = 0; k < count; ++k) {
+        const V cmin = p * Real(0) + min[k], cmax = p * Real(0) + max[k];
+        V x = alphaLo[k] + beta[k] * p;
+        x = x < cmin ? cmin : x;
+        x = x > cmax ? cmax : x;
+        const I in = (p >= from[k]) & (p <= to[k]);
+        lo = in & (x < lo) ? x : lo;
+        hi = in & (x > hi) ? x : hi;
+      }
+    }
+    ok = lo <= hi;
+    const V absLo = lo < Real(0) ? -lo : lo, absHi = hi < Real(0) ? -hi : hi;
+    l = lo - kEdgeSlack<Real> * (Real(1) + absLo);
+    h = hi + kEdgeSlack<Real> * (Real(1) + absHi);
+  }
+};
+
+namespace {
+
+// The depth test of samples [i, iEnd] of one line, kBlock at a time (the
+// arrays are padded; lanes past iEnd are written back unchanged):
+// w = base + bCoef * along, nearer if w > depth; the triangle is idA where
+// sBase + sB * along >= 0 (its side of a quad's diagonal), else idB.
+template <typename Real, typename Int>
+inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Real sB, uint32_t idA, uint32_t idB,
+                         const Real* along, Real* depth, uint32_t* ids) {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
+  const U32 a = U32{} + idA, b = U32{} + idB;
+  for (; i <= iEnd; i += kBlock) {
+    const V al = load<V>(along + i);
+    const V w = base + bCoef * al;
+    const V d = load<V>(depth + i);
+    const I nearer = (w > d) & (lanes <= iEnd - i);
+    store(depth + i, nearer ? w : d);
+    const I32 sideA = mask32((sBase + sB * al) >= Real(0));
+    const U32 old = load<U32>(ids + i);
+    store(ids + i, mask32(nearer) ? (sideA ? a : b) : old);
+  }
 }
 
 }  // namespace
@@ -74,54 +189,107 @@ int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
 }
 
 template <typename Real>
+int GradientSpaceGather<Real>::BinGrid::binOf(Real p) const {
+  return std::clamp(int((p / (warp + std::abs(p)) + Real(1)) * halfBins), 0, size - 1);
+}
+
+template <typename Real>
+size_t GradientSpaceGather<Real>::quadCount() const {
+  return size_t(std::count_if(polygons_.begin(), polygons_.end(), [](const Polygon& p) { return p.count == 4; }));
+}
+
+template <typename Real>
 GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samplesIn)
     : Gather(std::move(samplesIn)) {
   const SampleSet& set = samples();
-  GSPM_CHECK(set.lineOrdered());  // unordered sets: bin-grid sampling, not yet here
   wide_ = widenedWindow(Real(set.window()));
+  ordered_ = set.lineOrdered();
 
-  along_.resize(set.size());
-  for (int axis = 0; axis < 2; ++axis) {
-    const LineFamily& src = set.lines(LineAxis(axis));
-    Family& fam = families_[axis];
-    fam.lines = int(src.lines.size());
-    fam.warp = Real(src.warpScale);
-    for (const SampleLine& line : src.lines) {
-      fam.position.push_back(Real(line.position));
-      // One-sample lines count as evenly spaced with any step.
-      const Real step = line.count == 1 ? Real(1) : Real(line.step);
-      fam.first.push_back(Real(line.first));
-      fam.invStep.push_back(step > Real(0) ? Real(1) / step : Real(0));
-      fam.last.push_back(Real(line.count - 1));
-      fam.start.push_back(typename LineBlock<Real>::Int(line.firstIndex));
-      for (uint32_t k = 0; k < line.count; ++k) {
-        const Vec2 uv = set.positions()[line.firstIndex + k];
-        along_[line.firstIndex + k] = Real(axis == 0 ? uv.y : uv.x);
+  if (ordered_) {
+    along_.assign(set.size() + kBlock, Real(0));
+    for (int axis = 0; axis < 2; ++axis) {
+      const LineFamily& src = set.lines(LineAxis(axis));
+      Family& fam = families_[axis];
+      fam.lines = int(src.lines.size());
+      fam.warp = Real(src.warpScale);
+      for (const SampleLine& line : src.lines) {
+        fam.position.push_back(Real(line.position));
+        // One-sample lines count as evenly spaced with any step.
+        const Real step = line.count == 1 ? Real(1) : Real(line.step);
+        fam.first.push_back(Real(line.first));
+        fam.invStep.push_back(step > Real(0) ? Real(1) / step : Real(0));
+        fam.anyUneven |= !(step > Real(0));
+        fam.last.push_back(Real(line.count - 1));
+        fam.start.push_back(Int(line.firstIndex));
+        for (uint32_t k = 0; k < line.count; ++k) {
+          const Vec2 uv = set.positions()[line.firstIndex + k];
+          along_[line.firstIndex + k] = Real(axis == 0 ? uv.y : uv.x);
+        }
       }
+      const int bins = std::max(16, 4 * fam.lines);
+      fam.halfBins = Real(bins) / Real(2);
+      fam.binFirst.assign(size_t(bins), fam.lines);
+      for (int j = fam.lines - 1; j >= 0; --j) {
+        const Real p = fam.position[size_t(j)];
+        const int bin = std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
+        for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b) fam.binFirst[size_t(b)] = j;
+      }
+      // Pad to whole blocks plus one: padding lines lie beyond every polygon
+      // and hold no samples.
+      const size_t padded = (size_t(fam.lines) / kBlock + 2) * kBlock;
+      fam.position.resize(padded, std::numeric_limits<Real>::max());
+      fam.first.resize(padded, Real(0));
+      fam.invStep.resize(padded, Real(1));
+      fam.last.resize(padded, Real(-1));
+      fam.start.resize(padded, 0);
+      fam.alongWithinPosition = true;
+      for (const SampleLine& line : src.lines)
+        for (uint32_t k = 0; k < line.count; ++k)
+          if (std::abs(along_[line.firstIndex + k]) > std::abs(Real(line.position))) fam.alongWithinPosition = false;
     }
-    const int bins = std::max(16, 4 * fam.lines);
-    fam.halfBins = Real(bins) / Real(2);
-    fam.binFirst.assign(size_t(bins), fam.lines);
-    for (int j = fam.lines - 1; j >= 0; --j) {
-      const Real p = fam.position[size_t(j)];
-      const int bin = std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
-      for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b) fam.binFirst[size_t(b)] = j;
+  } else {
+    // Bins even in s = p / (1 + |p|) (the angle's tangent warped to (-1, 1)),
+    // about six samples to a bin.
+    BinGrid& g = bins_;
+    const size_t n = set.size();
+    g.size = std::max(1, int(std::ceil(std::sqrt(double(n) / 6.0))));
+    g.warp = Real(1);
+    g.halfBins = Real(g.size) / Real(2);
+    std::vector<int32_t> binOfSample(n);
+    g.start.assign(size_t(g.size) * size_t(g.size) + 1, 0);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 uv = set.positions()[i];
+      binOfSample[i] = g.binOf(Real(uv.y)) * g.size + g.binOf(Real(uv.x));
+      ++g.start[size_t(binOfSample[i]) + 1];
     }
-    // Pad to whole blocks plus one: padding lines lie beyond every polygon
-    // and hold no samples.
-    const size_t padded = (size_t(fam.lines) / kBlock + 2) * kBlock;
-    fam.position.resize(padded, std::numeric_limits<Real>::max());
-    fam.first.resize(padded, Real(0));
-    fam.invStep.resize(padded, Real(1));
-    fam.last.resize(padded, Real(-1));
-    fam.start.resize(padded, 0);
-    fam.alongWithinPosition = true;
-    for (const SampleLine& line : src.lines)
-      for (uint32_t k = 0; k < line.count; ++k)
-        if (std::abs(along_[line.firstIndex + k]) > std::abs(Real(line.position))) fam.alongWithinPosition = false;
+    for (size_t b = 1; b < g.start.size(); ++b) g.start[b] += g.start[b - 1];
+    g.u.assign(n + kBlock, Real(0));
+    g.v.assign(n + kBlock, Real(0));
+    g.index.assign(n, 0);
+    std::vector<int32_t> fill(g.start.begin(), g.start.end() - 1);
+    for (size_t i = 0; i < n; ++i) {
+      const size_t j = size_t(fill[size_t(binOfSample[i])]++);
+      g.u[j] = Real(set.positions()[i].x);
+      g.v[j] = Real(set.positions()[i].y);
+      g.index[j] = uint32_t(i);
+    }
   }
 
-  triangles_.reserve(scene.triangleCount());
+  // Distinct vertex positions, and the valid triangles on them.
+  struct Tri {
+    uint32_t v[3];
+    Vec3 normal;
+    uint32_t id;
+  };
+  std::vector<Tri> tris;
+  std::map<std::tuple<float, float, float>, uint32_t> vertexIndex;
+  std::vector<Vec3> verts;
+  auto vertexOf = [&](const Vec3& p) {
+    const auto [it, inserted] = vertexIndex.try_emplace({p.x, p.y, p.z}, uint32_t(verts.size()));
+    if (inserted) verts.push_back(p);
+    return it->second;
+  };
+  tris.reserve(scene.triangleCount());
   for (uint32_t i = 0; i < scene.triangleCount(); ++i) {
     const Vec3 a = scene.vertex(i, 0), b = scene.vertex(i, 1), c = scene.vertex(i, 2);
     // Zero-area and non-finite triangles can be hit by neither gather.
@@ -131,7 +299,66 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_p
     const glm::dvec3 da(a), db(b), dc(c);
     const Vec3 normal(glm::cross(db - da, dc - da));
     if (!(glm::length(normal) > 0.0f) || !isFinite(normal)) continue;
-    triangles_.push_back(Triangle{V3(a), V3(b), V3(c), V3(normal), i});
+    tris.push_back(Tri{{vertexOf(a), vertexOf(b), vertexOf(c)}, normal, i});
+  }
+
+  // Merge pairs sharing an edge (greedily, in scene order) where the fourth
+  // vertex is on the first triangle's plane and the quad is strictly convex:
+  // its diagonals P-Q and R_A-R_B cross.
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<uint32_t>> byEdge;
+  for (uint32_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t p = tris[t].v[k], q = tris[t].v[(k + 1) % 3];
+      byEdge[{std::min(p, q), std::max(p, q)}].push_back(t);
+    }
+  std::vector<bool> merged(tris.size(), false);
+  for (uint32_t t = 0; t < tris.size(); ++t) {
+    if (merged[t]) continue;
+    const Tri& A = tris[t];
+    Polygon poly{};
+    poly.normal = V3(A.normal);
+    poly.planeVertex = A.v[0];
+    poly.count = 3;
+    poly.id[0] = poly.id[1] = A.id;
+    for (int k = 0; k < 3; ++k) poly.vertex[k] = A.v[k];
+    merged[t] = true;
+    for (int k = 0; k < 3 && poly.count == 3; ++k) {
+      const uint32_t p = A.v[k], q = A.v[(k + 1) % 3], r = A.v[(k + 2) % 3];
+      for (uint32_t u : byEdge[{std::min(p, q), std::max(p, q)}]) {
+        if (merged[u]) continue;
+        const Tri& B = tris[u];
+        uint32_t s = UINT32_MAX;
+        for (uint32_t w : B.v)
+          if (w != p && w != q) s = w;
+        if (s == UINT32_MAX || s == r) continue;
+        const glm::dvec3 P(verts[p]), Q(verts[q]), RA(verts[r]), RB(verts[s]);
+        const glm::dvec3 n = glm::normalize(glm::cross(Q - P, RA - P));
+        const double size = std::max({glm::length(Q - P), glm::length(RA - P), glm::length(RB - P)});
+        if (!(std::abs(glm::dot(n, RB - P)) <= kCoplanarTolerance * size)) continue;
+        // Opposite sides of the diagonal P-Q, and P, Q on opposite sides of R_A-R_B.
+        const double sideA = glm::dot(n, glm::cross(Q - P, RA - P)), sideB = glm::dot(n, glm::cross(Q - P, RB - P));
+        const double sideP = glm::dot(n, glm::cross(RB - RA, P - RA)), sideQ = glm::dot(n, glm::cross(RB - RA, Q - RA));
+        if (!(sideA * sideB < 0.0) || !(sideP * sideQ < 0.0)) continue;
+        poly.vertex[0] = p;
+        poly.vertex[1] = r;
+        poly.vertex[2] = q;
+        poly.vertex[3] = s;
+        poly.id[1] = B.id;
+        poly.count = 4;
+        merged[u] = true;
+        break;
+      }
+    }
+    polygons_.push_back(poly);
+  }
+  const size_t padded = (verts.size() + kBlock - 1) / kBlock * kBlock;
+  vx_.assign(padded, Real(0));
+  vy_.assign(padded, Real(0));
+  vz_.assign(padded, Real(0));
+  for (size_t i = 0; i < verts.size(); ++i) {
+    vx_[i] = Real(verts[i].x);
+    vy_[i] = Real(verts[i].y);
+    vz_[i] = Real(verts[i].z);
   }
 }
 
@@ -142,11 +369,10 @@ std::string_view GradientSpaceGather<Real>::name() const {
 
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
-// Depth along the polygon: w = aCoef a + bCoef b + cCoef.
 template <typename Real>
 void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, const Real* b, int nv,
-                                          Real aCoef, Real bCoef, Real cCoef, uint32_t id, Real* depth,
-                                          uint32_t* ids) const {
+                                          const Affine& depthPlane, const Affine& side, const uint32_t* id,
+                                          Real* depth, uint32_t* ids) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   Real amin = a[0], amax = a[0], bmin = b[0], bmax = b[0];
@@ -157,12 +383,12 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
     bmax = std::max(bmax, b[k]);
   }
   // Lines within the polygon's a-range (and a hair beyond it).
-  const Real lowA = amin - kEdgeSlack<Real> * (Real(1) + std::abs(amin));
-  const Real highA = amax + kEdgeSlack<Real> * (Real(1) + std::abs(amax));
+  const Real lowA = amin - slack(amin);
+  const Real highA = amax + slack(amax);
   const int j0 = fam.lineAtOrAbove(lowA);
+  if (j0 >= lines || pos[j0] > highA) return;  // no line crosses the polygon
   int j1 = fam.lineAtOrAbove(highA);
   j1 += j1 < lines && pos[j1] <= highA;
-  if (j0 >= j1) return;
   // Of those, the dome's lines hold samples only where |b| <= |a|: skip the
   // lines nearer to a = 0 than the polygon is to b = 0.
   int ranges[2][2] = {{j0, j1}, {j1, j1}};
@@ -175,67 +401,31 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       ranges[0][1] = std::min(j1, negEnd);
       ranges[1][0] = std::max(j0, posBegin);
       ranges[1][1] = j1;
+      if (ranges[0][0] >= ranges[0][1] && ranges[1][0] >= ranges[1][1]) return;
     }
   }
 
-  // The polygon's edges as b = alpha + beta a over their a-span (a hair
-  // wider), clamped to their b-extent; an edge along a line (da = 0) gives
-  // its whole extent.
-  Real eAlphaLo[kMaxClippedVertices], eAlphaHi[kMaxClippedVertices], eBeta[kMaxClippedVertices];
-  Real eMin[kMaxClippedVertices], eMax[kMaxClippedVertices], eFrom[kMaxClippedVertices], eTo[kMaxClippedVertices];
-  for (int k = 0; k < nv; ++k) {
-    const int k1 = k + 1 == nv ? 0 : k + 1;
-    const Real a0 = a[k], b0 = b[k], a1 = a[k1], b1 = b[k1];
-    const Real ea = std::min(a0, a1), eb = std::max(a0, a1);
-    eFrom[k] = ea - kEdgeSlack<Real> * (Real(1) + std::abs(ea));
-    eTo[k] = eb + kEdgeSlack<Real> * (Real(1) + std::abs(eb));
-    eMin[k] = std::min(b0, b1);
-    eMax[k] = std::max(b0, b1);
-    const Real da = a1 - a0;
-    if (da == Real(0)) {
-      eBeta[k] = Real(0);
-      eAlphaLo[k] = eMin[k];
-      eAlphaHi[k] = eMax[k];
-    } else {
-      eBeta[k] = (b1 - b0) / da;
-      eAlphaLo[k] = eAlphaHi[k] = b0 - eBeta[k] * a0;
-    }
-  }
+  const Edges edges(a, b, nv);
 
-  // Lines in blocks of kBlock: each line's interval [lo, hi] from the edges
-  // whose span holds it (two, for a convex polygon), then its contiguous
-  // index range, both computed across the block's lines at once (GCC/Clang
-  // vector extensions: one AVX register or two SSE ones for float). Only the
-  // depth tests run per sample.
-  using V = typename LineBlock<Real>::V;
-  using I = typename LineBlock<Real>::I;
-  using Int = typename LineBlock<Real>::Int;
+  // Lines in blocks of kBlock: each line's interval [lo, hi] and then its
+  // contiguous index range, computed across the block's lines at once (GCC/
+  // Clang vector extensions: one AVX register or two SSE ones for float);
+  // then the depth tests of each line's run, kBlock samples at a time.
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
   const Real* along = along_.data();
-  const V lanes = LineBlock<Real>::lanes();
+  const V lanes = Lanes<Real>::lanes();
   for (const auto& range : ranges) {
     for (int jb = range[0]; jb < range[1]; jb += kBlock) {
-      const V p = LineBlock<Real>::load(pos + jb);  // padded: reading past the last line is safe
-      V lo = p * Real(0) + std::numeric_limits<Real>::max();
-      V hi = p * Real(0) - std::numeric_limits<Real>::max();
-      for (int k = 0; k < nv; ++k) {
-        const V cmin = p * Real(0) + eMin[k], cmax = p * Real(0) + eMax[k];
-        V vl = eAlphaLo[k] + eBeta[k] * p, vh = eAlphaHi[k] + eBeta[k] * p;
-        vl = vl < cmin ? cmin : vl;
-        vl = vl > cmax ? cmax : vl;
-        vh = vh < cmin ? cmin : vh;
-        vh = vh > cmax ? cmax : vh;
-        const I in = (p >= eFrom[k]) & (p <= eTo[k]);
-        lo = in & (vl < lo) ? vl : lo;
-        hi = in & (vh > hi) ? vh : hi;
-      }
-      const V absLo = lo < Real(0) ? -lo : lo, absHi = hi < Real(0) ? -hi : hi;
-      const V l = lo - kEdgeSlack<Real> * (Real(1) + absLo);
-      const V h = hi + kEdgeSlack<Real> * (Real(1) + absHi);
-      const V first = LineBlock<Real>::load(fam.first.data() + jb);
-      const V inv = LineBlock<Real>::load(fam.invStep.data() + jb);
-      const V last = LineBlock<Real>::load(fam.last.data() + jb);
+      const V p = load<V>(pos + jb);  // padded: reading past the last line is safe
+      V l, h;
+      I nonEmpty;
+      edges.interval(p, l, h, nonEmpty);
+      const V first = load<V>(fam.first.data() + jb);
+      const V inv = load<V>(fam.invStep.data() + jb);
+      const V last = load<V>(fam.last.data() + jb);
       V x0 = (l - first) * inv, x1 = (h - first) * inv;
-      const I ok = (lanes < Real(range[1] - jb)) & (lo <= hi) & (x1 >= Real(0)) & (x0 <= last);
+      const I ok = (lanes < Real(range[1] - jb)) & nonEmpty & (x1 >= Real(0)) & (x0 <= last);
       x0 = x0 > Real(0) ? x0 : p * Real(0);
       x1 = x1 < last ? x1 : last;
       x1 = x1 > Real(0) ? x1 : p * Real(0);
@@ -243,29 +433,69 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       const I t0 = __builtin_convertvector(x0, I);
       const I i0 = t0 - (__builtin_convertvector(t0, V) < x0);  // true is -1
       const I i1 = __builtin_convertvector(x1, I);
-      I start;
-      std::memcpy(&start, fam.start.data() + jb, sizeof start);
+      const I start = load<I>(fam.start.data() + jb);
       const I s0 = ok ? start + i0 : start - start + 1;
       const I s1 = ok ? start + i1 : start - start;
       const int n = std::min(range[1] - jb, kBlock);
       for (int q = 0; q < n; ++q) {
         Int i = s0[q], iEnd = s1[q];
-        const int j = jb + q;
-        if (!(fam.invStep[size_t(j)] > Real(0))) {  // uneven line: binary search of its sorted coordinates
-          if (!(lo[q] <= hi[q])) continue;
-          const Real* begin = along + fam.start[size_t(j)];
-          const Real* end = begin + Int(fam.last[size_t(j)]) + 1;
-          i = fam.start[size_t(j)] + Int(std::lower_bound(begin, end, l[q]) - begin);
-          iEnd = fam.start[size_t(j)] + Int(std::upper_bound(begin, end, h[q]) - begin) - 1;
+        if (fam.anyUneven) {
+          const int j = jb + q;
+          if (!(fam.invStep[size_t(j)] > Real(0))) {  // uneven line: binary search of its sorted coordinates
+            if (!nonEmpty[q]) continue;
+            const Real* begin = along + fam.start[size_t(j)];
+            const Real* end = begin + Int(fam.last[size_t(j)]) + 1;
+            i = fam.start[size_t(j)] + Int(std::lower_bound(begin, end, l[q]) - begin);
+            iEnd = fam.start[size_t(j)] + Int(std::upper_bound(begin, end, h[q]) - begin) - 1;
+          }
         }
-        const Real base = aCoef * p[q] + cCoef;
-        for (; i <= iEnd; ++i) {
-          const Real w = base + bCoef * along[i];
-          const bool nearer = w > depth[i];
-          depth[i] = nearer ? w : depth[i];
-          ids[i] = nearer ? id : ids[i];
-        }
+        if (i > iEnd) continue;
+        const Real pq = p[q];
+        depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b, side.a * pq + side.c,
+                                side.b, id[0], id[1], along, depth, ids);
       }
+    }
+  }
+}
+
+// Samples the projected convex polygon (u_k, v_k) through the bin grid of a
+// set without order: every sample in the bins its bounding rectangle
+// overlaps, kBlock at a time, inside by the vertical family's rule (its
+// interval in v at the sample's u, edges inclusive within the slack).
+template <typename Real>
+void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
+                                              const Affine& side, const uint32_t* id, Real* depth,
+                                              uint32_t* ids) const {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  const BinGrid& g = bins_;
+  Real umin = u[0], umax = u[0], vmin = v[0], vmax = v[0];
+  for (int k = 1; k < nv; ++k) {
+    umin = std::min(umin, u[k]);
+    umax = std::max(umax, u[k]);
+    vmin = std::min(vmin, v[k]);
+    vmax = std::max(vmax, v[k]);
+  }
+  // Twice the slack: a bin's edge is computed with rounding too.
+  const int c0 = g.binOf(umin - Real(2) * slack(umin)), c1 = g.binOf(umax + Real(2) * slack(umax));
+  const int r0 = g.binOf(vmin - Real(2) * slack(vmin)), r1 = g.binOf(vmax + Real(2) * slack(vmax));
+  const Edges edges(u, v, nv);
+  const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
+  const U32 a = U32{} + id[0], b = U32{} + id[1];
+  for (int r = r0; r <= r1; ++r) {
+    const int end = g.start[size_t(r * g.size + c1 + 1)];
+    for (int i = g.start[size_t(r * g.size + c0)]; i < end; i += kBlock) {
+      const V pu = load<V>(g.u.data() + i), pv = load<V>(g.v.data() + i);
+      V l, h;
+      I ok;
+      edges.interval(pu, l, h, ok);
+      const V w = (depthPlane.a * pu + depthPlane.c) + depthPlane.b * pv;
+      const V d = load<V>(depth + i);
+      const I nearer = ok & (pv >= l) & (pv <= h) & (w > d) & (lanes < Int(end - i));
+      store(depth + i, nearer ? w : d);
+      const I32 sideA = mask32(((side.a * pu + side.c) + side.b * pv) >= Real(0));
+      const U32 old = load<U32>(ids + i);
+      store(ids + i, mask32(nearer) ? (sideA ? a : b) : old);
     }
   }
 }
@@ -273,31 +503,51 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
 template <typename Real>
 void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& ctx) const {
   const size_t n = samples().size();
+  const size_t nPad = n + kBlock;  // every array is read and written kBlock at a time
+  const size_t nVerts = vx_.size();
+  // A set without order is rasterised in its bin grid's order, into ids
+  // kept in the scratch too, then put in the set's order.
+  const size_t idSlots = ordered_ ? 0 : (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real);
   std::vector<Real>& scratch = ctx.depthScratch<Real>();
-  scratch.resize(n);
-  ctx.hits.triangle.resize(n);
-  ctx.hits.height.resize(n);
+  scratch.resize(nPad + 3 * nVerts + idSlots);
+  ctx.hits.triangle.resize(nPad);
+  ctx.hits.height.resize(nPad);
   Real* depth = scratch.data();  // w = 1/h; 0 = nothing seen
-  uint32_t* ids = ctx.hits.triangle.data();
-  std::fill(depth, depth + n, Real(0));
+  Real* lx = depth + nPad;
+  Real* ly = lx + nVerts;
+  Real* lz = ly + nVerts;
+  // (Only ever accessed through memcpy.)
+  uint32_t* ids = ordered_ ? ctx.hits.triangle.data() : reinterpret_cast<uint32_t*>(lz + nVerts);
+  {
+    using V = typename Lanes<Real>::V;
+    for (size_t i = 0; i < n; i += kBlock) store(depth + i, V{});  // up to n + kBlock - 1 < nPad
+  }
 
   const V3 o(frame.origin), t(frame.frame.t), bt(frame.frame.b), nn(frame.frame.n);
   const Real wide = wide_;
 
-  for (const Triangle& tri : triangles_) {
-    const V3 d0 = tri.v0 - o, d1 = tri.v1 - o, d2 = tri.v2 - o;
-    V3 p[3];
-    p[0].z = glm::dot(d0, nn);
-    p[1].z = glm::dot(d1, nn);
-    p[2].z = glm::dot(d2, nn);
-    if (p[0].z <= Real(0) && p[1].z <= Real(0) && p[2].z <= Real(0)) continue;  // below the horizon
-    p[0].x = glm::dot(d0, t), p[0].y = glm::dot(d0, bt);
-    p[1].x = glm::dot(d1, t), p[1].y = glm::dot(d1, bt);
-    p[2].x = glm::dot(d2, t), p[2].y = glm::dot(d2, bt);
+  // Every vertex into the frame once.
+  for (size_t k = 0; k < nVerts; ++k) {
+    const Real dx = vx_[k] - o.x, dy = vy_[k] - o.y, dz = vz_[k] - o.z;
+    lx[k] = dx * t.x + dy * t.y + dz * t.z;
+    ly[k] = dx * bt.x + dy * bt.y + dz * bt.z;
+    lz[k] = dx * nn.x + dy * nn.y + dz * nn.z;
+  }
+
+  for (const Polygon& poly : polygons_) {
+    const int count = int(poly.count);
+    V3 p[4];
+    bool above = false;
+    for (int k = 0; k < count; ++k) {
+      const uint32_t vi = poly.vertex[k];
+      p[k] = V3(lx[vi], ly[vi], lz[vi]);
+      above |= p[k].z > Real(0);
+    }
+    if (!above) continue;  // below the horizon
 
     // Outcodes against the four window planes: trivial reject and accept.
     unsigned all = 15u, any = 0u;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < count; ++k) {
       const Real wz = wide * p[k].z;
       const unsigned code = unsigned(p[k].x > wz) | unsigned(-p[k].x > wz) << 1 |
                             unsigned(p[k].y > wz) << 2 | unsigned(-p[k].y > wz) << 3;
@@ -307,40 +557,71 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     if (all) continue;
 
     // Plane m . p = c in the frame; w(u, v) = (m . (u, v, 1)) / c.
-    const Real c = glm::dot(tri.normal, d0);
+    const uint32_t pv = poly.planeVertex;
+    const V3 d0(vx_[pv] - o.x, vy_[pv] - o.y, vz_[pv] - o.z);
+    const Real c = glm::dot(poly.normal, d0);
     if (!(std::abs(c) > kTinyOffset<Real>)) continue;
     const Real invC = Real(1) / c;
-    const Real aU = glm::dot(tri.normal, t) * invC;
-    const Real aV = glm::dot(tri.normal, bt) * invC;
-    const Real aC = glm::dot(tri.normal, nn) * invC;
-
-    V3 clipped[kMaxClippedVertices];
-    const V3* poly = p;
-    int nv = 3;
-    if (any) {
-      nv = clipToSampleWindow(p, 3, wide, clipped, any);
-      if (nv < 3) continue;
-      poly = clipped;
+    const Real aU = glm::dot(poly.normal, t) * invC;
+    const Real aV = glm::dot(poly.normal, bt) * invC;
+    const Real aC = glm::dot(poly.normal, nn) * invC;
+    // A quad's diagonal P-Q: the plane through o, P and Q, oriented to be
+    // positive on R_A's side (triangle A).
+    V3 diag(Real(0), Real(0), Real(1));
+    if (count == 4) {
+      diag = glm::cross(p[0], p[2]);
+      if (glm::dot(diag, p[1]) < Real(0)) diag = -diag;
     }
-    Real u[kMaxClippedVertices], v[kMaxClippedVertices];
+
+    V3 clipped[kMaxClippedPolygonVertices];
+    const V3* poly3 = p;
+    int nv = count;
+    if (any) {
+      nv = clipToSampleWindow(p, count, wide, clipped, any);
+      if (nv < 3) continue;
+      poly3 = clipped;
+    }
+    Real u[kMaxClippedPolygonVertices], v[kMaxClippedPolygonVertices];
     for (int k = 0; k < nv; ++k) {
       // After the clip z > 0 up to rounding; never divide by z <= 0.
-      const Real z = poly[k].z > std::numeric_limits<Real>::min() ? poly[k].z : std::numeric_limits<Real>::min();
+      const Real z = poly3[k].z > std::numeric_limits<Real>::min() ? poly3[k].z : std::numeric_limits<Real>::min();
       const Real invZ = Real(1) / z;
-      u[k] = clampTo(poly[k].x * invZ, wide);
-      v[k] = clampTo(poly[k].y * invZ, wide);
+      u[k] = clampTo(poly3[k].x * invZ, wide);
+      v[k] = clampTo(poly3[k].y * invZ, wide);
     }
-    rasterize(families_[0], u, v, nv, aU, aV, aC, tri.id, depth, ids);
-    rasterize(families_[1], v, u, nv, aV, aU, aC, tri.id, depth, ids);
+    if (ordered_) {
+      rasterize(families_[0], u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
+      rasterize(families_[1], v, u, nv, Affine{aV, aU, aC}, Affine{diag.y, diag.x, diag.z}, poly.id, depth, ids);
+    } else {
+      rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
+    }
   }
 
   float* height = ctx.hits.height.data();
-  for (size_t i = 0; i < n; ++i) {
-    const Real w = depth[i];
-    const bool seen = w > Real(0);
-    height[i] = seen ? float(Real(1) / w) : kInfinity;
-    ids[i] = seen ? ids[i] : kNoTriangle;
+  if (ordered_) {
+    using V = typename Lanes<Real>::V;
+    for (size_t i = 0; i < n; i += kBlock) {
+      const V w = load<V>(depth + i);
+      const I32 seen = mask32(w > Real(0));
+      const F32 h = __builtin_convertvector(Real(1) / w, F32);
+      store(height + i, seen ? h : F32{} + kInfinity);
+      store(ids + i, seen ? load<U32>(ids + i) : U32{} + kNoTriangle);
+    }
+  } else {
+    // From the grid's order to the set's.
+    uint32_t* out = ctx.hits.triangle.data();
+    for (size_t j = 0; j < n; ++j) {
+      const size_t i = bins_.index[j];
+      const Real w = depth[j];
+      const bool seen = w > Real(0);
+      uint32_t id;
+      std::memcpy(&id, ids + j, sizeof id);
+      height[i] = seen ? float(Real(1) / w) : kInfinity;
+      out[i] = seen ? id : kNoTriangle;
+    }
   }
+  ctx.hits.triangle.resize(n);
+  ctx.hits.height.resize(n);
 }
 
 template class GradientSpaceGather<float>;

@@ -1,11 +1,21 @@
-// The final gather by gradient-space projection (DESIGN.md 2, 3.1, 7): every
-// triangle is transformed into the gather frame, culled if it lies entirely
+// The final gather by gradient-space projection (DESIGN.md 2, 3, 7): every
+// polygon is transformed into the gather frame, culled if it lies entirely
 // below o's horizon, clipped in 3D to the frustum of the sample window,
-// projected to the gradient plane and rasterised line by line into a
-// per-sample z-buffer of w = 1/h (affine in u, v) and triangle id.
+// projected to the gradient plane and rasterised into a per-sample z-buffer
+// of w = 1/h (affine in u, v) and triangle id: line by line for a
+// line-ordered set (3.1), through a 2D bin grid for a set without order (3.3).
+//
+// The polygons are the scene's triangles, with each pair of coplanar
+// triangles that share an edge and form a convex quad merged into that quad
+// at construction (a mesh of quads costs half as many polygons). A sample
+// inside a quad gets the triangle on its side of the shared diagonal: in
+// gradient space the diagonal is a line, so that is one sign test per covered
+// sample, and the ids are those of the triangles except at float noise on the
+// diagonal. Visibility stays two-sided: nothing is culled for facing away.
 // Templated on the scalar type so a double run can check the float one.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -18,18 +28,29 @@ namespace gspm {
 template <typename Real>
 class GradientSpaceGather final : public Gather {
  public:
-  // Keeps its own copy of the scene's triangles; needs a line-ordered set.
+  // Keeps its own copy of the scene's triangles (merged into quads where it
+  // can); takes line-ordered sets and sets without order.
   GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samples);
 
   std::string_view name() const override;
   void gather(const GatherFrame& frame, GatherContext& ctx) const override;
 
+  // Polygons projected per gather point, and how many of them are merged quads.
+  size_t polygonCount() const { return polygons_.size(); }
+  size_t quadCount() const;
+
  private:
   using V3 = glm::vec<3, Real>;
-  struct Triangle {
-    V3 v0, v1, v2;
-    V3 normal;  // cross(v1 - v0, v2 - v0), not normalised (w = 1/h does not depend on its length)
-    uint32_t id;
+  using Int = std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>;
+
+  // A triangle, or a convex quad of two coplanar triangles A = (P, R_A, Q)
+  // and B = (Q, R_B, P) stored as P, R_A, Q, R_B (diagonal vertex 0 - 2).
+  struct Polygon {
+    V3 normal;            // of triangle A, as Embree forms it
+    uint32_t vertex[4];   // into the vertex arrays
+    uint32_t planeVertex; // triangle A's first vertex: the plane offset is normal . (it - o)
+    uint32_t id[2];       // scene triangles A and B (B = A for a triangle)
+    uint32_t count;       // 3 or 4
   };
   // One line family as flat tables, plus an O(1) position -> line lookup
   // through a bin table over s = p / (warp + |p|).
@@ -37,21 +58,42 @@ class GradientSpaceGather final : public Gather {
     // Per line, padded to whole blocks: position, along-coordinate of its
     // first sample, 1/step (0: uneven), count - 1, first sample index.
     std::vector<Real> position, first, invStep, last;
-    std::vector<std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>> start;
+    std::vector<Int> start;
     std::vector<int32_t> binFirst;  // first line with s >= the bin's start
     Real warp = 1, halfBins = 1;
     int lines = 0;
     bool alongWithinPosition = false;  // every sample has |along| <= |position| (the dome)
+    bool anyUneven = false;
     int lineAtOrAbove(Real p) const;  // first line with position >= p
   };
+  // A set without order: the samples sorted into a size x size grid over
+  // s = p / (warp + |p|) in u and v, row by row (rows: v), and within a row
+  // by column, so that a run of bins of one row is one index range.
+  struct BinGrid {
+    int size = 0;
+    Real warp = 1, halfBins = 1;
+    std::vector<int32_t> start;   // size * size + 1: first internal index of each bin
+    std::vector<Real> u, v;       // per internal index (padded)
+    std::vector<uint32_t> index;  // internal index -> the set's index
+    int binOf(Real p) const;
+  };
+  struct Edges;     // a projected polygon's edges, in one family's coordinates
+  struct Affine {   // value = a * A + b * B + c in a family's (across, along) coordinates
+    Real a, b, c;
+  };
 
-  void rasterize(const Family& fam, const Real* a, const Real* b, int nv, Real aCoef, Real bCoef,
-                 Real cCoef, uint32_t id, Real* depth, uint32_t* ids) const;
+  void rasterize(const Family& fam, const Real* a, const Real* b, int nv, const Affine& depthPlane,
+                 const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
+  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane, const Affine& side,
+                     const uint32_t* id, Real* depth, uint32_t* ids) const;
 
-  std::vector<Triangle> triangles_;
+  std::vector<Polygon> polygons_;
+  std::vector<Real> vx_, vy_, vz_;  // distinct vertex positions (padded to whole blocks)
   Family families_[2];
-  std::vector<Real> along_;     // per sample: its coordinate along its line (v or u)
-  Real wide_ = 0;               // W' = W (1 + 1e-5)
+  std::vector<Real> along_;  // per sample: its coordinate along its line (v or u), padded
+  BinGrid bins_;             // sets without order only
+  bool ordered_ = true;
+  Real wide_ = 0;            // W' = W (1 + 1e-5)
 };
 
 extern template class GradientSpaceGather<float>;

@@ -16,6 +16,9 @@ namespace gspm {
 
 // Most vertices a triangle can have after four clipping planes.
 inline constexpr int kMaxClippedVertices = 7;
+// Most vertices a convex quad can have after them (the gather merges
+// coplanar triangle pairs into quads).
+inline constexpr int kMaxClippedPolygonVertices = 8;
 
 // W' = W (1 + 1e-5): a hair wider than the window, so samples on its border
 // stay inside the clipped polygon.
@@ -24,7 +27,7 @@ Real widenedWindow(Real window) {
   return window * (Real(1) + Real(1e-5));
 }
 
-// Clips the triangle (or convex polygon, count <= 3) in[0..count) against the four planes of window
+// Clips the triangle or convex quad (count <= 4) in[0..count) against the four planes of window
 // `wide` (= W'); writes at most count + 4 vertices to out and returns how
 // many (0 when nothing is left). in and out must not overlap. `planes` may
 // name the planes some vertex is outside of (bit k: plane k in the order
@@ -38,9 +41,10 @@ int clipToSampleWindow(const glm::vec<3, Real>* in, int count, Real wide, glm::v
   // snapped onto it again (otherwise a window corner, cut from far-away
   // vertices, drifts off the corner by their rounding and loses the
   // outermost ring there).
-  V3 bufA[kMaxClippedVertices + 1], bufB[kMaxClippedVertices + 1];
-  unsigned onA[kMaxClippedVertices + 1], onB[kMaxClippedVertices + 1], onOut[kMaxClippedVertices + 1];
-  unsigned onIn[kMaxClippedVertices + 1] = {};
+  V3 bufA[kMaxClippedPolygonVertices + 1], bufB[kMaxClippedPolygonVertices + 1];
+  unsigned onA[kMaxClippedPolygonVertices + 1], onB[kMaxClippedPolygonVertices + 1];
+  unsigned onOut[kMaxClippedPolygonVertices + 1];
+  unsigned onIn[kMaxClippedPolygonVertices + 1] = {};
   const V3* src = in;
   const unsigned* srcOn = onIn;
   int n = count;
