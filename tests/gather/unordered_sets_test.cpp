@@ -1,0 +1,126 @@
+// Sets without line order (DESIGN.md 3.3): the projection gather samples them
+// through its 2D bin grid. An unordered copy of a dome (same positions and
+// weights, no lines) must see what the line-ordered dome sees, and what the
+// rays see.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/error.hpp"
+#include "gather/gather.hpp"
+#include "gather/gather_comparison.hpp"
+#include "gather/gradient_space_gather.hpp"
+#include "gather/sample_set_factory.hpp"
+#include "tests/gather/test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+struct Tally {
+  uint64_t same = 0, total = 0, badHeights = 0, nonFinite = 0;
+  double fraction() const { return total ? double(same) / double(total) : 1.0; }
+};
+
+void compare(const GatherHits& a, const GatherHits& b, double heightTolerance, Tally& t) {
+  ASSERT_EQ(a.triangle.size(), b.triangle.size());
+  ASSERT_EQ(a.height.size(), a.triangle.size());
+  for (size_t i = 0; i < a.triangle.size(); ++i) {
+    ++t.total;
+    for (const GatherHits* h : {&a, &b}) {
+      if (h->triangle[i] != kNoTriangle && !(std::isfinite(h->height[i]) && h->height[i] > 0.0f)) ++t.nonFinite;
+      if (h->triangle[i] == kNoTriangle && h->height[i] != kInfinity) ++t.nonFinite;
+    }
+    if (a.triangle[i] != b.triangle[i]) continue;
+    ++t.same;
+    if (a.triangle[i] == kNoTriangle) continue;
+    const double ha = a.height[i], hb = b.height[i];
+    if (std::abs(ha - hb) > heightTolerance * std::max(ha, hb)) ++t.badHeights;
+  }
+}
+
+std::shared_ptr<const SampleSet> unorderedCopy(const SampleSet& set) {
+  SampleSet::Desc desc;
+  desc.name = "unordered copy of " + set.name();
+  desc.positions = set.positions();
+  desc.weights = set.weights();
+  desc.lines = std::nullopt;
+  return std::make_shared<const SampleSet>(std::move(desc));
+}
+
+class UnorderedSets : public ::testing::TestWithParam<int> {
+ protected:
+  static void SetUpTestSuite() {
+    enableFlushToZero();
+    scene_ = new Scene(test::cornellBox());
+    embree_ = new EmbreeScene(*scene_, 1);
+  }
+  static void TearDownTestSuite() {
+    delete embree_;
+    delete scene_;
+  }
+  static Scene* scene_;
+  static EmbreeScene* embree_;
+};
+Scene* UnorderedSets::scene_ = nullptr;
+EmbreeScene* UnorderedSets::embree_ = nullptr;
+
+TEST_P(UnorderedSets, SameHitsAsTheLinesAndTheRays) {
+  const auto ordered = sampleSetFromSpec("geodesic:" + std::to_string(GetParam()));
+  const auto unordered = unorderedCopy(*ordered);
+  ASSERT_FALSE(unordered->lineOrdered());
+  ASSERT_EQ(unordered->window(), ordered->window());
+  const GradientSpaceGather<float> lines(*scene_, ordered), bins(*scene_, unordered);
+  const auto rays = makeGather("rays", *embree_, unordered);
+  const auto binsDouble = makeGather("projection-double", *embree_, unordered);
+  GatherContext cl, cb, cr, cd;
+  Tally vsLines, vsRays, vsDouble;
+  for (const GatherPoint& p : randomSurfacePoints(*scene_, 300, 7)) {
+    const GatherFrame f = GatherFrame::at(p.x, p.n, scene_->surfaceEpsilon(), p.phi);
+    lines.gather(f, cl);
+    bins.gather(f, cb);
+    rays->gather(f, cr);
+    binsDouble->gather(f, cd);
+    compare(cb.hits, cl.hits, 1e-4, vsLines);  // w summed in another order on horizontal lines
+    compare(cb.hits, cr.hits, 1e-3, vsRays);
+    compare(cb.hits, cd.hits, 1e-4, vsDouble);
+  }
+  // The same inside rule as the vertical lines; horizontal-line samples can
+  // differ from the line path only at float noise on an edge.
+  EXPECT_GE(vsLines.fraction(), 0.99999);
+  EXPECT_EQ(vsLines.badHeights, 0u);
+  EXPECT_GE(vsRays.fraction(), 0.9999);
+  EXPECT_EQ(vsRays.badHeights, 0u);
+  EXPECT_GE(vsDouble.fraction(), 0.9999);
+  EXPECT_EQ(vsLines.nonFinite + vsRays.nonFinite + vsDouble.nonFinite, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dome, UnorderedSets, ::testing::Values(145, 685, 2113));
+
+TEST(UnorderedSetsScene, EmptySceneAndTinySet) {
+  // A set of one sample, and a scene with nothing in it: misses, no crash.
+  enableFlushToZero();
+  Scene empty;
+  empty.finalize();
+  const EmbreeScene embree(empty, 1);
+  SampleSet::Desc desc;
+  desc.name = "one sample";
+  desc.positions = {Vec2(0.0f)};
+  desc.weights = {float(kPi)};
+  const auto one = std::make_shared<const SampleSet>(std::move(desc));
+  const auto g = makeGather("projection", embree, one);
+  GatherContext ctx;
+  g->gather(GatherFrame::at(Vec3(0.0f), Vec3(0, 0, 1), 1e-4f, 0.0f), ctx);
+  ASSERT_EQ(ctx.hits.triangle.size(), 1u);
+  EXPECT_EQ(ctx.hits.triangle[0], kNoTriangle);
+  EXPECT_EQ(ctx.hits.height[0], kInfinity);
+
+  const Scene box = test::cornellBox();
+  const EmbreeScene boxEmbree(box, 1);
+  const auto inBox = makeGather("projection", boxEmbree, one);
+  inBox->gather(GatherFrame::at(Vec3(278, 1, 280), Vec3(0, 1, 0), box.surfaceEpsilon(), 0.3f), ctx);
+  ASSERT_EQ(ctx.hits.triangle.size(), 1u);
+  EXPECT_NE(ctx.hits.triangle[0], kNoTriangle);  // straight up from the floor: the light or the ceiling
+}
+
+}  // namespace
+}  // namespace gspm
