@@ -2,6 +2,7 @@
 # precomputed irradiance and the "photon" integrator (issue 3).
 add_library(gspm_photon
   pass_plan.cpp
+  photon_gather_radiance.cpp
   photon_integrator.cpp
   photon_map.cpp
   photon_tracer.cpp

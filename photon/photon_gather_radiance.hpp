@@ -17,13 +17,10 @@ class PhotonMapRadiance final : public HitRadiance {
                  Rng&) const override {
     return lookup_.outgoing(triangle, point, towardOrigin);
   }
+  // Per sample only an affine map and a bilinear read: each triangle's atlas
+  // mapping is set up once per gather point (RadianceLookup::GatherView).
   Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
-                   Rng&) const override {
-    // The lookup only needs the side of the surface: -direction points back to o.
-    return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
-      return lookup_.outgoing(h.triangle, h.point, -h.direction);
-    });
-  }
+                   Rng&) const override;
 
  private:
   const RadianceLookup& lookup_;

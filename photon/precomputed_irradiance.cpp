@@ -43,6 +43,30 @@ bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, float maxRadiu
   return true;
 }
 
+RadianceLookup::GatherView RadianceLookup::viewFrom(uint32_t triangle, const Vec3& origin,
+                                                   const Frame& frame) const {
+  const Tri& t = tris_[triangle];
+  GatherView g;
+  if (t.resolution == 0) return g;
+  const float fr = static_cast<float>(t.resolution);
+  const Vec3 d = origin - t.origin;
+  // The same mapping as irradianceAt: x = b1 res - 1/2 with b1 = dot(y - v0, dual1).
+  g.cx = fr * glm::dot(d, t.dual1);
+  g.ax = fr * glm::dot(frame.t, t.dual1);
+  g.bx = fr * glm::dot(frame.b, t.dual1);
+  g.gx = fr * glm::dot(frame.n, t.dual1);
+  g.cy = fr * glm::dot(d, t.dual2);
+  g.ay = fr * glm::dot(frame.t, t.dual2);
+  g.by = fr * glm::dot(frame.b, t.dual2);
+  g.gy = fr * glm::dot(frame.n, t.dual2);
+  g.res = static_cast<int>(t.resolution);
+  g.maxCoord = std::nextafter(fr, 0.0f);  // int(maxCoord) = res - 1
+  const uint32_t side = glm::dot(d, t.normal) >= 0.0f ? 0u : t.resolution * t.resolution;
+  g.texels = texels_.data() + t.offset + side;
+  g.albedoOverPi = t.albedoOverPi;
+  return g;
+}
+
 void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
                            float searchRadius, float normalCosine) {
   constexpr uint32_t kMaxResolution = 64;

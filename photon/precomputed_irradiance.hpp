@@ -48,6 +48,7 @@ class RadianceLookup {
              float searchRadius, float normalCosine);
 
   bool empty() const { return tris_.empty(); }
+  size_t triangleCount() const { return tris_.size(); }
   // Outgoing radiance albedo/pi * E at a point of triangle `triangle` seen
   // from the side of `normal` (the face normal turned toward the viewer).
   // Zero for non-diffuse triangles: a mirror's or glass's Lo is not a
@@ -61,6 +62,29 @@ class RadianceLookup {
     const Tri& t = tris_[triangle];
     if (t.resolution == 0) return Color(0.0f);
     return irradianceAt(t, point, normal);
+  }
+
+  // One triangle's atlas as seen from a gather origin o with frame (t, b, n).
+  // A hit at height h along the local direction (u, v, 1) has texel
+  // coordinates x = cx + h (ax u + bx v + gx), y likewise: no 3D point and
+  // no side test per sample, only per triangle and gather point.
+  struct GatherView {
+    float cx = 0, ax = 0, bx = 0, gx = 0, cy = 0, ay = 0, by = 0, gy = 0;
+    float maxCoord = 0;             // res - 1
+    int res = 0;                    // 0: not diffuse, Lo = 0
+    const Color* texels = nullptr;  // the side that faces o
+    Color albedoOverPi{0.0f};
+  };
+  GatherView viewFrom(uint32_t triangle, const Vec3& origin, const Frame& frame) const;
+  // Lo toward o of a hit at (u, v) and height h, from the nearest texel: the
+  // gather averages thousands of these, so a bilinear read (4 loads, twice
+  // the cost) bought nothing measurable (mean relative difference against
+  // the path-traced Cornell box 0.04354 nearest, 0.04346 bilinear).
+  static Color outgoing(const GatherView& g, float u, float v, float h) {
+    const float x = std::clamp(g.cx + h * (g.ax * u + g.bx * v + g.gx), 0.0f, g.maxCoord);
+    const float y = std::clamp(g.cy + h * (g.ay * u + g.by * v + g.gy), 0.0f, g.maxCoord);
+    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+    return g.albedoOverPi * g.texels[yi * g.res + xi];
   }
 
   size_t texelCount() const { return texels_.size(); }
