@@ -92,14 +92,22 @@ TEST(Cli, RenderWritesExrPngAndStats) {
 
 TEST(Cli, ThreadCountDoesNotChangeTheImage) {
   const fs::path d = scratch("threads");
-  for (int t : {1, 2}) {
-    const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 2 --resolution 40x40 -q --threads " +
-                       std::to_string(t) + " -o " + (d / ("t" + std::to_string(t) + ".exr")).string());
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The path tracer, and photon mapping with each final gather (photon map,
+  // atlas and gather rotations all come from per-index streams).
+  for (const std::string integrator :
+       {"--integrator path", "--integrator photon --photons 20000 --gather projection",
+        "--integrator photon --photons 20000 --gather rays"}) {
+    for (int t : {1, 2}) {
+      const CommandRun r = gspm("render scenes/cornell-box.json " + integrator +
+                                " --spp 2 --resolution 40x40 -q --threads " + std::to_string(t) + " -o " +
+                                (d / ("t" + std::to_string(t) + ".exr")).string());
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const Image a = readImage((d / "t1.exr").string()), b = readImage((d / "t2.exr").string());
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+      ASSERT_EQ(a.pixels[i], b.pixels[i]) << integrator << ": pixel " << i;
   }
-  const Image a = readImage((d / "t1.exr").string()), b = readImage((d / "t2.exr").string());
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
 }
 
 TEST(Cli, SceneWithoutLightRendersBlackWithAWarning) {
