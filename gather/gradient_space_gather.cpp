@@ -7,6 +7,8 @@
 #include <map>
 #include <tuple>
 
+#include <immintrin.h>
+
 #include "engine/error.hpp"
 #include "gather/sample_window_clip.hpp"
 
@@ -66,6 +68,20 @@ template <typename I>
 I32 mask32(const I& m) {
   if constexpr (sizeof(I) == sizeof(I32)) return m;
   else return __builtin_convertvector(m, I32);
+}
+
+// Bit q set where lane q of the mask is true.
+template <typename I>
+unsigned laneBits(const I& m) {
+  if constexpr (sizeof(I) == 32 && sizeof(m[0]) == 4) {
+    __m256i x;
+    std::memcpy(&x, &m, sizeof x);
+    return unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(x)));
+  } else {
+    unsigned bits = 0u;
+    for (int q = 0; q < kBlock; ++q) bits |= unsigned(m[q] != 0) << q;
+    return bits;
+  }
 }
 
 template <typename Real>
@@ -436,13 +452,15 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       const I start = load<I>(fam.start.data() + jb);
       const I s0 = ok ? start + i0 : start - start + 1;
       const I s1 = ok ? start + i1 : start - start;
-      const int n = std::min(range[1] - jb, kBlock);
-      for (int q = 0; q < n; ++q) {
+      // Only the lines with samples to test (uneven lines: every non-empty
+      // one, for the binary search below), as a bit mask.
+      const I live = (lanes < Real(range[1] - jb)) & (fam.anyUneven ? nonEmpty : (s0 <= s1));
+      for (unsigned bits = laneBits(live); bits != 0u; bits &= bits - 1u) {
+        const int q = __builtin_ctz(bits);
         Int i = s0[q], iEnd = s1[q];
         if (fam.anyUneven) {
           const int j = jb + q;
           if (!(fam.invStep[size_t(j)] > Real(0))) {  // uneven line: binary search of its sorted coordinates
-            if (!nonEmpty[q]) continue;
             const Real* begin = along + fam.start[size_t(j)];
             const Real* end = begin + Int(fam.last[size_t(j)]) + 1;
             i = fam.start[size_t(j)] + Int(std::lower_bound(begin, end, l[q]) - begin);
