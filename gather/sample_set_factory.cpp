@@ -74,7 +74,7 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
       else if (value == "plain") p.weights = DomeWeights::Plain;
       else bad(spec, "weights must be exact or plain");
     } else {
-      bad(spec, "unknown option \"" + key + "\" (options: n, a, weights)");
+      bad(spec, "unknown option \"" + key + "\" (options: n, a, weights, order)");
     }
   }
   if (count) {
@@ -185,7 +185,7 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std
 
 std::string sampleSetSpecHelp() {
   return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain; sillion-puech:<count> (the nearest "
+         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=lines|bins; sillion-puech:<count> (the nearest "
          "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option ,weights=exact|plain; random:<count> and "
          "poisson:<count>, option ,seed=<seed>";
 }
@@ -199,8 +199,26 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   // The one table of kinds.
   ParsedSpec parsed;
   if (kind == "geodesic") {
-    const GeodesicDomeParams params = parseGeodesic(spec, args);
-    parsed = {geodesicDomeName(params), [params] { return makeGeodesicDome(params); }};
+    // order=bins drops the line structure: the same samples and weights,
+    // sampled through the projection's 2D bin grid (measured faster at 145).
+    std::vector<std::string> domeArgs;
+    bool bins = false;
+    for (const std::string& arg : args) {
+      if (arg.rfind("order=", 0) != 0) {
+        domeArgs.push_back(arg);
+        continue;
+      }
+      const std::string order = arg.substr(6);
+      if (order != "lines" && order != "bins") bad(spec, "order must be lines or bins");
+      bins = order == "bins";
+    }
+    const GeodesicDomeParams params = parseGeodesic(spec, domeArgs);
+    const std::string name = geodesicDomeName(params) + (bins ? ",order=bins" : "");
+    parsed = {name, [params, bins, name] {
+                SampleSet dome = makeGeodesicDome(params);
+                if (!bins) return dome;
+                return SampleSet(SampleSet::Desc{name, dome.positions(), dome.weights(), std::nullopt});
+              }};
   } else if (kind == "sillion-puech") {
     parsed = parseSillionPuech(spec, args);
   } else if (kind == "random") {
