@@ -185,7 +185,7 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std
 
 std::string sampleSetSpecHelp() {
   return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=lines|bins; sillion-puech:<count> (the nearest "
+         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=auto|lines|bins (auto: bins up to 365 samples); sillion-puech:<count> (the nearest "
          "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option ,weights=exact|plain; random:<count> and "
          "poisson:<count>, option ,seed=<seed>";
 }
@@ -200,19 +200,23 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   ParsedSpec parsed;
   if (kind == "geodesic") {
     // order=bins drops the line structure: the same samples and weights,
-    // sampled through the projection's 2D bin grid (measured faster at 145).
+    // sampled through the projection's 2D bin grid. Measured on the Cornell
+    // box (gspm compare, one thread): bins 2.8 us vs lines 4.6 us at 145,
+    // even at 365, lines ahead from 685 (6.1 vs 8.0) to 2113 (7.5 vs 12.6).
+    // So the default, order=auto, is bins up to 365 samples, lines above.
     std::vector<std::string> domeArgs;
-    bool bins = false;
+    std::string order = "auto";
     for (const std::string& arg : args) {
       if (arg.rfind("order=", 0) != 0) {
         domeArgs.push_back(arg);
         continue;
       }
-      const std::string order = arg.substr(6);
-      if (order != "lines" && order != "bins") bad(spec, "order must be lines or bins");
-      bins = order == "bins";
+      order = arg.substr(6);
+      if (order != "lines" && order != "bins" && order != "auto")
+        bad(spec, "order must be auto, lines or bins");
     }
     const GeodesicDomeParams params = parseGeodesic(spec, domeArgs);
+    const bool bins = order == "bins" || (order == "auto" && geodesicDomeCount(params.frequency) <= 365);
     const std::string name = geodesicDomeName(params) + (bins ? ",order=bins" : "");
     parsed = {name, [params, bins, name] {
                 SampleSet dome = makeGeodesicDome(params);

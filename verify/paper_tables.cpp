@@ -44,8 +44,11 @@ struct Scheme {
   std::string spec(int count, uint64_t seed) const {
     const std::string n = std::to_string(count);
     if (scheme == "random" || scheme == "poisson") return scheme + ":" + n + ",seed=" + std::to_string(seed);
-    if (weights == "plain") return scheme + ":" + n + ",weights=plain";
-    return scheme + ":" + n;
+    // The dome by lines, the paper's ordered sampling (the default order=auto
+    // would take the bin grid at 145 and 365).
+    const std::string order = scheme == "geodesic" ? ",order=lines" : "";
+    if (weights == "plain") return scheme + ":" + n + ",weights=plain" + order;
+    return scheme + ":" + n + order;
   }
 };
 
