@@ -2,9 +2,8 @@
 // and returns the function that runs it once the flags are parsed.
 #pragma once
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace gspm::app {
 

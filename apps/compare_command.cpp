@@ -57,11 +57,13 @@ void printComparison(const GatherComparison& c, const std::string& radianceName)
     std::printf("irradiance relative difference, %s:  mean %.3g  p99 %.3g  max %.3g\n",
                 radianceName.c_str(), c.radiance->mean, c.radiance->p99, c.radiance->max);
   std::printf("non-finite   %llu\n", static_cast<unsigned long long>(c.nonFinite));
-  std::printf("us per point (one thread)   projection %8.2f   rays %8.2f   speedup %6.2fx  (visibility)\n",
-              c.usProjection, c.usRays, c.speedup());
-  std::printf("                            projection %8.2f   rays %8.2f   speedup %6.2fx  (with %s)\n",
-              c.usProjectionWithRadiance, c.usRaysWithRadiance, c.speedupWithRadiance(),
-              radianceName.c_str());
+  std::printf(
+      "us per point (one thread)   projection %8.2f   rays %8.2f   speedup %6.2fx  (visibility)\n",
+      c.usProjection, c.usRays, c.speedup());
+  std::printf(
+      "                            projection %8.2f   rays %8.2f   speedup %6.2fx  (with %s)\n",
+      c.usProjectionWithRadiance, c.usRaysWithRadiance, c.speedupWithRadiance(),
+      radianceName.c_str());
 }
 
 // Renders the scene with the photon integrator and each gather, and writes
@@ -93,13 +95,15 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     diff.pixels[p] = glm::abs(images[0].pixels[p] - images[1].pixels[p]);
     peak = std::max(peak, maxComponent(diff.pixels[p]));
   }
-  for (size_t p = 0; p < diff.pixels.size(); ++p) shown.pixels[p] = diff.pixels[p] / std::max(peak, 1e-30f);
+  for (size_t p = 0; p < diff.pixels.size(); ++p)
+    shown.pixels[p] = diff.pixels[p] / std::max(peak, 1e-30f);
   writeExr(stem + "-diff.exr", diff, {{"what", "|projection - rays|"}});
   writePng(stem + "-diff.png", shown);
   const ImageError e = compareImages(images[0], images[1]);
-  std::printf("images       %s-{projection,rays,diff}.{exr,png}: mean relative difference %.3g, "
-              "rmse %.3g, peak |difference| %.3g\n",
-              stem.c_str(), e.meanRelDiff, e.rmse, static_cast<double>(peak));
+  std::printf(
+      "images       %s-{projection,rays,diff}.{exr,png}: mean relative difference %.3g, "
+      "rmse %.3g, peak |difference| %.3g\n",
+      stem.c_str(), e.meanRelDiff, e.rmse, static_cast<double>(peak));
 }
 
 int runCompare(CompareArgs& a) {
@@ -119,7 +123,8 @@ int runCompare(CompareArgs& a) {
     const auto px = pixelPoints(scene, embree, scene.settings.seed);
     points.insert(points.end(), px.begin(), px.end());
   }
-  if (points.empty()) throw InputError(a.scene, "/shapes", "the scene has no diffuse surface to gather at");
+  if (points.empty())
+    throw InputError(a.scene, "/shapes", "the scene has no diffuse surface to gather at");
 
   // The radiance gathered at the hits (emission-only is always compared too).
   std::unique_ptr<PhotonIntegrator> photons;

@@ -15,10 +15,9 @@ int main(int argc, char** argv) {
       "Run `gspm <command> --help` for the flags of a command."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gspm 0.1.0");
-  std::vector<gspm::app::Command> commands = {gspm::app::addRenderCommand(app),
-                                             gspm::app::addCompareCommand(app),
-                                             gspm::app::addStabilityCommand(app),
-                                             gspm::app::addTablesCommand(app)};
+  std::vector<gspm::app::Command> commands = {
+      gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
+      gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -19,7 +19,9 @@ namespace gspm::app {
 namespace {
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+extern "C" void onInterrupt(int) {
+  gInterrupted.store(true);
+}
 
 struct RenderArgs {
   std::string scene;
@@ -38,7 +40,8 @@ void checkOutputPath(const std::string& path, const std::string& flag) {
   const std::filesystem::path p(path);
   const std::string ext = p.extension().string();
   if (flag == "-o" && ext != ".exr" && ext != ".png")
-    throw InputError(flag, "", "output must end in .exr or .png (both are written), got '" + path + "'");
+    throw InputError(flag, "",
+                     "output must end in .exr or .png (both are written), got '" + path + "'");
   const auto dir = p.parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw InputError(flag, "", "directory '" + dir.string() + "' does not exist");
@@ -71,13 +74,15 @@ int runRender(RenderArgs& a) {
       throw InputError("--reference", "", e.what());
     }
     if (reference->width != width || reference->height != height)
-      throw InputError("--reference", "", a.reference + " is " + std::to_string(reference->width) + "x" +
-                                              std::to_string(reference->height) + ", the render is " +
-                                              std::to_string(width) + "x" + std::to_string(height));
+      throw InputError("--reference", "",
+                       a.reference + " is " + std::to_string(reference->width) + "x" +
+                           std::to_string(reference->height) + ", the render is " +
+                           std::to_string(width) + "x" + std::to_string(height));
   }
   const bool log = !a.flags.quiet;
   if (!scene.hasEmitters())
-    std::fprintf(stderr, "gspm: warning: %s has no light (no emissive material): the image is black\n",
+    std::fprintf(stderr,
+                 "gspm: warning: %s has no light (no emissive material): the image is black\n",
                  a.scene.c_str());
 
   const int threads = effectiveThreads(a.flags.threads);
@@ -109,7 +114,8 @@ int runRender(RenderArgs& a) {
   std::signal(SIGINT, previous);
   integrator->report(stats);
 
-  if (defaultOut) std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
+  if (defaultOut)
+    std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ImageMetadata meta = {{"scene", a.scene},
                         {"integrator", integrator->name()},
@@ -124,7 +130,8 @@ int runRender(RenderArgs& a) {
     StageTimer t(stats, "write");
     written = writeExrAndPng(a.output, result.image, meta);
   }
-  stats.addTime("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  stats.addTime("total",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   (void)total;
   if (!a.statsPath.empty()) {
     nlohmann::json j = stats.toJson();
@@ -138,14 +145,17 @@ int runRender(RenderArgs& a) {
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
     if (reference) {
       const ImageError e = compareImages(result.image, *reference);
-      j["error"] = {{"reference", a.reference}, {"rmse", e.rmse}, {"rel_mse", e.relMse},
+      j["error"] = {{"reference", a.reference},
+                    {"rmse", e.rmse},
+                    {"rel_mse", e.relMse},
                     {"mean_rel_diff", e.meanRelDiff}};
     }
     writeTextAtomically(a.statsPath, j.dump(2) + "\n");
   }
   if (log && reference) {
     const ImageError e = compareImages(result.image, *reference);
-    std::fprintf(stderr, "gspm: against %s: rmse %.4g, relative mse %.4g, mean relative difference %.4g\n",
+    std::fprintf(stderr,
+                 "gspm: against %s: rmse %.4g, relative mse %.4g, mean relative difference %.4g\n",
                  a.reference.c_str(), e.rmse, e.relMse, e.meanRelDiff);
   }
   if (log)
@@ -169,7 +179,8 @@ Command addRenderCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output,
                   "output image; FILE.exr and FILE.png are both written (default out/<scene>.exr)");
-  cmd->add_option("--stats", args->statsPath, "write run statistics (times, passes, settings) as JSON");
+  cmd->add_option("--stats", args->statsPath,
+                  "write run statistics (times, passes, settings) as JSON");
   cmd->add_option("--reference", args->reference,
                   "score the render against this image (EXR of the same size, e.g. a path-traced "
                   "render): errors go to the log and to --stats under \"error\"");

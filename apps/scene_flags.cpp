@@ -17,10 +17,13 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
   {
     cmd.add_option("--spp", f.spp, "samples per pixel (overrides the scene's render.spp)")
         ->check(CLI::Range(1, 1 << 20));
-    cmd.add_option("--resolution", f.resolution, "image size WxH, e.g. 512x512 (overrides the camera)");
+    cmd.add_option("--resolution", f.resolution,
+                   "image size WxH, e.g. 512x512 (overrides the camera)");
   }
-  cmd.add_option("--seed", f.seed, "random seed; the same seed gives the same image for any --threads");
-  cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  cmd.add_option("--seed", f.seed,
+                 "random seed; the same seed gives the same image for any --threads");
+  cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
+      ->check(CLI::Range(0, 1024));
   cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
   cmd.add_option("--indirect", f.indirect,
                  "photon integrator's indirect light: photons, single-bounce (gather direct light "
@@ -30,12 +33,15 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
                  "final gather: projection (gradient space, default), rays (Embree, same "
                  "directions) or none (read the global photon map directly)")
       ->check(CLI::IsMember({"projection", "rays", "none"}));
-  cmd.add_option("--samples", f.samples,
-                 "gather sample set, e.g. geodesic:2113 or geodesic:n=33 (145, 365, 685, 1301, 2113)");
-  cmd.add_option("--photons", f.photons, "photons emitted for the global map")->check(CLI::Range(int64_t(0), int64_t(1) << 34));
+  cmd.add_option(
+      "--samples", f.samples,
+      "gather sample set, e.g. geodesic:2113 or geodesic:n=33 (145, 365, 685, 1301, 2113)");
+  cmd.add_option("--photons", f.photons, "photons emitted for the global map")
+      ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
   cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")
       ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
-  cmd.add_option("--k", f.k, "photons per density estimate (k nearest)")->check(CLI::Range(1, 100000));
+  cmd.add_option("--k", f.k, "photons per density estimate (k nearest)")
+      ->check(CLI::Range(1, 100000));
   cmd.add_option("--max-radius", f.maxRadius,
                  "largest photon search radius in scene units (0 = relative to the scene size)")
       ->check(CLI::Range(0.0f, 3.4e38f));
@@ -62,7 +68,8 @@ std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
     static const std::regex wxh(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
     std::smatch m;
     if (!std::regex_match(*f.resolution, m, wxh))
-      throw InputError("--resolution", "", "expected WxH such as 512x512, got '" + *f.resolution + "'");
+      throw InputError("--resolution", "",
+                       "expected WxH such as 512x512, got '" + *f.resolution + "'");
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     if (w < 1 || h < 1 || w > 16384 || h > 16384)
       throw InputError("--resolution", "", "width and height must be in 1..16384");

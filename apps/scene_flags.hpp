@@ -2,10 +2,9 @@
 // that loads a scene, and the checks that turn bad values into input errors.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "engine/scene.hpp"
 

@@ -31,11 +31,13 @@ int runStability(StabilityArgs& a) {
   if (!a.quiet) std::fputs(table.c_str(), stdout);
   size_t failed = 0;
   for (const StabilityRow& r : report.rows) failed += !r.ok;
-  std::printf("%s: %zu rows, %zu failed, samples %s, %.1f s\n", report.allOk() ? "stable" : "UNSTABLE",
-              report.rows.size(), failed, report.samples.c_str(), report.seconds);
+  std::printf("%s: %zu rows, %zu failed, samples %s, %.1f s\n",
+              report.allOk() ? "stable" : "UNSTABLE", report.rows.size(), failed,
+              report.samples.c_str(), report.seconds);
   if (a.quiet && failed)
     for (const StabilityRow& r : report.rows)
-      if (!r.ok) std::printf("FAIL %s / %s: %s\n", r.caseName.c_str(), r.method.c_str(), r.note.c_str());
+      if (!r.ok)
+        std::printf("FAIL %s / %s: %s\n", r.caseName.c_str(), r.method.c_str(), r.note.c_str());
   if (!a.jsonPath.empty()) writeTextAtomically(a.jsonPath, toJson(report).dump(2) + "\n");
   return report.allOk() ? 0 : 1;
 }
@@ -45,12 +47,13 @@ int runStability(StabilityArgs& a) {
 Command addStabilityCommand(CLI::App& app) {
   auto args = std::make_shared<StabilityArgs>();
   args->suite.cases.scenesDir = defaultScenesDir();
-  CLI::App* cmd = app.add_subcommand(
-      "stability",
-      "run the numerical stability suite: extreme cases through projection (float, double), rays and "
-      "Lambert's formula; exit code 1 if any verdict fails");
+  CLI::App* cmd = app.add_subcommand("stability",
+                                     "run the numerical stability suite: extreme cases through "
+                                     "projection (float, double), rays and "
+                                     "Lambert's formula; exit code 1 if any verdict fails");
   cmd->add_option("--json", args->jsonPath, "write the rows as JSON");
-  cmd->add_option("--samples", args->suite.samples, "sample set of the gathers (default geodesic:2113)");
+  cmd->add_option("--samples", args->suite.samples,
+                  "sample set of the gathers (default geodesic:2113)");
   cmd->add_option("--points", args->suite.cases.pointsPerCase,
                   "random points per case, on top of the designed ones (default 48)")
       ->check(CLI::Range(size_t(1), size_t(100000)));

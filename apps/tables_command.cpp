@@ -40,27 +40,35 @@ int runTables(TablesArgs& a) {
 Command addTablesCommand(CLI::App& app) {
   auto args = std::make_shared<TablesArgs>();
   args->tables.scenesDir = defaultScenesDir();
-  CLI::App* cmd = app.add_subcommand(
-      "tables",
-      "measure the paper's Table 1 (noise of random, Poisson, Sillion & Puech and geodesic samples on the "
-      "Figure 6 scene, with the RMSE against Lambert's exact irradiance) and Table 2 (sampling time per "
-      "gather point on the Cornell box, projection and rays); prints Markdown");
+  CLI::App* cmd =
+      app.add_subcommand("tables",
+                         "measure the paper's Table 1 (noise of random, Poisson, Sillion & Puech "
+                         "and geodesic samples on the "
+                         "Figure 6 scene, with the RMSE against Lambert's exact irradiance) and "
+                         "Table 2 (sampling time per "
+                         "gather point on the Cornell box, projection and rays); prints Markdown");
   cmd->add_option("--json", args->jsonPath, "write the rows as JSON");
   cmd->add_option("--table", args->only, "run only table 1 or 2")->check(CLI::IsMember({"1", "2"}));
   cmd->add_option("--resolution", args->tables.resolution,
                   "Table 1: gather points per side of the frame (default 128)")
       ->check(CLI::Range(4, 4096));
   cmd->add_option("--gather", args->tables.table1Gather,
-                  "Table 1's gather: auto (projection where it takes the set, else rays), projection or rays")
+                  "Table 1's gather: auto (projection where it takes the set, else rays), "
+                  "projection or rays")
       ->check(CLI::IsMember({"auto", "projection", "rays"}));
-  cmd->add_option("--points", args->tables.table2Points, "Table 2: Cornell-box gather points (default 4000)")
+  cmd->add_option("--points", args->tables.table2Points,
+                  "Table 2: Cornell-box gather points (default 4000)")
       ->check(CLI::Range(size_t(1), size_t(10000000)));
-  cmd->add_option("--repeats", args->tables.table2Repeats, "Table 2: timed passes, the fastest counts (default 5)")
+  cmd->add_option("--repeats", args->tables.table2Repeats,
+                  "Table 2: timed passes, the fastest counts (default 5)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", args->tables.seed, "seed of the rotations, the points and the random sets (default 1)");
-  cmd->add_option("--images", args->tables.imagesDir,
-                  "write Table 1's intensity images (PNG, one per scheme and count, and a montage) here");
-  cmd->add_option("--scenes", args->tables.scenesDir, "the repository's scenes/ folder")->capture_default_str();
+  cmd->add_option("--seed", args->tables.seed,
+                  "seed of the rotations, the points and the random sets (default 1)");
+  cmd->add_option(
+      "--images", args->tables.imagesDir,
+      "write Table 1's intensity images (PNG, one per scheme and count, and a montage) here");
+  cmd->add_option("--scenes", args->tables.scenesDir, "the repository's scenes/ folder")
+      ->capture_default_str();
   return {cmd, [args] { return runTables(*args); }};
 }
 

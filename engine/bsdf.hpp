@@ -10,14 +10,16 @@
 namespace gspm {
 
 struct BsdfSample {
-  Vec3 wi{0.0f};        // unit direction the path continues in
-  Color weight{0.0f};   // f * |cos| / pdf
+  Vec3 wi{0.0f};       // unit direction the path continues in
+  Color weight{0.0f};  // f * |cos| / pdf
   bool specular = false;
   bool valid = false;
 };
 
 // Diffuse BRDF value (albedo / pi) for diffuse-like materials, 0 otherwise.
-inline Color diffuseBrdf(const Material& m) { return m.isDiffuse() ? m.albedo * kInvPi : Color(0.0f); }
+inline Color diffuseBrdf(const Material& m) {
+  return m.isDiffuse() ? m.albedo * kInvPi : Color(0.0f);
+}
 
 BsdfSample sampleBsdf(const SurfaceHit& s, Rng& rng);
 

@@ -61,17 +61,17 @@ EmbreeScene::EmbreeScene(const Scene& scene, int buildThreads)
 
   if (scene.triangleCount() > 0) {
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* verts = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        scene.positions.size()));
+    auto* verts = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                              RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                              scene.positions.size()));
     for (size_t i = 0; i < scene.positions.size(); ++i) {
       verts[3 * i + 0] = scene.positions[i].x;
       verts[3 * i + 1] = scene.positions[i].y;
       verts[3 * i + 2] = scene.positions[i].z;
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        scene.triangleCount()));
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), scene.triangleCount()));
     for (size_t i = 0; i < scene.triangleCount(); ++i) {
       idx[3 * i + 0] = scene.triangles[i].x;
       idx[3 * i + 1] = scene.triangles[i].y;

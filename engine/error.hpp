@@ -52,18 +52,18 @@ class InternalError : public std::logic_error {
 }  // namespace gspm
 
 // CHECK-style assertions that print both operands. GSPM_DCHECK is debug-only.
-#define GSPM_CHECK(cond)                                                              \
-  do {                                                                                \
-    if (!(cond))                                                                      \
+#define GSPM_CHECK(cond)                                                                   \
+  do {                                                                                     \
+    if (!(cond))                                                                           \
       throw ::gspm::InternalError(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
-                                  ": check failed: " #cond);                          \
+                                  ": check failed: " #cond);                               \
   } while (0)
-#define GSPM_CHECK_OP(a, op, b)                                                           \
-  do {                                                                                    \
-    if (!((a)op(b)))                                                                      \
-      throw ::gspm::InternalError(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
-                                  ": check failed: " #a " " #op " " #b " (" +             \
-                                  std::to_string(a) + " vs " + std::to_string(b) + ")");  \
+#define GSPM_CHECK_OP(a, op, b)                                                                   \
+  do {                                                                                            \
+    if (!((a)op(b)))                                                                              \
+      throw ::gspm::InternalError(std::string(__FILE__) + ":" + std::to_string(__LINE__) +        \
+                                  ": check failed: " #a " " #op " " #b " (" + std::to_string(a) + \
+                                  " vs " + std::to_string(b) + ")");                              \
   } while (0)
 #ifdef GSPM_DEBUG_CHECKS
 #define GSPM_DCHECK(cond) GSPM_CHECK(cond)

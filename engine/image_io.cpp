@@ -12,8 +12,8 @@ std::string temporaryPathFor(const std::string& path) {
   // Same directory (rename must not cross file systems), same extension (OIIO
   // picks the format by it), hidden, and unique per process.
   const std::filesystem::path p(path);
-  const std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                           p.extension().string();
+  const std::string name =
+      "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
   return (p.parent_path() / name).string();
 }
 

@@ -1,12 +1,12 @@
 // writeAtomically: template part of image_io.hpp.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace gspm {
 

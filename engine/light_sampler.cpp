@@ -4,7 +4,8 @@
 
 namespace gspm {
 
-LightSampler::LightSampler(const Scene& scene) : scene_(scene), pmfByTri_(scene.triangleCount(), 0.0f) {
+LightSampler::LightSampler(const Scene& scene)
+    : scene_(scene), pmfByTri_(scene.triangleCount(), 0.0f) {
   std::vector<double> weight;
   double total = 0.0;
   for (uint32_t t = 0; t < scene.triangleCount(); ++t) {

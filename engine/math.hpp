@@ -3,9 +3,8 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
-
 #include <glm/glm.hpp>
+#include <limits>
 
 namespace gspm {
 
@@ -25,8 +24,12 @@ struct Ray {
   float tfar = kInfinity;
 };
 
-inline float luminance(const Color& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-inline float maxComponent(const Color& c) { return std::max(c.r, std::max(c.g, c.b)); }
+inline float luminance(const Color& c) {
+  return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
+inline float maxComponent(const Color& c) {
+  return std::max(c.r, std::max(c.g, c.b));
+}
 inline bool isFinite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -9,7 +9,10 @@ namespace gspm {
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                        int maxDepth)
-    : scene_(scene), embree_(embree), lights_(lights), maxDepth_(maxDepth),
+    : scene_(scene),
+      embree_(embree),
+      lights_(lights),
+      maxDepth_(maxDepth),
       eps_(scene.surfaceEpsilon()) {}
 
 void PathTracer::prepare(RenderStats& stats) {

@@ -15,7 +15,13 @@ inline uint64_t mix64(uint64_t x) {  // splitmix64 finaliser
 }
 
 // What a stream is for, so that two purposes never share numbers.
-enum class RngDomain : uint64_t { Pixel = 1, Photon = 2, CausticPhoton = 3, GatherPoints = 4, Test = 5 };
+enum class RngDomain : uint64_t {
+  Pixel = 1,
+  Photon = 2,
+  CausticPhoton = 3,
+  GatherPoints = 4,
+  Test = 5
+};
 
 // PCG32 (O'Neill 2014): small state, good statistics, cheap to seed per index.
 class Rng {
@@ -42,7 +48,9 @@ class Rng {
     const uint64_t hi = next(), lo = next();
     return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
   }
-  uint32_t below(uint32_t n) { return static_cast<uint32_t>((static_cast<uint64_t>(next()) * n) >> 32); }
+  uint32_t below(uint32_t n) {
+    return static_cast<uint32_t>((static_cast<uint64_t>(next()) * n) >> 32);
+  }
 
  private:
   uint64_t state_ = 0;

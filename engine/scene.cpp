@@ -22,10 +22,12 @@ void Scene::finalize() {
   for (const Vec3& p : positions) bounds.extend(p);
   for (size_t i = 0; i < triangles.size(); ++i) {
     // Double precision: slivers and huge coordinates lose the normal in float.
-    const glm::dvec3 a(vertex(uint32_t(i), 0)), b(vertex(uint32_t(i), 1)), c(vertex(uint32_t(i), 2));
+    const glm::dvec3 a(vertex(uint32_t(i), 0)), b(vertex(uint32_t(i), 1)),
+        c(vertex(uint32_t(i), 2));
     const glm::dvec3 cr = glm::cross(b - a, c - a);
     const double len = glm::length(cr);
-    triangleArea[i] = static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
+    triangleArea[i] =
+        static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
     faceNormal[i] = len > 0.0 ? Vec3(cr / len) : Vec3(0.0f, 0.0f, 1.0f);
   }
 }

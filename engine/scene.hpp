@@ -22,9 +22,14 @@ struct Material {
   Color radiance{0.0f};  // emitted radiance (Emissive only), front side only
   float ior = 1.5f;      // Dielectric only
 
-  bool isSpecular() const { return type == MaterialType::Mirror || type == MaterialType::Dielectric; }
-  bool isEmissive() const { return type == MaterialType::Emissive && maxComponent(radiance) > 0.0f; }
-  // Surfaces where light is stored and gathered (diffuse reflection; emitters reflect diffusely too).
+  bool isSpecular() const {
+    return type == MaterialType::Mirror || type == MaterialType::Dielectric;
+  }
+  bool isEmissive() const {
+    return type == MaterialType::Emissive && maxComponent(radiance) > 0.0f;
+  }
+  // Surfaces where light is stored and gathered (diffuse reflection; emitters reflect diffusely
+  // too).
   bool isDiffuse() const { return type == MaterialType::Diffuse || type == MaterialType::Emissive; }
 };
 
@@ -45,7 +50,7 @@ struct RenderSettings {
   uint64_t seed = 0;
   int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
   // photon integrator
-  std::string indirect = "photons";  // photons | single-bounce | none
+  std::string indirect = "photons";   // photons | single-bounce | none
   std::string gather = "projection";  // projection | rays | none
   std::string samples = "geodesic:145";
   int64_t photons = 200000;
@@ -57,7 +62,10 @@ struct RenderSettings {
 struct Bounds {
   Vec3 lo{kInfinity};
   Vec3 hi{-kInfinity};
-  void extend(const Vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  void extend(const Vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
   bool empty() const { return lo.x > hi.x; }
   // In double and clamped: squares of coordinates near 1e30 overflow float.
   float diagonal() const {

@@ -28,7 +28,8 @@ nlohmann::json RenderStats::toJson() const {
   for (const auto& [name, t] : times_) times[name] = t;
   j["time_s"] = times;
   nlohmann::json passes = nlohmann::json::array();
-  for (const PassRecord& p : passes_) passes.push_back({{"name", p.name}, {"ran", p.ran}, {"why", p.why}});
+  for (const PassRecord& p : passes_)
+    passes.push_back({{"name", p.name}, {"ran", p.ran}, {"why", p.why}});
   j["passes"] = passes;
   return j;
 }

@@ -36,8 +36,10 @@ class GatherContext {
   // Scratch of the gather implementations.
   template <typename Real>
   std::vector<Real>& depthScratch() {
-    if constexpr (sizeof(Real) == sizeof(float)) return depthF_;
-    else return depthD_;
+    if constexpr (sizeof(Real) == sizeof(float))
+      return depthF_;
+    else
+      return depthD_;
   }
   std::vector<Vec3>& rayDirections() { return rayDirs_; }
   std::vector<RayHit>& rayHits() { return rayHits_; }

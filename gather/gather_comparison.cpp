@@ -24,7 +24,8 @@ std::vector<GatherPoint> randomSurfacePoints(const Scene& scene, size_t count, u
   for (size_t i = 0; i < count; ++i) {
     Rng rng(seed, RngDomain::GatherPoints, i);
     const double pick = rng.uniformDouble() * total;
-    const size_t k = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), pick) - cdf.begin()), tris.size() - 1);
+    const size_t k = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), pick) - cdf.begin()),
+                              tris.size() - 1);
     const float r1 = rng.uniform(), r2 = rng.uniform();
     const float su = std::sqrt(r1);
     GatherPoint p;
@@ -59,20 +60,24 @@ RelativeDifference summarise(std::vector<double> d) {
   return r;
 }
 
-bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+bool finite(const Color& c) {
+  return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
 
 template <typename Body>
 double microsecondsPerPoint(size_t points, Body&& body) {
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < points; ++i) body(i);
   const auto end = std::chrono::steady_clock::now();
-  return points ? std::chrono::duration<double, std::micro>(end - start).count() / double(points) : 0.0;
+  return points ? std::chrono::duration<double, std::micro>(end - start).count() / double(points)
+                : 0.0;
 }
 
 }  // namespace
 
 GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const SampleSet> samples,
-                                const std::vector<GatherPoint>& points, const GatherComparisonOptions& options) {
+                                const std::vector<GatherPoint>& points,
+                                const GatherComparisonOptions& options) {
   enableFlushToZero();
   const Scene& scene = embree.scene();
   const float eps = scene.surfaceEpsilon();
@@ -101,7 +106,8 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
     for (size_t s = 0; s < set.size(); ++s) {
       out.samplesDiffering += pc.hits.triangle[s] != rc.hits.triangle[s];
       for (const GatherContext* c : {&pc, &rc})
-        if (c->hits.triangle[s] != kNoTriangle && !std::isfinite(c->hits.height[s])) ++out.nonFinite;
+        if (c->hits.triangle[s] != kNoTriangle && !std::isfinite(c->hits.height[s]))
+          ++out.nonFinite;
     }
     out.samplesCompared += set.size();
     Rng unused(options.seed, RngDomain::GatherPoints, i);
@@ -111,19 +117,22 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
     emissionDiff.push_back(relativeDifference(ep, er));
     if (options.radiance) {
       // The same random numbers for both, so only visibility differs.
-      Rng rp(options.seed + 1, RngDomain::GatherPoints, i), rr(options.seed + 1, RngDomain::GatherPoints, i);
+      Rng rp(options.seed + 1, RngDomain::GatherPoints, i),
+          rr(options.seed + 1, RngDomain::GatherPoints, i);
       const Color lp = radiance.irradiance(frames[i], set, pc.hits, rp);
       const Color lr = radiance.irradiance(frames[i], set, rc.hits, rr);
       out.nonFinite += !finite(lp) + !finite(lr);
       radianceDiff.push_back(relativeDifference(lp, lr));
     }
   }
-  out.agreement = out.samplesCompared ? 1.0 - double(out.samplesDiffering) / double(out.samplesCompared) : 1.0;
+  out.agreement =
+      out.samplesCompared ? 1.0 - double(out.samplesDiffering) / double(out.samplesCompared) : 1.0;
   out.emission = summarise(std::move(emissionDiff));
   if (options.radiance) out.radiance = summarise(std::move(radianceDiff));
 
   // Timed passes, one method at a time on this thread.
-  out.usProjection = microsecondsPerPoint(points.size(), [&](size_t i) { projection->gather(frames[i], pc); });
+  out.usProjection =
+      microsecondsPerPoint(points.size(), [&](size_t i) { projection->gather(frames[i], pc); });
   out.usRays = microsecondsPerPoint(points.size(), [&](size_t i) { rays->gather(frames[i], rc); });
   Color sink(0.0f);
   auto withRadiance = [&](const Gather& g, GatherContext& ctx) {
@@ -140,7 +149,9 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
 }
 
 nlohmann::json toJson(const GatherComparison& c) {
-  auto diff = [](const RelativeDifference& d) { return nlohmann::json{{"mean", d.mean}, {"max", d.max}, {"p99", d.p99}}; };
+  auto diff = [](const RelativeDifference& d) {
+    return nlohmann::json{{"mean", d.mean}, {"max", d.max}, {"p99", d.p99}};
+  };
   nlohmann::json j;
   j["scene"] = c.scene;
   j["samples"] = c.samples;
@@ -151,7 +162,8 @@ nlohmann::json toJson(const GatherComparison& c) {
   j["radiance"] = c.radiance ? "supplied" : "emission-only";
   j["us_per_point"] = {{"projection", c.usProjection}, {"rays", c.usRays}};
   j["speedup"] = c.speedup();
-  j["us_per_point_with_radiance"] = {{"projection", c.usProjectionWithRadiance}, {"rays", c.usRaysWithRadiance}};
+  j["us_per_point_with_radiance"] = {{"projection", c.usProjectionWithRadiance},
+                                     {"rays", c.usRaysWithRadiance}};
   j["speedup_with_radiance"] = c.speedupWithRadiance();
   j["samples_compared"] = c.samplesCompared;
   j["samples_differing"] = c.samplesDiffering;

@@ -5,11 +5,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/embree_scene.hpp"
 #include "gather/hit_radiance.hpp"
@@ -20,7 +19,7 @@ namespace gspm {
 struct GatherPoint {
   Vec3 x{0.0f};
   Vec3 n{0.0f, 0.0f, 1.0f};  // unit; the side gathered from
-  float phi = 0.0f;           // the frame's rotation about n
+  float phi = 0.0f;          // the frame's rotation about n
 };
 
 // `count` points uniform by area over the scene's diffuse triangles, normal
@@ -28,7 +27,8 @@ struct GatherPoint {
 // one stream per point index). Empty if the scene has no diffuse area.
 std::vector<GatherPoint> randomSurfacePoints(const Scene& scene, size_t count, uint64_t seed);
 
-struct RelativeDifference {  // over gather points, of |Ep - Er| / max(|Ep|, |Er|) (worst channel; 0 if both 0)
+struct RelativeDifference {  // over gather points, of |Ep - Er| / max(|Ep|, |Er|) (worst channel; 0
+                             // if both 0)
   double mean = 0.0, max = 0.0, p99 = 0.0;
 };
 
@@ -43,10 +43,10 @@ struct GatherComparison {
   std::string scene, samples;
   size_t points = 0;
   uint64_t samplesCompared = 0, samplesDiffering = 0;
-  double agreement = 1.0;            // fraction of samples with the same triangle (misses included)
-  RelativeDifference emission;       // irradiance with emission-only radiance
+  double agreement = 1.0;       // fraction of samples with the same triangle (misses included)
+  RelativeDifference emission;  // irradiance with emission-only radiance
   std::optional<RelativeDifference> radiance;  // with options.radiance
-  uint64_t nonFinite = 0;            // NaN or Inf in any hit height or E (must be 0)
+  uint64_t nonFinite = 0;                      // NaN or Inf in any hit height or E (must be 0)
   // Single-threaded, microseconds per gather point.
   double usProjection = 0.0, usRays = 0.0;                          // visibility only
   double usProjectionWithRadiance = 0.0, usRaysWithRadiance = 0.0;  // visibility + E

@@ -59,7 +59,8 @@ SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
     line.step = m > 0 ? float(2.0 * a / k) : 0.0f;
     line.firstIndex = uint32_t(desc.positions.size());
     line.count = uint32_t(m + 1);
-    for (int i = 0; i <= m; ++i) addSample(sign * a * m / k, a * (2 * i - m) / k, {sign * m, 2 * i - m, k});
+    for (int i = 0; i <= m; ++i)
+      addSample(sign * a * m / k, a * (2 * i - m) / k, {sign * m, 2 * i - m, k});
     families[0].lines.push_back(line);
   };
   for (int m = n - 1; m >= 1; --m) verticalLine(m, -1);
@@ -76,7 +77,8 @@ SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
     line.step = m > 2 ? float(2.0 * a / k) : 0.0f;
     line.firstIndex = uint32_t(desc.positions.size());
     line.count = uint32_t(m - 1);
-    for (int i = 1; i <= m - 1; ++i) addSample(a * (2 * i - m) / k, sign * a * m / k, {2 * i - m, sign * m, k});
+    for (int i = 1; i <= m - 1; ++i)
+      addSample(a * (2 * i - m) / k, sign * a * m / k, {2 * i - m, sign * m, k});
     families[1].lines.push_back(line);
   };
   for (int m = n - 1; m >= 2; --m) horizontalLine(m, -1);
@@ -98,7 +100,7 @@ SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
       }
       return LatticeKey{x, y, k};
     };
-    auto addCell = [&](const LatticeKey (&corner)[3]) {
+    auto addCell = [&](const LatticeKey(&corner)[3]) {
       glm::dvec3 p[3];
       int kept[3], keptCount = 0;
       for (int c = 0; c < 3; ++c) {
@@ -114,7 +116,9 @@ SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
       for (int k = 0; k < n; ++k)
         for (int i = 0; i < n - k; ++i) {
           addCell({lattice(face, k, i), lattice(face, k, i + 1), lattice(face, k + 1, i)});
-          if (i + 1 < n - k) addCell({lattice(face, k, i + 1), lattice(face, k + 1, i), lattice(face, k + 1, i + 1)});
+          if (i + 1 < n - k)
+            addCell(
+                {lattice(face, k, i + 1), lattice(face, k + 1, i), lattice(face, k + 1, i + 1)});
         }
   } else {
     // The paper's weights: cos theta_i, scaled to sum to pi.

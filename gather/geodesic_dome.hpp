@@ -13,13 +13,16 @@ namespace gspm {
 enum class DomeWeights { Exact, Plain };
 
 struct GeodesicDomeParams {
-  int frequency = 9;                       // n >= 2
-  double shape = 0.70710678118654752440;  // a: base corners at (+-a, +-a, 0); 1/sqrt(2) = octahedron
+  int frequency = 9;  // n >= 2
+  double shape =
+      0.70710678118654752440;  // a: base corners at (+-a, +-a, 0); 1/sqrt(2) = octahedron
   DomeWeights weights = DomeWeights::Exact;
 };
 
 // 2n(n-1)+1: 145, 365, 685, 1301, 2113 for n = 9, 14, 19, 26, 33.
-inline int geodesicDomeCount(int frequency) { return 2 * frequency * (frequency - 1) + 1; }
+inline int geodesicDomeCount(int frequency) {
+  return 2 * frequency * (frequency - 1) + 1;
+}
 // The frequency whose dome has `count` samples, if there is one.
 std::optional<int> geodesicDomeFrequency(int count);
 

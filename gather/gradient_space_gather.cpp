@@ -1,13 +1,13 @@
 #include "gather/gradient_space_gather.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <tuple>
-
-#include <immintrin.h>
 
 #include "engine/error.hpp"
 #include "gather/sample_window_clip.hpp"
@@ -66,8 +66,10 @@ void store(void* p, const T& v) {
 }
 template <typename I>
 I32 mask32(const I& m) {
-  if constexpr (sizeof(I) == sizeof(I32)) return m;
-  else return __builtin_convertvector(m, I32);
+  if constexpr (sizeof(I) == sizeof(I32))
+    return m;
+  else
+    return __builtin_convertvector(m, I32);
 }
 
 // Bit q set where lane q of the mask is true.
@@ -104,7 +106,8 @@ template <typename Real>
 struct GradientSpaceGather<Real>::Edges {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
-  Real alphaLo[kMaxClippedPolygonVertices], alphaHi[kMaxClippedPolygonVertices], beta[kMaxClippedPolygonVertices];
+  Real alphaLo[kMaxClippedPolygonVertices], alphaHi[kMaxClippedPolygonVertices],
+      beta[kMaxClippedPolygonVertices];
   Real min[kMaxClippedPolygonVertices], max[kMaxClippedPolygonVertices];
   Real from[kMaxClippedPolygonVertices], to[kMaxClippedPolygonVertices];
   int count = 0;
@@ -173,8 +176,8 @@ namespace {
 // w = base + bCoef * along, nearer if w > depth; the triangle is idA where
 // sBase + sB * along >= 0 (its side of a quad's diagonal), else idB.
 template <typename Real, typename Int>
-inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Real sB, uint32_t idA, uint32_t idB,
-                         const Real* along, Real* depth, uint32_t* ids) {
+inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Real sB, uint32_t idA,
+                         uint32_t idB, const Real* along, Real* depth, uint32_t* ids) {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
@@ -198,7 +201,8 @@ int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
   // binFirst[b] is the first line whose own bin is >= b, with bins computed
   // by this same expression, so the lines before it lie below p (up to
   // rounding at a bin's edge, which the callers' slack absorbs).
-  const int bin = std::clamp(int((p / (warp + std::abs(p)) + Real(1)) * halfBins), 0, int(binFirst.size()) - 1);
+  const int bin =
+      std::clamp(int((p / (warp + std::abs(p)) + Real(1)) * halfBins), 0, int(binFirst.size()) - 1);
   int j = binFirst[size_t(bin)];
   while (j < lines && position[size_t(j)] < p) ++j;
   return j;
@@ -211,11 +215,13 @@ int GradientSpaceGather<Real>::BinGrid::binOf(Real p) const {
 
 template <typename Real>
 size_t GradientSpaceGather<Real>::quadCount() const {
-  return size_t(std::count_if(polygons_.begin(), polygons_.end(), [](const Polygon& p) { return p.count == 4; }));
+  return size_t(std::count_if(polygons_.begin(), polygons_.end(),
+                              [](const Polygon& p) { return p.count == 4; }));
 }
 
 template <typename Real>
-GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samplesIn)
+GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
+                                               std::shared_ptr<const SampleSet> samplesIn)
     : Gather(std::move(samplesIn)) {
   const SampleSet& set = samples();
   wide_ = widenedWindow(Real(set.window()));
@@ -247,7 +253,8 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_p
       fam.binFirst.assign(size_t(bins), fam.lines);
       for (int j = fam.lines - 1; j >= 0; --j) {
         const Real p = fam.position[size_t(j)];
-        const int bin = std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
+        const int bin =
+            std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
         for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b) fam.binFirst[size_t(b)] = j;
       }
       // Pad to whole blocks plus one: padding lines lie beyond every polygon
@@ -261,7 +268,8 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_p
       fam.alongWithinPosition = true;
       for (const SampleLine& line : src.lines)
         for (uint32_t k = 0; k < line.count; ++k)
-          if (std::abs(along_[line.firstIndex + k]) > std::abs(Real(line.position))) fam.alongWithinPosition = false;
+          if (std::abs(along_[line.firstIndex + k]) > std::abs(Real(line.position)))
+            fam.alongWithinPosition = false;
     }
   } else {
     // Bins even in s = p / (1 + |p|) (the angle's tangent warped to (-1, 1)),
@@ -349,11 +357,14 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene, std::shared_p
         if (s == UINT32_MAX || s == r) continue;
         const glm::dvec3 P(verts[p]), Q(verts[q]), RA(verts[r]), RB(verts[s]);
         const glm::dvec3 n = glm::normalize(glm::cross(Q - P, RA - P));
-        const double size = std::max({glm::length(Q - P), glm::length(RA - P), glm::length(RB - P)});
+        const double size =
+            std::max({glm::length(Q - P), glm::length(RA - P), glm::length(RB - P)});
         if (!(std::abs(glm::dot(n, RB - P)) <= kCoplanarTolerance * size)) continue;
         // Opposite sides of the diagonal P-Q, and P, Q on opposite sides of R_A-R_B.
-        const double sideA = glm::dot(n, glm::cross(Q - P, RA - P)), sideB = glm::dot(n, glm::cross(Q - P, RB - P));
-        const double sideP = glm::dot(n, glm::cross(RB - RA, P - RA)), sideQ = glm::dot(n, glm::cross(RB - RA, Q - RA));
+        const double sideA = glm::dot(n, glm::cross(Q - P, RA - P)),
+                     sideB = glm::dot(n, glm::cross(Q - P, RB - P));
+        const double sideP = glm::dot(n, glm::cross(RB - RA, P - RA)),
+                     sideQ = glm::dot(n, glm::cross(RB - RA, Q - RA));
         if (!(sideA * sideB < 0.0) || !(sideP * sideQ < 0.0)) continue;
         poly.vertex[0] = p;
         poly.vertex[1] = r;
@@ -387,8 +398,8 @@ std::string_view GradientSpaceGather<Real>::name() const {
 // a is the coordinate across the lines (u for vertical lines), b along them.
 template <typename Real>
 void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, const Real* b, int nv,
-                                          const Affine& depthPlane, const Affine& side, const uint32_t* id,
-                                          Real* depth, uint32_t* ids) const {
+                                          const Affine& depthPlane, const Affine& side,
+                                          const uint32_t* id, Real* depth, uint32_t* ids) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   Real amin = a[0], amax = a[0], bmin = b[0], bmax = b[0];
@@ -409,7 +420,10 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
   // lines nearer to a = 0 than the polygon is to b = 0.
   int ranges[2][2] = {{j0, j1}, {j1, j1}};
   if (fam.alongWithinPosition) {
-    const Real gap = (bmin > Real(0) ? bmin : bmax < Real(0) ? -bmax : Real(0)) * (Real(1) - kEdgeSlack<Real>);
+    const Real gap = (bmin > Real(0)   ? bmin
+                      : bmax < Real(0) ? -bmax
+                                       : Real(0)) *
+                     (Real(1) - kEdgeSlack<Real>);
     if (gap > Real(0)) {
       const int neg = fam.lineAtOrAbove(-gap);  // lines before it: position < -gap
       int negEnd = neg + (neg < lines && pos[neg] <= -gap);
@@ -460,7 +474,8 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
         Int i = s0[q], iEnd = s1[q];
         if (fam.anyUneven) {
           const int j = jb + q;
-          if (!(fam.invStep[size_t(j)] > Real(0))) {  // uneven line: binary search of its sorted coordinates
+          if (!(fam.invStep[size_t(j)] >
+                Real(0))) {  // uneven line: binary search of its sorted coordinates
             const Real* begin = along + fam.start[size_t(j)];
             const Real* end = begin + Int(fam.last[size_t(j)]) + 1;
             i = fam.start[size_t(j)] + Int(std::lower_bound(begin, end, l[q]) - begin);
@@ -469,8 +484,8 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
         }
         if (i > iEnd) continue;
         const Real pq = p[q];
-        depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b, side.a * pq + side.c,
-                                side.b, id[0], id[1], along, depth, ids);
+        depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b,
+                                side.a * pq + side.c, side.b, id[0], id[1], along, depth, ids);
       }
     }
   }
@@ -481,8 +496,9 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
 // overlaps, kBlock at a time, inside by the vertical family's rule (its
 // interval in v at the sample's u, edges inclusive within the slack).
 template <typename Real>
-void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
-                                              const Affine& side, const uint32_t* id, Real* depth,
+void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int nv,
+                                              const Affine& depthPlane, const Affine& side,
+                                              const uint32_t* id, Real* depth,
                                               uint32_t* ids) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
@@ -602,16 +618,21 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     Real u[kMaxClippedPolygonVertices], v[kMaxClippedPolygonVertices];
     for (int k = 0; k < nv; ++k) {
       // After the clip z > 0 up to rounding; never divide by z <= 0.
-      const Real z = poly3[k].z > std::numeric_limits<Real>::min() ? poly3[k].z : std::numeric_limits<Real>::min();
+      const Real z = poly3[k].z > std::numeric_limits<Real>::min()
+                         ? poly3[k].z
+                         : std::numeric_limits<Real>::min();
       const Real invZ = Real(1) / z;
       u[k] = clampTo(poly3[k].x * invZ, wide);
       v[k] = clampTo(poly3[k].y * invZ, wide);
     }
     if (ordered_) {
-      rasterize(families_[0], u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
-      rasterize(families_[1], v, u, nv, Affine{aV, aU, aC}, Affine{diag.y, diag.x, diag.z}, poly.id, depth, ids);
+      rasterize(families_[0], u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id,
+                depth, ids);
+      rasterize(families_[1], v, u, nv, Affine{aV, aU, aC}, Affine{diag.y, diag.x, diag.z}, poly.id,
+                depth, ids);
     } else {
-      rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
+      rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth,
+                    ids);
     }
   }
 

@@ -46,11 +46,11 @@ class GradientSpaceGather final : public Gather {
   // A triangle, or a convex quad of two coplanar triangles A = (P, R_A, Q)
   // and B = (Q, R_B, P) stored as P, R_A, Q, R_B (diagonal vertex 0 - 2).
   struct Polygon {
-    V3 normal;            // of triangle A, as Embree forms it
-    uint32_t vertex[4];   // into the vertex arrays
-    uint32_t planeVertex; // triangle A's first vertex: the plane offset is normal . (it - o)
-    uint32_t id[2];       // scene triangles A and B (B = A for a triangle)
-    uint32_t count;       // 3 or 4
+    V3 normal;             // of triangle A, as Embree forms it
+    uint32_t vertex[4];    // into the vertex arrays
+    uint32_t planeVertex;  // triangle A's first vertex: the plane offset is normal . (it - o)
+    uint32_t id[2];        // scene triangles A and B (B = A for a triangle)
+    uint32_t count;        // 3 or 4
   };
   // One line family as flat tables, plus an O(1) position -> line lookup
   // through a bin table over s = p / (warp + |p|).
@@ -77,15 +77,15 @@ class GradientSpaceGather final : public Gather {
     std::vector<uint32_t> index;  // internal index -> the set's index
     int binOf(Real p) const;
   };
-  struct Edges;     // a projected polygon's edges, in one family's coordinates
-  struct Affine {   // value = a * A + b * B + c in a family's (across, along) coordinates
+  struct Edges;    // a projected polygon's edges, in one family's coordinates
+  struct Affine {  // value = a * A + b * B + c in a family's (across, along) coordinates
     Real a, b, c;
   };
 
   void rasterize(const Family& fam, const Real* a, const Real* b, int nv, const Affine& depthPlane,
                  const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
-  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane, const Affine& side,
-                     const uint32_t* id, Real* depth, uint32_t* ids) const;
+  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
+                     const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
 
   std::vector<Polygon> polygons_;
   std::vector<Real> vx_, vy_, vz_;  // distinct vertex positions (padded to whole blocks)
@@ -93,7 +93,7 @@ class GradientSpaceGather final : public Gather {
   std::vector<Real> along_;  // per sample: its coordinate along its line (v or u), padded
   BinGrid bins_;             // sets without order only
   bool ordered_ = true;
-  Real wide_ = 0;            // W' = W (1 + 1e-5)
+  Real wide_ = 0;  // W' = W (1 + 1e-5)
 };
 
 extern template class GradientSpaceGather<float>;

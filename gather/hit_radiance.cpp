@@ -5,8 +5,8 @@
 
 namespace gspm {
 
-Color HitRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
-                              Rng& rng) const {
+Color HitRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples,
+                              const GatherHits& hits, Rng& rng) const {
   return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
     return radiance(h.triangle, h.point, -glm::normalize(h.direction), rng);
   });
@@ -18,12 +18,13 @@ EmissionOnlyRadiance::EmissionOnlyRadiance(const Scene& scene)
     if (scene.materialOf(i).isEmissive()) emitted_[i] = scene.materialOf(i).radiance;
 }
 
-Color EmissionOnlyRadiance::radiance(uint32_t triangle, const Vec3&, const Vec3& towardOrigin, Rng&) const {
+Color EmissionOnlyRadiance::radiance(uint32_t triangle, const Vec3&, const Vec3& towardOrigin,
+                                     Rng&) const {
   return glm::dot(normal_[triangle], towardOrigin) > 0.0f ? emitted_[triangle] : Color(0.0f);
 }
 
-Color EmissionOnlyRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
-                                       Rng&) const {
+Color EmissionOnlyRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples,
+                                       const GatherHits& hits, Rng&) const {
   return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
     return glm::dot(normal_[h.triangle], h.direction) < 0.0f ? emitted_[h.triangle] : Color(0.0f);
   });

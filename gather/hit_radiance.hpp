@@ -28,8 +28,8 @@ struct GatherSampleHit {
 // E = sum over hit samples of w_i * radiance(hit). `radiance` is inlined:
 // Color(const GatherSampleHit&). Misses contribute nothing.
 template <typename RadianceFn>
-Color sumWeightedRadiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
-                          RadianceFn&& radiance) {
+Color sumWeightedRadiance(const GatherFrame& frame, const SampleSet& samples,
+                          const GatherHits& hits, RadianceFn&& radiance) {
   const Vec2* uv = samples.positions().data();
   const float* weight = samples.weights().data();
   const size_t n = samples.size();
@@ -53,19 +53,21 @@ class HitRadiance {
   virtual ~HitRadiance() = default;
   // Radiance leaving `triangle` at `point` toward the gather origin
   // (`towardOrigin` unit). Draws from rng if it needs random numbers.
-  virtual Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin, Rng& rng) const = 0;
+  virtual Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
+                         Rng& rng) const = 0;
   // E = sum_i w_i L(y_i) over one gather's hits. The default calls radiance()
   // per hit; implementations override it with sumWeightedRadiance and an
   // inlined lookup so that a lookup costs no virtual call.
-  virtual Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
-                           Rng& rng) const;
+  virtual Color irradiance(const GatherFrame& frame, const SampleSet& samples,
+                           const GatherHits& hits, Rng& rng) const;
 };
 
 // Emitted radiance at the hit (front faces of emitters only).
 class EmissionOnlyRadiance final : public HitRadiance {
  public:
   explicit EmissionOnlyRadiance(const Scene& scene);
-  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin, Rng& rng) const override;
+  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
+                 Rng& rng) const override;
   Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
                    Rng& rng) const override;
 
@@ -82,7 +84,8 @@ class DirectLightRadiance final : public HitRadiance {
   // All three must outlive this; eps is the scene's surfaceEpsilon().
   DirectLightRadiance(const EmbreeScene& embree, const LightSampler& lights, float eps)
       : embree_(embree), lights_(lights), eps_(eps) {}
-  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin, Rng& rng) const override;
+  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
+                 Rng& rng) const override;
 
  private:
   const EmbreeScene& embree_;

@@ -4,9 +4,8 @@
 // ground truth of the gather tests. Double precision throughout.
 #pragma once
 
-#include <span>
-
 #include <glm/glm.hpp>
+#include <span>
 
 namespace gspm {
 

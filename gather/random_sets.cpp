@@ -12,8 +12,9 @@ namespace gspm {
 
 std::string unorderedSetName(const UnorderedSetParams& p) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s:n=%d,seed=%llu", p.kind == UnorderedKind::Random ? "random" : "poisson",
-                p.count, static_cast<unsigned long long>(p.seed));
+  std::snprintf(buf, sizeof buf, "%s:n=%d,seed=%llu",
+                p.kind == UnorderedKind::Random ? "random" : "poisson", p.count,
+                static_cast<unsigned long long>(p.seed));
   return buf;
 }
 
@@ -53,8 +54,8 @@ std::vector<DiskPoint> poissonDisk(int count, double d, Rng& rng) {
   const double d2 = d * d;
   for (uint64_t attempt = 0; int(points.size()) < count; ++attempt) {
     if (attempt >= budget)
-      throw InternalError("poisson set of " + std::to_string(count) + " points: dart throwing stalled at " +
-                          std::to_string(points.size()));
+      throw InternalError("poisson set of " + std::to_string(count) +
+                          " points: dart throwing stalled at " + std::to_string(points.size()));
     DiskPoint p = uniformDisk(rng);  // on the unit disk, then scaled to radius R
     const double r2 = (p.x * p.x + p.y * p.y) * R * R;
     p.x *= R;
@@ -86,7 +87,8 @@ SampleSet makeUnorderedSet(const UnorderedSetParams& params) {
   GSPM_CHECK(params.count >= 1 && params.count <= 1000000);
   // One stream per kind and count; the index space is far from the gather
   // points' (which are numbered from 0).
-  const uint64_t index = (uint64_t(params.kind == UnorderedKind::Random ? 1 : 2) << 48) | uint64_t(params.count);
+  const uint64_t index =
+      (uint64_t(params.kind == UnorderedKind::Random ? 1 : 2) << 48) | uint64_t(params.count);
   Rng rng(params.seed, RngDomain::GatherPoints, index);
 
   std::vector<DiskPoint> disk;

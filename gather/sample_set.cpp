@@ -34,7 +34,8 @@ SampleSet::SampleSet(Desc desc) : desc_(std::move(desc)) {
     const double len = std::sqrt(1.0 + pu * pu + pv * pv);
     directions_[i] = Vec3(float(pu / len), float(pv / len), float(1.0 / len));
   }
-  if (std::abs(sum - M_PI) > 1e-4 * M_PI) fail(nm, "weights sum to " + std::to_string(sum) + ", not pi");
+  if (std::abs(sum - M_PI) > 1e-4 * M_PI)
+    fail(nm, "weights sum to " + std::to_string(sum) + ", not pi");
 
   if (!desc_.lines) return;
   std::vector<int> covered(n, 0);
@@ -43,18 +44,22 @@ SampleSet::SampleSet(Desc desc) : desc_(std::move(desc)) {
     if (!(fam.warpScale > 0.0f)) fail(nm, "line warp scale must be positive");
     for (size_t j = 0; j < fam.lines.size(); ++j) {
       const SampleLine& line = fam.lines[j];
-      if (j > 0 && !(fam.lines[j - 1].position < line.position)) fail(nm, "lines not sorted by position");
-      if (line.count == 0 || size_t(line.firstIndex) + line.count > n) fail(nm, "line index range out of bounds");
+      if (j > 0 && !(fam.lines[j - 1].position < line.position))
+        fail(nm, "lines not sorted by position");
+      if (line.count == 0 || size_t(line.firstIndex) + line.count > n)
+        fail(nm, "line index range out of bounds");
       for (uint32_t k = 0; k < line.count; ++k) {
         const uint32_t i = line.firstIndex + k;
         ++covered[i];
         const Vec2 p = desc_.positions[i];
         const float across = axis == 0 ? p.x : p.y;
         const float along = axis == 0 ? p.y : p.x;
-        if (across != line.position) fail(nm, "sample " + std::to_string(i) + " is not on its line");
+        if (across != line.position)
+          fail(nm, "sample " + std::to_string(i) + " is not on its line");
         if (k > 0) {
           const Vec2 q = desc_.positions[i - 1];
-          if (!((axis == 0 ? q.y : q.x) < along)) fail(nm, "samples of a line not in increasing order");
+          if (!((axis == 0 ? q.y : q.x) < along))
+            fail(nm, "samples of a line not in increasing order");
         }
         if (line.step > 0.0f && line.count > 1) {
           const float expected = line.first + float(k) * line.step;
@@ -67,7 +72,8 @@ SampleSet::SampleSet(Desc desc) : desc_(std::move(desc)) {
     }
   }
   for (size_t i = 0; i < n; ++i)
-    if (covered[i] != 1) fail(nm, "sample " + std::to_string(i) + " is on " + std::to_string(covered[i]) + " lines");
+    if (covered[i] != 1)
+      fail(nm, "sample " + std::to_string(i) + " is on " + std::to_string(covered[i]) + " lines");
 }
 
 }  // namespace gspm

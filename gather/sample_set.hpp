@@ -49,9 +49,9 @@ struct LineFamily {
 class SampleSet {
  public:
   struct Desc {
-    std::string name;              // canonical spec, e.g. "geodesic:n=9,a=0.707107,weights=exact"
-    std::vector<Vec2> positions;   // (u, v) per sample
-    std::vector<float> weights;    // per sample, summing to pi
+    std::string name;             // canonical spec, e.g. "geodesic:n=9,a=0.707107,weights=exact"
+    std::vector<Vec2> positions;  // (u, v) per sample
+    std::vector<float> weights;   // per sample, summing to pi
     // Line structure, indexed by LineAxis. Absent for sets without order.
     std::optional<std::array<LineFamily, 2>> lines;
   };

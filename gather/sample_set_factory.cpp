@@ -1,9 +1,9 @@
 #include "gather/sample_set_factory.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
-#include <algorithm>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -57,7 +57,8 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
     const size_t eq = arg.find('=');
     if (eq == std::string::npos) {
       int c = 0;
-      if (i != 0 || !parseInt(arg, c)) bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
+      if (i != 0 || !parseInt(arg, c))
+        bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
       count = c;
       continue;
     }
@@ -70,9 +71,12 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
       if (!parseDouble(value, p.shape) || !(p.shape > 0.0) || p.shape > 100.0)
         bad(spec, "a must be a number in (0, 100]");
     } else if (key == "weights") {
-      if (value == "exact") p.weights = DomeWeights::Exact;
-      else if (value == "plain") p.weights = DomeWeights::Plain;
-      else bad(spec, "weights must be exact or plain");
+      if (value == "exact")
+        p.weights = DomeWeights::Exact;
+      else if (value == "plain")
+        p.weights = DomeWeights::Plain;
+      else
+        bad(spec, "weights must be exact or plain");
     } else {
       bad(spec, "unknown option \"" + key + "\" (options: n, a, weights, order)");
     }
@@ -83,7 +87,8 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
       int below = 2;
       while (geodesicDomeCount(below + 1) <= *count) ++below;
       bad(spec, std::to_string(*count) + " is not a geodesic dome count 2n(n-1)+1; nearest are " +
-                    std::to_string(geodesicDomeCount(below)) + " and " + std::to_string(geodesicDomeCount(below + 1)));
+                    std::to_string(geodesicDomeCount(below)) + " and " +
+                    std::to_string(geodesicDomeCount(below + 1)));
     }
     if (frequency && *frequency != *f) bad(spec, "count and n disagree");
     frequency = f;
@@ -92,7 +97,6 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std:
   p.frequency = *frequency;
   return p;
 }
-
 
 // One built set: its canonical name (the cache key) and how to build it.
 struct ParsedSpec {
@@ -113,7 +117,8 @@ SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args
     const size_t eq = arg.find('=');
     if (eq == std::string::npos) {
       int c = 0;
-      if (i != 0 || !parseInt(arg, c)) bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
+      if (i != 0 || !parseInt(arg, c))
+        bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
       out.count = c;
       continue;
     }
@@ -142,8 +147,10 @@ ParsedSpec parseSillionPuech(const std::string& spec, const std::vector<std::str
   GridWeights weights = GridWeights::Exact;
   if (a.options.count("weights")) {
     const std::string& w = a.options.at("weights");
-    if (w == "plain") weights = GridWeights::Plain;
-    else if (w != "exact") bad(spec, "weights must be exact or plain");
+    if (w == "plain")
+      weights = GridWeights::Plain;
+    else if (w != "exact")
+      bad(spec, "weights must be exact or plain");
   }
   const bool mu = a.options.count("mu"), mv = a.options.count("mv");
   if (a.count) {
@@ -159,7 +166,8 @@ ParsedSpec parseSillionPuech(const std::string& spec, const std::vector<std::str
   return {sillionPuechName(p), [p] { return makeSillionPuech(p); }};
 }
 
-ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std::vector<std::string>& args) {
+ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
+                          const std::vector<std::string>& args) {
   const SpecArgs a = parseArgs(spec, args, {"n", "seed"});
   UnorderedSetParams p;
   p.kind = kind;
@@ -176,7 +184,8 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std
   if (a.options.count("seed")) {
     const std::string& v = a.options.at("seed");
     const auto r = std::from_chars(v.data(), v.data() + v.size(), p.seed);
-    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) bad(spec, "seed must be a non-negative integer");
+    if (r.ec != std::errc() || r.ptr != v.data() + v.size())
+      bad(spec, "seed must be a non-negative integer");
   }
   return {unorderedSetName(p), [p] { return makeUnorderedSet(p); }};
 }
@@ -185,8 +194,10 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec, const std
 
 std::string sampleSetSpecHelp() {
   return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=auto|lines|bins (auto: bins up to 365 samples); sillion-puech:<count> (the nearest "
-         "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option ,weights=exact|plain; random:<count> and "
+         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=auto|lines|bins (auto: "
+         "bins up to 365 samples); sillion-puech:<count> (the nearest "
+         "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option "
+         ",weights=exact|plain; random:<count> and "
          "poisson:<count>, option ,seed=<seed>";
 }
 
@@ -216,13 +227,15 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
         bad(spec, "order must be auto, lines or bins");
     }
     const GeodesicDomeParams params = parseGeodesic(spec, domeArgs);
-    const bool bins = order == "bins" || (order == "auto" && geodesicDomeCount(params.frequency) <= 365);
+    const bool bins =
+        order == "bins" || (order == "auto" && geodesicDomeCount(params.frequency) <= 365);
     const std::string name = geodesicDomeName(params) + (bins ? ",order=bins" : "");
-    parsed = {name, [params, bins, name] {
-                SampleSet dome = makeGeodesicDome(params);
-                if (!bins) return dome;
-                return SampleSet(SampleSet::Desc{name, dome.positions(), dome.weights(), std::nullopt});
-              }};
+    parsed = {
+        name, [params, bins, name] {
+          SampleSet dome = makeGeodesicDome(params);
+          if (!bins) return dome;
+          return SampleSet(SampleSet::Desc{name, dome.positions(), dome.weights(), std::nullopt});
+        }};
   } else if (kind == "sillion-puech") {
     parsed = parseSillionPuech(spec, args);
   } else if (kind == "random") {

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/glm.hpp>
 
 namespace gspm {
@@ -39,8 +38,10 @@ inline int clipOnePlane(const glm::vec<3, Real>* src, const unsigned* srcOn, int
   constexpr int axis = Plane >> 1;
   constexpr bool negative = (Plane & 1) != 0;
   auto f = [wide](const V3& p) {  // >= 0 inside
-    if constexpr (axis == 0) return negative ? wide * p.z + p.x : wide * p.z - p.x;
-    else return negative ? wide * p.z + p.y : wide * p.z - p.y;
+    if constexpr (axis == 0)
+      return negative ? wide * p.z + p.x : wide * p.z - p.x;
+    else
+      return negative ? wide * p.z + p.y : wide * p.z - p.y;
   };
   int m = 0;
   Real fp = f(src[0]);
@@ -57,7 +58,8 @@ inline int clipOnePlane(const glm::vec<3, Real>* src, const unsigned* srcOn, int
       dst[m++] = p;
     }
     if (pin != qin) {
-      V3 x = std::abs(fp) <= std::abs(fq) ? p + (fp / (fp - fq)) * (q - p) : q + (fq / (fq - fp)) * (p - q);
+      V3 x = std::abs(fp) <= std::abs(fq) ? p + (fp / (fp - fq)) * (q - p)
+                                          : q + (fq / (fq - fp)) * (p - q);
       const unsigned on = (srcOn[i] & srcOn[j]) | (1u << Plane);
       // Onto the plane exactly, and onto the earlier ones it shares.
       const Real wz = wide * x.z;

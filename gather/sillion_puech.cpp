@@ -3,9 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "engine/error.hpp"
 #include "gather/lambert.hpp"
@@ -19,7 +18,8 @@ SillionPuechParams sillionPuechNearest(int count) {
     for (int extra : {0, 1}) {
       SillionPuechParams p{m, m + extra};
       p.weights = best.weights;
-      if (std::abs(sillionPuechCount(p) - count) < std::abs(sillionPuechCount(best) - count)) best = p;
+      if (std::abs(sillionPuechCount(p) - count) < std::abs(sillionPuechCount(best) - count))
+        best = p;
     }
   return best;
 }
@@ -46,13 +46,15 @@ double boundary(int k, int m, double delta) {
 // grows without bound, and so on).
 glm::dvec3 direction(double u, double v) {
   if (std::isinf(u) || std::isinf(v))
-    return glm::dvec3(std::isinf(u) ? std::copysign(1.0, u) : 0.0, std::isinf(v) ? std::copysign(1.0, v) : 0.0, 0.0);
+    return glm::dvec3(std::isinf(u) ? std::copysign(1.0, u) : 0.0,
+                      std::isinf(v) ? std::copysign(1.0, v) : 0.0, 0.0);
   return glm::dvec3(u, v, 1.0);
 }
 
 // Exact cosine-weighted solid angle of the cell [u0, u1] x [v0, v1].
 double cellWeight(double u0, double u1, double v0, double v1) {
-  const glm::dvec3 corners[4] = {direction(u0, v0), direction(u1, v0), direction(u1, v1), direction(u0, v1)};
+  const glm::dvec3 corners[4] = {direction(u0, v0), direction(u1, v0), direction(u1, v1),
+                                 direction(u0, v1)};
   // Corners at infinity on one side coincide ((u1 = inf, v0) and (u1 = inf,
   // v1) are both (1, 0, 0)): drop repeats so that no edge is degenerate.
   glm::dvec3 poly[4];
@@ -77,7 +79,8 @@ SampleSet makeSillionPuech(const SillionPuechParams& params) {
   for (int j = -mv; j <= mv; ++j) vLines.push_back(float(std::tan(j * db)));
 
   std::array<LineFamily, 2> families;
-  families[0].warpScale = families[1].warpScale = 1.0f;  // s = tan/(1 + |tan|) is near even in the angle
+  families[0].warpScale = families[1].warpScale =
+      1.0f;  // s = tan/(1 + |tan|) is near even in the angle
   std::vector<double> weights;
   for (int i = -mu; i <= mu; ++i) {
     SampleLine line;

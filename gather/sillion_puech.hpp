@@ -25,7 +25,9 @@ struct SillionPuechParams {
   GridWeights weights = GridWeights::Exact;
 };
 
-inline int sillionPuechCount(const SillionPuechParams& p) { return (2 * p.mu + 1) * (2 * p.mv + 1); }
+inline int sillionPuechCount(const SillionPuechParams& p) {
+  return (2 * p.mu + 1) * (2 * p.mv + 1);
+}
 
 // The grid nearest to `count` samples among (2m+1)^2 and (2m+1)(2m+3)
 // (the paper's 145, 365, 685, 1301, 2113 give 11x13, 19x19, 25x27, 35x37,

@@ -18,12 +18,13 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
     plan.finalGather.why = "--gather none: indirect light is read from the global map directly";
   } else {
     plan.finalGather.run = true;
-    plan.finalGather.why = settings.gather + " gather over " + settings.samples + ", Lo(y) from " +
-                           (settings.indirect == "single-bounce" ? "direct light at the hits"
-                                                                 : "the photon map");
+    plan.finalGather.why =
+        settings.gather + " gather over " + settings.samples + ", Lo(y) from " +
+        (settings.indirect == "single-bounce" ? "direct light at the hits" : "the photon map");
   }
   if (settings.indirect == "single-bounce")
-    return skipAll("--indirect single-bounce: the gather reads direct light at its hits, no photons");
+    return skipAll(
+        "--indirect single-bounce: the gather reads direct light at its hits, no photons");
   if (!scene.hasEmitters()) return skipAll("the scene has no emitters");
 
   if (settings.photons <= 0) {

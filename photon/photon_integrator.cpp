@@ -22,21 +22,25 @@ void warn(const PhotonSettings& s, nlohmann::json& section, const std::string& m
 
 void checkMap(const PhotonSettings& s, nlohmann::json& section, const char* which, size_t stored) {
   if (stored == 0) {
-    warn(s, section, std::string("no photons were stored in the ") + which +
-                         " map; its light will be missing (dark)");
+    warn(s, section,
+         std::string("no photons were stored in the ") + which +
+             " map; its light will be missing (dark)");
   } else if (stored < static_cast<size_t>(s.k)) {
-    warn(s, section, "k = " + std::to_string(s.k) + " is larger than the " + std::to_string(stored) +
-                         " photons stored in the " + which +
-                         " map; estimates use every photon inside the max radius");
+    warn(s, section,
+         "k = " + std::to_string(s.k) + " is larger than the " + std::to_string(stored) +
+             " photons stored in the " + which +
+             " map; estimates use every photon inside the max radius");
   }
 }
 
 class ScopedNanos {
  public:
-  explicit ScopedNanos(std::atomic<uint64_t>& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  explicit ScopedNanos(std::atomic<uint64_t>& sink)
+      : sink_(sink), start_(std::chrono::steady_clock::now()) {}
   ~ScopedNanos() {
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-        std::chrono::steady_clock::now() - start_).count();
+                        std::chrono::steady_clock::now() - start_)
+                        .count();
     sink_.fetch_add(static_cast<uint64_t>(ns), std::memory_order_relaxed);
   }
 
@@ -104,8 +108,10 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
     double area = 0.0;
     for (uint32_t t = 0; t < scene_.triangleCount(); ++t)
       if (scene_.materialOf(t).isDiffuse()) area += double(scene_.triangleArea[t]);
-    const double knnRadius = std::sqrt(double(settings_.k) * area / (double(kPi) * double(global_.size())));
-    const float texel = static_cast<float>(std::min<double>(settings_.maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
+    const double knnRadius =
+        std::sqrt(double(settings_.k) * area / (double(kPi) * double(global_.size())));
+    const float texel = static_cast<float>(
+        std::min<double>(settings_.maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
     lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();

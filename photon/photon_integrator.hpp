@@ -14,9 +14,6 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
-#include "gather/gather.hpp"
-#include "gather/hit_radiance.hpp"
-
 #include <atomic>
 #include <memory>
 #include <string>
@@ -26,6 +23,8 @@
 #include "engine/light_sampler.hpp"
 #include "engine/scene.hpp"
 #include "engine/surface.hpp"
+#include "gather/gather.hpp"
+#include "gather/hit_radiance.hpp"
 #include "photon/pass_plan.hpp"
 #include "photon/photon_map.hpp"
 #include "photon/photon_settings.hpp"
@@ -95,6 +94,7 @@ class PhotonIntegrator : public Integrator {
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,
                                                  const LightSampler& lights,
-                                                 const RenderSettings& settings, bool quiet = false);
+                                                 const RenderSettings& settings,
+                                                 bool quiet = false);
 
 }  // namespace gspm

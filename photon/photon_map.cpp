@@ -1,9 +1,8 @@
 #include "photon/photon_map.hpp"
 
 #include <algorithm>
-#include <utility>
-
 #include <nanoflann.hpp>
+#include <utility>
 
 namespace gspm {
 
@@ -17,7 +16,9 @@ struct PhotonCloud {
   size_t kdtree_get_point_count() const { return positions->size(); }
   float kdtree_get_pt(uint32_t i, size_t dim) const { return (*positions)[i][int(dim)]; }
   template <class BBox>
-  bool kdtree_get_bbox(BBox&) const { return false; }
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
 };
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<
@@ -106,8 +107,12 @@ struct PhotonMap::Impl {
   std::unique_ptr<Tree> tree;
 };
 
-PhotonMap::PhotonMap() : impl_(std::make_unique<Impl>()) { impl_->cloud.positions = &impl_->positions; }
-PhotonMap::PhotonMap(std::vector<Photon> photons) : PhotonMap() { build(std::move(photons)); }
+PhotonMap::PhotonMap() : impl_(std::make_unique<Impl>()) {
+  impl_->cloud.positions = &impl_->positions;
+}
+PhotonMap::PhotonMap(std::vector<Photon> photons) : PhotonMap() {
+  build(std::move(photons));
+}
 PhotonMap::~PhotonMap() = default;
 PhotonMap::PhotonMap(PhotonMap&&) noexcept = default;
 PhotonMap& PhotonMap::operator=(PhotonMap&&) noexcept = default;
@@ -146,12 +151,18 @@ void PhotonMap::build(std::vector<Photon> photons, bool leafOrder) {
   for (uint32_t i = 0; i < n; ++i) m.positions[i] = m.photons[i].position;
 }
 
-size_t PhotonMap::size() const { return impl_->photons.size(); }
-const std::vector<Photon>& PhotonMap::photons() const { return impl_->photons; }
+size_t PhotonMap::size() const {
+  return impl_->photons.size();
+}
+const std::vector<Photon>& PhotonMap::photons() const {
+  return impl_->photons;
+}
 
 size_t PhotonMap::bytes() const {
-  size_t b = impl_->photons.capacity() * sizeof(Photon) + impl_->positions.capacity() * sizeof(Vec3);
-  if (impl_->tree) b += impl_->tree->usedMemory(*impl_->tree) + impl_->tree->vAcc.capacity() * sizeof(uint32_t);
+  size_t b =
+      impl_->photons.capacity() * sizeof(Photon) + impl_->positions.capacity() * sizeof(Vec3);
+  if (impl_->tree)
+    b += impl_->tree->usedMemory(*impl_->tree) + impl_->tree->vAcc.capacity() * sizeof(uint32_t);
   return b;
 }
 

@@ -35,7 +35,8 @@ struct PhotonSettings {
   // bounding the cost of searches in dark regions.
   static constexpr float kDefaultRadiusFraction = 0.05f;
 
-  static PhotonSettings fromRender(const RenderSettings& rs, const Scene& scene, bool quiet = false) {
+  static PhotonSettings fromRender(const RenderSettings& rs, const Scene& scene,
+                                   bool quiet = false) {
     PhotonSettings s;
     s.globalPhotons = rs.photons < 0 ? 0 : rs.photons;
     s.causticPhotons = rs.causticPhotons < 0 ? 0 : rs.causticPhotons;

@@ -1,9 +1,9 @@
 #include "photon/photon_tracer.hpp"
 
-#include <algorithm>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
 
 #include "engine/bsdf.hpp"
 #include "engine/rng.hpp"
@@ -56,7 +56,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       const Vec3 wo = -ray.dir;
       const Vec3 n = glm::dot(ng, wo) >= 0.0f ? ng : -ng;
       ++diffuseBounces;
-      const PhotonPath path = sawDiffuse ? PhotonPath::Indirect
+      const PhotonPath path = sawDiffuse    ? PhotonPath::Indirect
                               : sawSpecular ? PhotonPath::Caustic
                                             : PhotonPath::Direct;
       if (pass == PhotonPass::Caustic && path != PhotonPath::Caustic) return;
@@ -97,25 +97,27 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
 
   const uint64_t batchSize = static_cast<uint64_t>(std::max(1, settings.batchSize));
   const uint64_t batchCount = (emitted + batchSize - 1) / batchSize;
-  const RngDomain domain = pass == PhotonPass::Global ? RngDomain::Photon : RngDomain::CausticPhoton;
+  const RngDomain domain =
+      pass == PhotonPass::Global ? RngDomain::Photon : RngDomain::CausticPhoton;
   const float invEmitted = static_cast<float>(1.0 / static_cast<double>(emitted));
   const float eps = scene.surfaceEpsilon();
   std::vector<BatchResult> batches(batchCount);
 
-  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, batchCount, 1),
-                    [&](const tbb::blocked_range<uint64_t>& range) {
-                      enableFlushToZero();
-                      for (uint64_t b = range.begin(); b != range.end(); ++b) {
-                        Rng rng(settings.seed, domain, b);
-                        const uint64_t first = b * batchSize;
-                        const uint64_t last = std::min(emitted, first + batchSize);
-                        BatchResult& out = batches[b];
-                        out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
-                        for (uint64_t i = first; i < last; ++i)
-                          traceOnePhoton(scene, embree, lights, pass, invEmitted, eps,
-                                         settings.maxDepth, rng, out);
-                      }
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<uint64_t>(0, batchCount, 1),
+      [&](const tbb::blocked_range<uint64_t>& range) {
+        enableFlushToZero();
+        for (uint64_t b = range.begin(); b != range.end(); ++b) {
+          Rng rng(settings.seed, domain, b);
+          const uint64_t first = b * batchSize;
+          const uint64_t last = std::min(emitted, first + batchSize);
+          BatchResult& out = batches[b];
+          out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
+          for (uint64_t i = first; i < last; ++i)
+            traceOnePhoton(scene, embree, lights, pass, invEmitted, eps, settings.maxDepth, rng,
+                           out);
+        }
+      });
 
   size_t total = 0;
   for (const BatchResult& b : batches) total += b.photons.size();

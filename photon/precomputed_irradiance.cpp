@@ -1,30 +1,32 @@
 #include "photon/precomputed_irradiance.hpp"
 
-#include <chrono>
-#include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
 
 #include "engine/rng.hpp"
 
 namespace gspm {
 
-void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params, int stride) {
+void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params,
+                                  int stride) {
   const std::vector<Photon>& photons = global.photons();
   const size_t step = static_cast<size_t>(std::max(1, stride));
   const size_t count = (photons.size() + step - 1) / step;
   std::vector<Photon> points(count);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      const Photon& src = photons[i * step];
-      Photon& dst = points[i];
-      dst.position = src.position;
-      dst.packedDirection = src.packedDirection;
-      dst.packedNormal = src.packedNormal;
-      dst.power = global.irradiance(src.position, src.normal(), params);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const Photon& src = photons[i * step];
+                        Photon& dst = points[i];
+                        dst.position = src.position;
+                        dst.packedDirection = src.packedDirection;
+                        dst.packedNormal = src.packedNormal;
+                        dst.power = global.irradiance(src.position, src.normal(), params);
+                      }
+                    });
   points_.build(std::move(points));
 }
 
@@ -44,7 +46,7 @@ bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, float maxRadiu
 }
 
 RadianceLookup::GatherView RadianceLookup::viewFrom(uint32_t triangle, const Vec3& origin,
-                                                   const Frame& frame) const {
+                                                    const Frame& frame) const {
   const Tri& t = tris_[triangle];
   GatherView g;
   if (t.resolution == 0) return g;
@@ -88,7 +90,8 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
       tri.dual1 = Vec3((e22 * glm::dvec3(e1) - e12 * glm::dvec3(e2)) / det);
       tri.dual2 = Vec3((e11 * glm::dvec3(e2) - e12 * glm::dvec3(e1)) / det);
     }
-    const float longest = std::sqrt(static_cast<float>(std::max({e11, e22, double(glm::dot(e2 - e1, e2 - e1))})));
+    const float longest =
+        std::sqrt(static_cast<float>(std::max({e11, e22, double(glm::dot(e2 - e1, e2 - e1))})));
     const float want = std::ceil(longest / texelSize_);
     tri.resolution = static_cast<uint32_t>(std::clamp(want, 1.0f, float(kMaxResolution)));
     tri.offset = static_cast<uint32_t>(total);
@@ -108,35 +111,37 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
 
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(scene.triangleCount()), 4),
                     [&](const tbb::blocked_range<uint32_t>& range) {
-    for (uint32_t t = range.begin(); t != range.end(); ++t) {
-      const Tri& tri = tris_[t];
-      if (tri.resolution == 0) continue;
-      const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a, e2 = scene.vertex(t, 2) - a;
-      const uint32_t res = tri.resolution;
-      const float inv = 1.0f / static_cast<float>(res);
-      for (uint32_t side = 0; side < 2; ++side) {
-        const Vec3 n = side == 0 ? tri.normal : -tri.normal;
-        Color* out = texels_.data() + tri.offset + side * res * res;
-        for (uint32_t j = 0; j < res; ++j)
-          for (uint32_t i = 0; i < res; ++i) {
-            float b1 = (static_cast<float>(i) + 0.5f) * inv, b2 = (static_cast<float>(j) + 0.5f) * inv;
-            // Texels past the hypotenuse are read by bilinear interpolation
-            // near it: give them the value at the nearest edge point, pulled
-            // a hair inside.
-            const float s = b1 + b2;
-            const float limit = 1.0f - 0.25f * inv;
-            if (s > limit) {
-              b1 *= limit / s;
-              b2 *= limit / s;
-            }
-            const Vec3 p = a + b1 * e1 + b2 * e2;
-            Color E;
-            pre.nearest(p, n, searchRadius, normalCosine, E);
-            out[j * res + i] = E;
-          }
-      }
-    }
-  });
+                      for (uint32_t t = range.begin(); t != range.end(); ++t) {
+                        const Tri& tri = tris_[t];
+                        if (tri.resolution == 0) continue;
+                        const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a,
+                                   e2 = scene.vertex(t, 2) - a;
+                        const uint32_t res = tri.resolution;
+                        const float inv = 1.0f / static_cast<float>(res);
+                        for (uint32_t side = 0; side < 2; ++side) {
+                          const Vec3 n = side == 0 ? tri.normal : -tri.normal;
+                          Color* out = texels_.data() + tri.offset + side * res * res;
+                          for (uint32_t j = 0; j < res; ++j)
+                            for (uint32_t i = 0; i < res; ++i) {
+                              float b1 = (static_cast<float>(i) + 0.5f) * inv,
+                                    b2 = (static_cast<float>(j) + 0.5f) * inv;
+                              // Texels past the hypotenuse are read by bilinear interpolation
+                              // near it: give them the value at the nearest edge point, pulled
+                              // a hair inside.
+                              const float s = b1 + b2;
+                              const float limit = 1.0f - 0.25f * inv;
+                              if (s > limit) {
+                                b1 *= limit / s;
+                                b2 *= limit / s;
+                              }
+                              const Vec3 p = a + b1 * e1 + b2 * e2;
+                              Color E;
+                              pre.nearest(p, n, searchRadius, normalCosine, E);
+                              out[j * res + i] = E;
+                            }
+                        }
+                      }
+                    });
 }
 
 LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
@@ -167,13 +172,15 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
     const float su = std::sqrt(rng.uniform()), u2 = rng.uniform();
     const Vec3 p = scene.pointOn(t, su * (1.0f - u2), su * u2);
     const Vec3 n = scene.faceNormal[t];
-    const bool back = luminance(lookup.irradiance(t, p, -n)) > luminance(lookup.irradiance(t, p, n));
+    const bool back =
+        luminance(lookup.irradiance(t, p, -n)) > luminance(lookup.irradiance(t, p, n));
     queries.push_back({t, p, back ? -n : n});
   }
   std::vector<Color> knn(queries.size()), fast(queries.size()), ref(queries.size());
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = 0; i < queries.size(); ++i)
-    knn[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo, params);
+    knn[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo,
+                             params);
   const auto t1 = std::chrono::steady_clock::now();
   for (size_t i = 0; i < queries.size(); ++i)
     fast[i] = lookup.outgoing(queries[i].tri, queries[i].p, queries[i].n);
@@ -181,11 +188,13 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
   EstimateParams refParams = params;
   refParams.k = referenceK > 0 ? referenceK : 8 * params.k;
   for (size_t i = 0; i < queries.size(); ++i)
-    ref[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo, refParams);
+    ref[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo,
+                             refParams);
   double sumAbs = 0.0, sumRef = 0.0, sumSq = 0.0, sumRefSq = 0.0;
   double lookupRefAbs = 0.0, knnRefAbs = 0.0, refSum = 0.0;
   for (size_t i = 0; i < queries.size(); ++i) {
-    const double a = double(luminance(fast[i])), b = double(luminance(knn[i])), c = double(luminance(ref[i]));
+    const double a = double(luminance(fast[i])), b = double(luminance(knn[i])),
+                 c = double(luminance(ref[i]));
     if (a == 0.0 && b == 0.0 && c == 0.0) continue;
     ++err.points;
     sumAbs += std::abs(a - b);

@@ -88,7 +88,9 @@ class RadianceLookup {
   }
 
   size_t texelCount() const { return texels_.size(); }
-  size_t bytes() const { return texels_.capacity() * sizeof(Color) + tris_.capacity() * sizeof(Tri); }
+  size_t bytes() const {
+    return texels_.capacity() * sizeof(Color) + tris_.capacity() * sizeof(Tri);
+  }
   float texelSize() const { return texelSize_; }
 
  private:
@@ -98,8 +100,8 @@ class RadianceLookup {
     Vec3 dual2{0.0f};   // b2 = dot(p - origin, dual2)
     Vec3 normal{0.0f};  // unit face normal (front side)
     Color albedoOverPi{0.0f};
-    uint32_t offset = 0;     // first texel of the front side; the back follows
-    uint32_t resolution = 0; // texels per barycentric axis; 0: not diffuse
+    uint32_t offset = 0;      // first texel of the front side; the back follows
+    uint32_t resolution = 0;  // texels per barycentric axis; 0: not diffuse
   };
 
   Color irradianceAt(const Tri& t, const Vec3& p, const Vec3& n) const {
@@ -108,7 +110,8 @@ class RadianceLookup {
     const float fr = static_cast<float>(res);
     const float x = std::clamp(glm::dot(d, t.dual1) * fr - 0.5f, 0.0f, fr - 1.0f);
     const float y = std::clamp(glm::dot(d, t.dual2) * fr - 0.5f, 0.0f, fr - 1.0f);
-    const int x0 = std::min(static_cast<int>(x), res - 1), y0 = std::min(static_cast<int>(y), res - 1);
+    const int x0 = std::min(static_cast<int>(x), res - 1),
+              y0 = std::min(static_cast<int>(y), res - 1);
     const int x1 = std::min(x0 + 1, res - 1), y1 = std::min(y0 + 1, res - 1);
     const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
     const uint32_t side = glm::dot(n, t.normal) >= 0.0f ? 0u : t.resolution * t.resolution;
@@ -131,8 +134,8 @@ class RadianceLookup {
 // is about as close to it as the k-NN estimate is, the lookup loses nothing.
 struct LookupError {
   int points = 0;
-  double meanRelative = 0.0;  // lookup vs k-NN: sum |L_lookup - L_knn| / sum L_knn (luminance)
-  double rmsRelative = 0.0;   // lookup vs k-NN: sqrt(sum (L_lookup - L_knn)^2 / sum L_knn^2)
+  double meanRelative = 0.0;       // lookup vs k-NN: sum |L_lookup - L_knn| / sum L_knn (luminance)
+  double rmsRelative = 0.0;        // lookup vs k-NN: sqrt(sum (L_lookup - L_knn)^2 / sum L_knn^2)
   double lookupVsReference = 0.0;  // mean relative, lookup vs the referenceK estimate
   double knnVsReference = 0.0;     // mean relative, k-NN vs the referenceK estimate
   double knnSeconds = 0.0, lookupSeconds = 0.0;  // per query, one thread

@@ -29,9 +29,11 @@ Color unoccludedEmitterIrradiance(const Scene& scene, const Vec3& x, const Vec3&
   for (uint32_t tri = 0; tri < scene.triangleCount(); ++tri) {
     const Material& m = scene.materialOf(tri);
     if (!m.isEmissive() || !(scene.triangleArea[tri] > 0.0f)) continue;
-    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o, glm::dvec3(scene.vertex(tri, 1)) - o,
+    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o,
+                             glm::dvec3(scene.vertex(tri, 1)) - o,
                              glm::dvec3(scene.vertex(tri, 2)) - o};
-    if (!(glm::dot(glm::dvec3(scene.faceNormal[tri]), -q[0]) > 0.0)) continue;  // x is behind it: no light
+    if (!(glm::dot(glm::dvec3(scene.faceNormal[tri]), -q[0]) > 0.0))
+      continue;  // x is behind it: no light
     e += glm::dvec3(m.radiance) * cosineWeightedSolidAngle(std::span<const glm::dvec3>(q, 3), nn);
   }
   return Color(e);
@@ -43,7 +45,8 @@ struct Scheme {
   std::string scheme, weights;
   std::string spec(int count, uint64_t seed) const {
     const std::string n = std::to_string(count);
-    if (scheme == "random" || scheme == "poisson") return scheme + ":" + n + ",seed=" + std::to_string(seed);
+    if (scheme == "random" || scheme == "poisson")
+      return scheme + ":" + n + ",seed=" + std::to_string(seed);
     // The dome by lines, the paper's ordered sampling (the default order=auto
     // would take the bin grid at 145 and 365).
     const std::string order = scheme == "geodesic" ? ",order=lines" : "";
@@ -52,13 +55,16 @@ struct Scheme {
   }
 };
 
-double channelMean(const Color& c) { return (double(c.r) + double(c.g) + double(c.b)) / 3.0; }
+double channelMean(const Color& c) {
+  return (double(c.r) + double(c.g) + double(c.b)) / 3.0;
+}
 
 // The projection gather where it takes the set, else the ray gather (the
 // projection refuses unordered sets until its bin-grid path is in; both see
 // the same triangles along the same directions, so E is the same).
 std::unique_ptr<Gather> gatherFor(const std::string& choice, const EmbreeScene& embree,
-                                  const std::shared_ptr<const SampleSet>& set, std::string* refused = nullptr) {
+                                  const std::shared_ptr<const SampleSet>& set,
+                                  std::string* refused = nullptr) {
   if (choice == "rays") return makeGather("rays", embree, set);
   try {
     return makeGather("projection", embree, set);
@@ -85,7 +91,8 @@ struct FramePoint {
 
 void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   const Scene scene = loadScene(opt.scenesDir + "/paper/figure6.json");
-  if (!scene.camera) throw InputError(scene.sourcePath, "/camera", "Table 1 needs the scene's camera");
+  if (!scene.camera)
+    throw InputError(scene.sourcePath, "/camera", "Table 1 needs the scene's camera");
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
   const int res = opt.resolution;
@@ -105,7 +112,8 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       Rng rng(opt.seed, RngDomain::GatherPoints, uint64_t(pixel));
       points.push_back({GatherFrame::at(s.p, s.n, eps, rng), pixel, 0.0});
     }
-  if (points.empty()) throw InputError(scene.sourcePath, "/camera", "the camera sees no diffuse surface");
+  if (points.empty())
+    throw InputError(scene.sourcePath, "/camera", "the camera sees no diffuse surface");
   double eMax = 0.0;
   for (FramePoint& p : points) {
     p.exact = channelMean(unoccludedEmitterIrradiance(scene, p.frame.origin, p.frame.frame.n));
@@ -122,9 +130,9 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   report.table1EMax = eMax;
   report.table1ExactStddev = std::sqrt(exactSq / double(points.size()));
 
-  const std::vector<Scheme> schemes = {
-      {"random", "pi/N"},     {"poisson", "pi/N"},    {"sillion-puech", "plain"},
-      {"sillion-puech", "exact"}, {"geodesic", "plain"}, {"geodesic", "exact"}};
+  const std::vector<Scheme> schemes = {{"random", "pi/N"},         {"poisson", "pi/N"},
+                                       {"sillion-puech", "plain"}, {"sillion-puech", "exact"},
+                                       {"geodesic", "plain"},      {"geodesic", "exact"}};
   const EmissionOnlyRadiance emission(scene);
   std::map<std::pair<int, int>, Image> tiles;  // (count, scheme) -> intensities
   GatherContext ctx;
@@ -151,7 +159,8 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       for (const FramePoint& p : points) {
         gather->gather(p.frame, ctx);
         Rng rng(opt.seed, RngDomain::GatherPoints, uint64_t(p.pixel));  // unused by emission
-        const double intensity = 255.0 * channelMean(emission.irradiance(p.frame, *set, ctx.hits, rng)) / eMax;
+        const double intensity =
+            255.0 * channelMean(emission.irradiance(p.frame, *set, ctx.hits, rng)) / eMax;
         const double r = intensity - p.exact;
         sum += intensity;
         sumSq += intensity * intensity;
@@ -180,7 +189,8 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   auto paste = [&](const Image& tile, int col, int rowIndex) {
     for (int y = 0; y < res; ++y)
       for (int x = 0; x < res; ++x)
-        montage.pixels[size_t((rowIndex * (res + gap) + y) * montage.width + col * (res + gap) + x)] =
+        montage
+            .pixels[size_t((rowIndex * (res + gap) + y) * montage.width + col * (res + gap) + x)] =
             tile.pixels[size_t(y * res + x)];
   };
   for (int r = 0; r < rows; ++r) {
@@ -190,8 +200,8 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       if (it == tiles.end()) continue;
       paste(it->second, int(si) + 1, r);
       const Scheme& sc = schemes[si];
-      writePng(opt.imagesDir + "/figure6-" + sc.scheme + (sc.weights == "plain" ? "-plain" : "") + "-" +
-                   std::to_string(opt.table1Counts[size_t(r)]) + ".png",
+      writePng(opt.imagesDir + "/figure6-" + sc.scheme + (sc.weights == "plain" ? "-plain" : "") +
+                   "-" + std::to_string(opt.table1Counts[size_t(r)]) + ".png",
                it->second);
     }
   }
@@ -209,7 +219,8 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
   GSPM_CHECK(!frames.empty());
   report.table2Points = frames.size();
 
-  const std::vector<Scheme> schemes = {{"poisson", "pi/N"}, {"sillion-puech", "exact"}, {"geodesic", "exact"}};
+  const std::vector<Scheme> schemes = {
+      {"poisson", "pi/N"}, {"sillion-puech", "exact"}, {"geodesic", "exact"}};
   GatherContext ctx;
   auto timeOnce = [&](const Gather& g) {
     const auto start = std::chrono::steady_clock::now();
@@ -240,7 +251,9 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
         row.set = set->name();
         row.gather = k == 0 ? "projection" : "rays";
         if (k == 0 && !projection)
-          row.missing = "the projection gather refuses unordered sets (its bin-grid path is not in yet): " + refused;
+          row.missing =
+              "the projection gather refuses unordered sets (its bin-grid path is not in yet): " +
+              refused;
         else
           row.msPerPoint = 1e3 * best[k] / double(frames.size());
         report.rows.push_back(row);
@@ -269,12 +282,19 @@ nlohmann::json toJson(const PaperTablesReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const PaperTableRow& r : report.rows) {
     const bool present = r.missing.empty();
-    nlohmann::json j = {{"table", r.table},           {"scheme", r.scheme}, {"weights", r.weights},
-                        {"samples", r.samples},       {"actual_samples", r.actualSamples},
-                        {"set", r.set},               {"gather", r.gather.empty() ? nlohmann::json() : nlohmann::json(r.gather)},
-                        {"stddev", nullptr},          {"stddev_residual", nullptr},
-                        {"rmse_analytic", nullptr},   {"bias", nullptr},
-                        {"ms_per_point", nullptr},    {"missing", present ? nlohmann::json() : nlohmann::json(r.missing)}};
+    nlohmann::json j = {{"table", r.table},
+                        {"scheme", r.scheme},
+                        {"weights", r.weights},
+                        {"samples", r.samples},
+                        {"actual_samples", r.actualSamples},
+                        {"set", r.set},
+                        {"gather", r.gather.empty() ? nlohmann::json() : nlohmann::json(r.gather)},
+                        {"stddev", nullptr},
+                        {"stddev_residual", nullptr},
+                        {"rmse_analytic", nullptr},
+                        {"bias", nullptr},
+                        {"ms_per_point", nullptr},
+                        {"missing", present ? nlohmann::json() : nlohmann::json(r.missing)}};
     if (present && r.table == 1) {
       j["stddev"] = r.stddev;
       j["stddev_residual"] = r.stddevResidual;
@@ -284,9 +304,12 @@ nlohmann::json toJson(const PaperTablesReport& report) {
     if (present && r.table == 2) j["ms_per_point"] = r.msPerPoint;
     rows.push_back(std::move(j));
   }
-  return {{"table1_points", report.table1Points}, {"table2_points", report.table2Points},
-          {"emax", report.table1EMax},            {"exact_stddev", report.table1ExactStddev},
-          {"seconds", report.seconds},            {"rows", std::move(rows)}};
+  return {{"table1_points", report.table1Points},
+          {"table2_points", report.table2Points},
+          {"emax", report.table1EMax},
+          {"exact_stddev", report.table1ExactStddev},
+          {"seconds", report.seconds},
+          {"rows", std::move(rows)}};
 }
 
 std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
@@ -299,7 +322,8 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
     std::map<std::string, std::map<int, int>> actual;
     for (const PaperTableRow& r : report.rows) {
       if (r.table != table) continue;
-      if (std::find(counts.begin(), counts.end(), r.samples) == counts.end()) counts.push_back(r.samples);
+      if (std::find(counts.begin(), counts.end(), r.samples) == counts.end())
+        counts.push_back(r.samples);
       const std::string key = r.scheme + " | " + r.weights + (byGather ? " | " + r.gather : "");
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
       cells[key][r.samples] = r.missing.empty() ? fixed(value(r), digits) : "missing";
@@ -325,21 +349,30 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
   if (report.table1Points) {
     out += "Table 1: Figure 6 scene, " + std::to_string(report.table1Points) +
            " gather points (pixel centres), intensities I = 255 E / Emax with Emax = " +
-           fixed(report.table1EMax, 4) + " the largest exact irradiance in the frame; the exact image alone has std " +
-           fixed(report.table1ExactStddev, 2) + ". A count in parentheses is the set's actual size.\n";
-    grid(1, "Table 1a: standard deviation of the intensities in the frame (the paper's measure)",
-         [](const PaperTableRow& r) { return r.stddev; }, false, 2);
-    grid(1, "Table 1b: standard deviation of I - I_exact (the noise, the smooth exact trend removed)",
-         [](const PaperTableRow& r) { return r.stddevResidual; }, false, 2);
-    grid(1, "Table 1c: RMSE of I against the exact intensities (Lambert's formula)",
-         [](const PaperTableRow& r) { return r.rmseAnalytic; }, false, 2);
-    grid(1, "Table 1d: mean of I - I_exact (bias)", [](const PaperTableRow& r) { return r.bias; }, false, 3);
+           fixed(report.table1EMax, 4) +
+           " the largest exact irradiance in the frame; the exact image alone has std " +
+           fixed(report.table1ExactStddev, 2) +
+           ". A count in parentheses is the set's actual size.\n";
+    grid(
+        1, "Table 1a: standard deviation of the intensities in the frame (the paper's measure)",
+        [](const PaperTableRow& r) { return r.stddev; }, false, 2);
+    grid(
+        1,
+        "Table 1b: standard deviation of I - I_exact (the noise, the smooth exact trend removed)",
+        [](const PaperTableRow& r) { return r.stddevResidual; }, false, 2);
+    grid(
+        1, "Table 1c: RMSE of I against the exact intensities (Lambert's formula)",
+        [](const PaperTableRow& r) { return r.rmseAnalytic; }, false, 2);
+    grid(
+        1, "Table 1d: mean of I - I_exact (bias)", [](const PaperTableRow& r) { return r.bias; },
+        false, 3);
   }
   if (report.table2Points) {
     out += "\nTable 2: Cornell box, " + std::to_string(report.table2Points) +
            " random surface points, one thread, visibility only, fastest of the timed passes.\n";
-    grid(2, "Table 2: sampling time per gather point, ms", [](const PaperTableRow& r) { return r.msPerPoint; }, true,
-         4);
+    grid(
+        2, "Table 2: sampling time per gather point, ms",
+        [](const PaperTableRow& r) { return r.msPerPoint; }, true, 4);
   }
   return out;
 }

@@ -11,11 +11,10 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/scene.hpp"
 
@@ -33,14 +32,14 @@ struct PaperTablesOptions {
   bool table1 = true, table2 = true;
   std::vector<int> table1Counts = {145, 365, 1301, 2113};
   std::vector<int> table2Counts = {145, 685, 1301, 2113};
-  int resolution = 128;            // Table 1: resolution^2 pixel centres of figure6.json's camera
+  int resolution = 128;  // Table 1: resolution^2 pixel centres of figure6.json's camera
   // Table 1's gather: "auto" (projection where it takes the set, else rays),
   // "projection" or "rays". Both see the same triangles, so the figures agree.
   std::string table1Gather = "auto";
-  size_t table2Points = 4000;      // Table 2: random Cornell-box surface points
-  int table2Repeats = 5;           // timed passes; the fastest counts
-  uint64_t seed = 1;               // rotations, points and the random sets' seed
-  std::string imagesDir;           // if set: Table 1's intensity images as PNG, grey = I / 2 (and a montage)
+  size_t table2Points = 4000;  // Table 2: random Cornell-box surface points
+  int table2Repeats = 5;       // timed passes; the fastest counts
+  uint64_t seed = 1;           // rotations, points and the random sets' seed
+  std::string imagesDir;  // if set: Table 1's intensity images as PNG, grey = I / 2 (and a montage)
 };
 
 struct PaperTableRow {
@@ -64,8 +63,8 @@ struct PaperTableRow {
 struct PaperTablesReport {
   std::vector<PaperTableRow> rows;
   size_t table1Points = 0, table2Points = 0;
-  double table1EMax = 0.0;          // the scale of the intensities
-  double table1ExactStddev = 0.0;   // std of I_exact over the frame: the smooth trend alone
+  double table1EMax = 0.0;         // the scale of the intensities
+  double table1ExactStddev = 0.0;  // std of I_exact over the frame: the smooth trend alone
   double seconds = 0.0;
 };
 

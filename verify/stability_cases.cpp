@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "engine/camera.hpp"
 #include "engine/embree_scene.hpp"
@@ -19,7 +18,9 @@
 
 namespace gspm {
 
-std::string defaultScenesDir() { return GSPM_SCENES_DIR; }
+std::string defaultScenesDir() {
+  return GSPM_SCENES_DIR;
+}
 
 namespace {
 
@@ -58,9 +59,11 @@ class SceneBuilder {
   void quad(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, uint32_t material,
             const Vec3& toward) {
     const uint32_t s = shape();
-    for (const auto& [a, b, c] : {std::array<Vec3, 3>{p0, p1, p2}, std::array<Vec3, 3>{p0, p2, p3}}) {
+    for (const auto& [a, b, c] :
+         {std::array<Vec3, 3>{p0, p1, p2}, std::array<Vec3, 3>{p0, p2, p3}}) {
       Vec3 bb = b, cc = c;
-      const glm::dvec3 cr = glm::cross(glm::dvec3(bb) - glm::dvec3(a), glm::dvec3(cc) - glm::dvec3(a));
+      const glm::dvec3 cr =
+          glm::cross(glm::dvec3(bb) - glm::dvec3(a), glm::dvec3(cc) - glm::dvec3(a));
       if (glm::dot(cr, glm::dvec3(toward) - glm::dvec3(a)) < 0.0) std::swap(bb, cc);
       scene_.addTriangle(a, bb, cc, material, s);
     }
@@ -90,7 +93,9 @@ class SceneBuilder {
   Scene scene_;
 };
 
-float randomPhi(Rng& rng) { return 2.0f * kPi * rng.uniform(); }
+float randomPhi(Rng& rng) {
+  return 2.0f * kPi * rng.uniform();
+}
 
 StabilityCase gatherCase(std::string name, std::string stresses, Scene scene) {
   StabilityCase c;
@@ -107,20 +112,22 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     SceneBuilder b("wall-foot");
     const Vec3 room(1, 0.5f, 0);
     b.quad({0, 0, -1}, {0, 0, 1}, {2, 0, 1}, {2, 0, -1}, SceneBuilder::kGrey, {0, 1, 0});  // floor
-    b.quad({0, 0, -1}, {0, 1, -1}, {0, 1, 1}, {0, 0, 1}, b.emitter(1.0f), room);          // wall x = 0
+    b.quad({0, 0, -1}, {0, 1, -1}, {0, 1, 1}, {0, 0, 1}, b.emitter(1.0f), room);  // wall x = 0
     return b.finish({1.5f, 0.6f, 0}, {0, 0.2f, 0});
   };
   {
-    StabilityCase c = gatherCase("wall-foot",
-                                 "floor point at 1e-7..1 from a wall whose bottom edge is the floor's edge "
-                                 "(the wall covers up to half the hemisphere)",
-                                 build());
+    StabilityCase c =
+        gatherCase("wall-foot",
+                   "floor point at 1e-7..1 from a wall whose bottom edge is the floor's edge "
+                   "(the wall covers up to half the hemisphere)",
+                   build());
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     const float ds[] = {1e-7f, 0.5f * eps, eps, 2.0f * eps, 1e-4f, 1e-3f, 1e-2f, 0.1f, 0.5f, 1.0f};
     Rng rng(opt.seed, RngDomain::Test, 1);
     for (float d : ds)
-      for (float z : {-0.5f, 0.0f, 0.37f}) c.points.push_back({{d, 0, z}, {0, 1, 0}, randomPhi(rng)});
+      for (float z : {-0.5f, 0.0f, 0.37f})
+        c.points.push_back({{d, 0, z}, {0, 1, 0}, randomPhi(rng)});
     for (size_t i = 0; i < opt.pointsPerCase; ++i) {
       const float d = std::pow(10.0f, -7.0f * rng.uniform());
       c.points.push_back({{d, 0, 1.6f * rng.uniform() - 0.8f}, {0, 1, 0}, randomPhi(rng)});
@@ -128,12 +135,13 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     out.push_back(std::move(c));
   }
   {
-    StabilityCase c = gatherCase("wall-foot-on-line",
-                                 "floor point exactly on the wall's bottom edge: o lies in the wall's plane",
-                                 build());
+    StabilityCase c = gatherCase(
+        "wall-foot-on-line",
+        "floor point exactly on the wall's bottom edge: o lies in the wall's plane", build());
     c.analytic = true;
     c.onEdge = true;
-    c.edgeNote = "o is in the wall's plane: the wall is seen exactly edge-on, either gather may graze it";
+    c.edgeNote =
+        "o is in the wall's plane: the wall is seen exactly edge-on, either gather may graze it";
     Rng rng(opt.seed, RngDomain::Test, 2);
     for (size_t i = 0; i < std::max<size_t>(8, opt.pointsPerCase / 4); ++i)
       c.points.push_back({{0, 0, 1.6f * rng.uniform() - 0.8f}, {0, 1, 0}, randomPhi(rng)});
@@ -145,10 +153,11 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     b.quad({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, b.emitter(1.0f), inside);  // floor y = 0
     b.quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, b.emitter(2.0f), inside);  // wall x = 0
     b.quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, b.emitter(3.0f), inside);  // wall z = 0
-    StabilityCase c = gatherCase("corner",
-                                 "points on each of three emitting walls at 1e-7..0.3 from the other two "
-                                 "(two walls' edges on the horizon)",
-                                 b.finish({1.5f, 1.2f, 1.5f}, {0, 0, 0}));
+    StabilityCase c =
+        gatherCase("corner",
+                   "points on each of three emitting walls at 1e-7..0.3 from the other two "
+                   "(two walls' edges on the horizon)",
+                   b.finish({1.5f, 1.2f, 1.5f}, {0, 0, 0}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 3);
@@ -171,7 +180,10 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
   const struct {
     const char* name;
     double angle;
-  } angles[] = {{"grazing-1e-3", 1e-3}, {"grazing-1e-6", 1e-6}, {"grazing-1e-12", 1e-12}, {"grazing-1e-30", 1e-30}};
+  } angles[] = {{"grazing-1e-3", 1e-3},
+                {"grazing-1e-6", 1e-6},
+                {"grazing-1e-12", 1e-12},
+                {"grazing-1e-30", 1e-30}};
   int index = 0;
   for (const auto& a : angles) {
     SceneBuilder b(a.name);
@@ -180,47 +192,53 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     // opposite it a strip that lies entirely between angle and 2 angle.
     b.quad({-1, lo, 1}, {1, lo, 1}, {1, 2, 1}, {-1, 2, 1}, b.emitter(1.0f), {0, 0, 0});
     b.quad({-1, lo, -1}, {1, lo, -1}, {1, lo2, -1}, {-1, lo2, -1}, b.emitter(2.0f), {0, 0, 0});
-    StabilityCase c = gatherCase(a.name,
-                                 std::string("a wall whose bottom edge and a strip that lies wholly between ") +
-                                     "the angle and twice it above o's horizon (u, v of the strip ~ 1/angle)",
-                                 b.finish({0, 0.5f, -0.9f}, {0, 0.3f, 1}));
+    StabilityCase c =
+        gatherCase(a.name,
+                   std::string("a wall whose bottom edge and a strip that lies wholly between ") +
+                       "the angle and twice it above o's horizon (u, v of the strip ~ 1/angle)",
+                   b.finish({0, 0.5f, -0.9f}, {0, 0.3f, 1}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 10 + uint64_t(index++));
     c.points.push_back({{0, -eps, 0}, {0, 1, 0}, 0.0f});
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{0.8f * rng.uniform() - 0.4f, -eps, 0.8f * rng.uniform() - 0.4f}, {0, 1, 0}, randomPhi(rng)});
+      c.points.push_back({{0.8f * rng.uniform() - 0.4f, -eps, 0.8f * rng.uniform() - 0.4f},
+                          {0, 1, 0},
+                          randomPhi(rng)});
     out.push_back(std::move(c));
   }
   {
     // Gradient coordinates up to 1e30: bottom edge 1e-24 above the horizon, 1e6 away.
     SceneBuilder b("far-horizon");
-    b.quad({-1e6f, 1e-24f, 1e6f}, {1e6f, 1e-24f, 1e6f}, {1e6f, 1e5f, 1e6f}, {-1e6f, 1e5f, 1e6f}, b.emitter(1.0f),
-           {0, 0, 0});
-    StabilityCase c = gatherCase("far-horizon",
-                                 "a wall 1e6 away from 1e-24 to 1e5 above o's horizon: u, v of its bottom "
-                                 "corners reach 1e30; eps ~ 20",
-                                 b.finish({0, 1, -10}, {0, 1, 1}));
+    b.quad({-1e6f, 1e-24f, 1e6f}, {1e6f, 1e-24f, 1e6f}, {1e6f, 1e5f, 1e6f}, {-1e6f, 1e5f, 1e6f},
+           b.emitter(1.0f), {0, 0, 0});
+    StabilityCase c =
+        gatherCase("far-horizon",
+                   "a wall 1e6 away from 1e-24 to 1e5 above o's horizon: u, v of its bottom "
+                   "corners reach 1e30; eps ~ 20",
+                   b.finish({0, 1, -10}, {0, 1, 1}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 20);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{20.0f * rng.uniform() - 10.0f, -eps, 20.0f * rng.uniform() - 10.0f}, {0, 1, 0},
+      c.points.push_back({{20.0f * rng.uniform() - 10.0f, -eps, 20.0f * rng.uniform() - 10.0f},
+                          {0, 1, 0},
                           randomPhi(rng)});
     out.push_back(std::move(c));
   }
   {
     SceneBuilder b("far-1e30");
-    b.quad({-1e30f, 1e20f, 1e30f}, {1e30f, 1e20f, 1e30f}, {1e30f, 1e30f, 1e30f}, {-1e30f, 1e30f, 1e30f},
-           b.emitter(1.0f), {0, 0, 0});
-    StabilityCase c = gatherCase("far-1e30",
-                                 "a wall 1e30 away and 1e30 tall (coordinates near float's range; eps ~ 1e25)",
-                                 b.finish({0, 0, -1e29f}, {0, 1e29f, 1e30f}));
+    b.quad({-1e30f, 1e20f, 1e30f}, {1e30f, 1e20f, 1e30f}, {1e30f, 1e30f, 1e30f},
+           {-1e30f, 1e30f, 1e30f}, b.emitter(1.0f), {0, 0, 0});
+    StabilityCase c = gatherCase(
+        "far-1e30", "a wall 1e30 away and 1e30 tall (coordinates near float's range; eps ~ 1e25)",
+        b.finish({0, 0, -1e29f}, {0, 1e29f, 1e30f}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 21);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1e28f * (rng.uniform() - 0.5f), -eps, 1e28f * (rng.uniform() - 0.5f)}, {0, 1, 0},
+      c.points.push_back({{1e28f * (rng.uniform() - 0.5f), -eps, 1e28f * (rng.uniform() - 0.5f)},
+                          {0, 1, 0},
                           randomPhi(rng)});
     out.push_back(std::move(c));
   }
@@ -249,26 +267,32 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   {
-    StabilityCase c = gatherCase("on-vertex",
-                                 "x on the vertex shared by 8 coplanar floor triangles, under the vertex shared "
-                                 "by 8 ceiling triangles; sample lines along the ceiling's edges",
-                                 fans("on-vertex"));
+    StabilityCase c =
+        gatherCase("on-vertex",
+                   "x on the vertex shared by 8 coplanar floor triangles, under the vertex shared "
+                   "by 8 ceiling triangles; sample lines along the ceiling's edges",
+                   fans("on-vertex"));
     c.analytic = true;
     c.onEdge = true;
-    c.edgeNote = "the zenith sample hits the ceiling's shared vertex and, at phi = k pi/4, whole sample lines "
-                 "run along shared edges: which of two equal triangles is seen is arbitrary";
+    c.edgeNote =
+        "the zenith sample hits the ceiling's shared vertex and, at phi = k pi/4, whole sample "
+        "lines "
+        "run along shared edges: which of two equal triangles is seen is arbitrary";
     Rng rng(opt.seed, RngDomain::Test, 30);
     for (int k = 0; k < 8; ++k) c.points.push_back({{0, 0, 0}, {0, 1, 0}, float(k) * kPi / 4.0f});
-    for (size_t i = 0; i < opt.pointsPerCase / 2; ++i) c.points.push_back({{0, 0, 0}, {0, 1, 0}, randomPhi(rng)});
+    for (size_t i = 0; i < opt.pointsPerCase / 2; ++i)
+      c.points.push_back({{0, 0, 0}, {0, 1, 0}, randomPhi(rng)});
     out.push_back(std::move(c));
   }
   {
-    StabilityCase c = gatherCase("on-edge",
-                                 "x on edges shared by coplanar floor triangles, under the ceiling's shared edges",
-                                 fans("on-edge"));
+    StabilityCase c = gatherCase(
+        "on-edge",
+        "x on edges shared by coplanar floor triangles, under the ceiling's shared edges",
+        fans("on-edge"));
     c.analytic = true;
     c.onEdge = true;
-    c.edgeNote = "at phi = 0 the sample lines through the zenith run exactly along the ceiling edge above x";
+    c.edgeNote =
+        "at phi = 0 the sample lines through the zenith run exactly along the ceiling edge above x";
     Rng rng(opt.seed, RngDomain::Test, 31);
     for (float r : {1e-7f, 0.1f, 0.5f, 0.999f}) {
       c.points.push_back({{r, 0, 0}, {0, 1, 0}, 0.0f});
@@ -279,14 +303,17 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     out.push_back(std::move(c));
   }
   {
-    StabilityCase c = gatherCase("coplanar-neighbours",
-                                 "random points on a fan of coplanar floor triangles (all at z = -eps from o: "
-                                 "culled) under an emitting ceiling",
-                                 fans("coplanar-neighbours"));
+    StabilityCase c =
+        gatherCase("coplanar-neighbours",
+                   "random points on a fan of coplanar floor triangles (all at z = -eps from o: "
+                   "culled) under an emitting ceiling",
+                   fans("coplanar-neighbours"));
     c.analytic = true;
     Rng rng(opt.seed, RngDomain::Test, 32);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f}, {0, 1, 0}, randomPhi(rng)});
+      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f},
+                          {0, 1, 0},
+                          randomPhi(rng)});
     out.push_back(std::move(c));
   }
   {
@@ -295,16 +322,19 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     SceneBuilder b("crease-1e-3");
     const float rise = float(std::tan(1e-3));
     b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}, SceneBuilder::kGrey, {0, 1, 0});
-    b.quad({-1, 0, 0}, {1, 0, 0}, {1, 10 * rise, 10}, {-1, 10 * rise, 10}, b.emitter(1.0f), {0, 1, 0});
-    StabilityCase c = gatherCase("crease-1e-3",
-                                 "points on and beside a 1e-3 rad concave crease: the neighbour triangle "
-                                 "straddles o's horizon",
-                                 b.finish({0, 1, -2}, {0, 0, 1}));
+    b.quad({-1, 0, 0}, {1, 0, 0}, {1, 10 * rise, 10}, {-1, 10 * rise, 10}, b.emitter(1.0f),
+           {0, 1, 0});
+    StabilityCase c =
+        gatherCase("crease-1e-3",
+                   "points on and beside a 1e-3 rad concave crease: the neighbour triangle "
+                   "straddles o's horizon",
+                   b.finish({0, 1, -2}, {0, 0, 1}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 33);
     for (float d : {0.0f, 1e-7f, eps, 1e-3f, 0.1f, 0.9f})
-      for (int k = 0; k < 3; ++k) c.points.push_back({{0.5f * float(k) - 0.5f, 0, -d}, {0, 1, 0}, randomPhi(rng)});
+      for (int k = 0; k < 3; ++k)
+        c.points.push_back({{0.5f * float(k) - 0.5f, 0, -d}, {0, 1, 0}, randomPhi(rng)});
     out.push_back(std::move(c));
   }
   {
@@ -320,14 +350,17 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     b.quad({2, 0, -h}, {2, 1, -h}, {2, 1, h}, {2, 0, h}, side, outward({1, 0, 0}));
     b.quad({1, 1, -h}, {2, 1, -h}, {2, 1, h}, {1, 1, h}, side, outward({0, 1, 0}));
     b.quad({1, 0, -h}, {2, 0, -h}, {2, 0, h}, {1, 0, h}, side, outward({0, -1, 0}));
-    StabilityCase c = gatherCase("thin-slab",
-                                 "an emitting slab 1e-6 thick seen exactly edge-on and from 1e-7..1e-2 off its "
-                                 "plane (convex: its front faces are unoccluded)",
-                                 b.finish({-1, 0.5f, 0}, {1.5f, 0.5f, 0}));
+    StabilityCase c =
+        gatherCase("thin-slab",
+                   "an emitting slab 1e-6 thick seen exactly edge-on and from 1e-7..1e-2 off its "
+                   "plane (convex: its front faces are unoccluded)",
+                   b.finish({-1, 0.5f, 0}, {1.5f, 0.5f, 0}));
     c.analytic = true;
     c.onEdge = true;
-    c.edgeNote = "from z = 0 the slab's big faces are edge-on and its 1e-6 end face is thinner than a sample "
-                 "spacing: samples fall on the slab's edges";
+    c.edgeNote =
+        "from z = 0 the slab's big faces are edge-on and its 1e-6 end face is thinner than a "
+        "sample "
+        "spacing: samples fall on the slab's edges";
     Rng rng(opt.seed, RngDomain::Test, 34);
     for (float z : {0.0f, 1e-7f, -1e-7f, 1e-5f, 1e-3f, -1e-2f})
       for (int k = 0; k < 4; ++k)
@@ -342,7 +375,9 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
   auto ceilingPoints = [&](StabilityCase& c, uint64_t stream) {
     Rng rng(opt.seed, RngDomain::Test, stream);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.6f * rng.uniform() - 0.8f, 0, 1.6f * rng.uniform() - 0.8f}, {0, 1, 0}, randomPhi(rng)});
+      c.points.push_back({{1.6f * rng.uniform() - 0.8f, 0, 1.6f * rng.uniform() - 0.8f},
+                          {0, 1, 0},
+                          randomPhi(rng)});
   };
   {
     // A ceiling square cut with a vertex 1e-6 off its diagonal: one sliver
@@ -355,9 +390,9 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
     b.triangle(B, C, M, one, below);
     b.triangle(A, M, C, two, below);  // the sliver: length 2.8, width 1.4e-6
     b.triangle(A, C, D, one, below);
-    StabilityCase c = gatherCase("sliver",
-                                 "an emitting ceiling with a sliver of aspect 1e6 along its diagonal",
-                                 b.finish({0, -1, 0}, {0, 1, 0.01f}));
+    StabilityCase c =
+        gatherCase("sliver", "an emitting ceiling with a sliver of aspect 1e6 along its diagonal",
+                   b.finish({0, -1, 0}, {0, 1, 0.01f}));
     c.analytic = true;
     ceilingPoints(c, 40);
     out.push_back(std::move(c));
@@ -367,15 +402,16 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
     const uint32_t one = b.emitter(1.0f), bright = b.emitter(5.0f);
     b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, one, {0, 0, 0});
     const Vec3 p(0.1f, 0.5f, 0.2f), q(-0.3f, 0.5f, 0.4f);
-    b.raw(p, p, p, bright);                               // a point
-    b.raw(p, p, q, bright);                               // two equal vertices
-    b.raw(p, q, 0.5f * (p + q), bright);                  // collinear
-    b.raw(p, q, 2.0f * q - p, bright);                    // collinear, outside
-    b.raw(q, p + Vec3(0, 0, 1e-30f), p, bright);          // area below float's reach
-    StabilityCase c = gatherCase("degenerate",
-                                 "zero-area triangles (a point, equal vertices, collinear) under an emitting "
-                                 "ceiling: neither block nor emit, no NaN normal",
-                                 b.finish({0, -1, 0}, {0, 1, 0.01f}));
+    b.raw(p, p, p, bright);                       // a point
+    b.raw(p, p, q, bright);                       // two equal vertices
+    b.raw(p, q, 0.5f * (p + q), bright);          // collinear
+    b.raw(p, q, 2.0f * q - p, bright);            // collinear, outside
+    b.raw(q, p + Vec3(0, 0, 1e-30f), p, bright);  // area below float's reach
+    StabilityCase c =
+        gatherCase("degenerate",
+                   "zero-area triangles (a point, equal vertices, collinear) under an emitting "
+                   "ceiling: neither block nor emit, no NaN normal",
+                   b.finish({0, -1, 0}, {0, 1, 0.01f}));
     c.analytic = true;
     ceilingPoints(c, 41);
     out.push_back(std::move(c));
@@ -390,31 +426,36 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     const Vec3 below(0, 0, 0);
     b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, SceneBuilder::kGrey, {0, 1, 0});
     b.quad({-1, 1, -1}, {0, 1, -1}, {0, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), below);
-    b.quad({0.2f, 1, 0}, {0.21f, 1, 0}, {0.21f, 1, 0.01f}, {0.2f, 1, 0.01f}, b.emitter(1e6f), below);
+    b.quad({0.2f, 1, 0}, {0.21f, 1, 0}, {0.21f, 1, 0.01f}, {0.2f, 1, 0.01f}, b.emitter(1e6f),
+           below);
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   auto away = [] {
     SceneBuilder b("light-facing-away");
     b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, SceneBuilder::kGrey, {0, 1, 0});
-    b.quad({-0.5f, 1, -0.5f}, {0.5f, 1, -0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f}, b.emitter(1.0f), {0, 5, 0});
+    b.quad({-0.5f, 1, -0.5f}, {0.5f, 1, -0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f}, b.emitter(1.0f),
+           {0, 5, 0});
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   auto floorPoints = [&](StabilityCase& c, uint64_t stream) {
     Rng rng(opt.seed, RngDomain::Test, stream);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f}, {0, 1, 0}, randomPhi(rng)});
+      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f},
+                          {0, 1, 0},
+                          randomPhi(rng)});
   };
   {
-    StabilityCase c = gatherCase("stiff-lights",
-                                 "a 0.01 x 0.01 light of radiance 1e6 beside a 1 x 2 light of radiance 1",
-                                 stiff());
+    StabilityCase c = gatherCase(
+        "stiff-lights", "a 0.01 x 0.01 light of radiance 1e6 beside a 1 x 2 light of radiance 1",
+        stiff());
     c.analytic = true;
     floorPoints(c, 50);
     out.push_back(std::move(c));
   }
   {
-    StabilityCase c = gatherCase("light-facing-away",
-                                 "a light over the floor facing up, away from everything (E = 0)", away());
+    StabilityCase c =
+        gatherCase("light-facing-away",
+                   "a light over the floor facing up, away from everything (E = 0)", away());
     c.analytic = true;
     floorPoints(c, 51);
     out.push_back(std::move(c));
@@ -435,10 +476,12 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     c.points = randomSurfacePoints(c.scene, opt.pointsPerCase, opt.seed + stream);
     return c;
   };
-  out.push_back(photonCase("photon-stiff-lights", "photons emitted by power from lights of radiance 1 and 1e6",
-                           stiff(), 20000, 64, 52));
-  out.push_back(photonCase("photon-zero-stored", "photon pass where every photon escapes: zero photons stored",
-                           away(), 5000, 64, 53));
+  out.push_back(photonCase("photon-stiff-lights",
+                           "photons emitted by power from lights of radiance 1 and 1e6", stiff(),
+                           20000, 64, 52));
+  out.push_back(photonCase("photon-zero-stored",
+                           "photon pass where every photon escapes: zero photons stored", away(),
+                           5000, 64, 53));
   {
     SceneBuilder b("room");
     const Vec3 in(0, 0.5f, 0);
@@ -447,21 +490,25 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     b.quad({-1, 0, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, 0, 1}, SceneBuilder::kGrey, in);
     b.quad({1, 0, -1}, {1, 1, -1}, {1, 1, 1}, {1, 0, 1}, SceneBuilder::kGrey, in);
     Scene room = b.finish({0, 0.5f, -0.99f}, {0, 0.4f, 1});
-    out.push_back(photonCase("photon-k-exceeds-stored", "k = 64 with only 20 photons emitted into a closed room",
+    out.push_back(photonCase("photon-k-exceeds-stored",
+                             "k = 64 with only 20 photons emitted into a closed room",
                              std::move(room), 20, 64, 54));
   }
   {
     SceneBuilder b("one-light");
     b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
-    out.push_back(photonCase("photon-empty-scene", "a scene that is only a light: every photon escapes",
+    out.push_back(photonCase("photon-empty-scene",
+                             "a scene that is only a light: every photon escapes",
                              b.finish({0, -1, -1}, {0, 1, 0}), 5000, 64, 55));
   }
   {
     SceneBuilder b("one-triangle");
     b.triangle({-1, 1, -1}, {1, 1, -1}, {0, 1, 1}, b.emitter(1.0f), {0, 0, 0});
     Scene one = b.finish({0, -1, -1}, {0, 1, 0});
-    StabilityCase g = gatherCase("one-triangle", "a scene of one emitting triangle, gathered from below and from "
-                                                 "the triangle itself", one);
+    StabilityCase g = gatherCase("one-triangle",
+                                 "a scene of one emitting triangle, gathered from below and from "
+                                 "the triangle itself",
+                                 one);
     g.analytic = true;
     Rng rng(opt.seed, RngDomain::Test, 56);
     for (size_t i = 0; i < opt.pointsPerCase; ++i) {
@@ -471,19 +518,23 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     g.points.push_back({{0, 1, 0}, {0, -1, 0}, 0.3f});  // on the light, looking down
     g.points.push_back({{0, 1, 0}, {0, 1, 0}, 0.3f});   // on the light, looking up
     out.push_back(std::move(g));
-    out.push_back(photonCase("photon-one-triangle", "photon pass over a scene of one emitting triangle",
-                             std::move(one), 5000, 64, 57));
+    out.push_back(photonCase("photon-one-triangle",
+                             "photon pass over a scene of one emitting triangle", std::move(one),
+                             5000, 64, 57));
   }
   {
     SceneBuilder b("empty-but-a-light");
     b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
-    StabilityCase g = gatherCase("empty-scene-light", "nothing but a light: points below it and on it",
-                                 b.finish({0, -1, -1}, {0, 1, 0}));
+    StabilityCase g =
+        gatherCase("empty-scene-light", "nothing but a light: points below it and on it",
+                   b.finish({0, -1, -1}, {0, 1, 0}));
     g.analytic = true;
     Rng rng(opt.seed, RngDomain::Test, 58);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      g.points.push_back({{4.0f * rng.uniform() - 2.0f, 2.0f * rng.uniform() - 1.0f, 4.0f * rng.uniform() - 2.0f},
-                          {0, 1, 0}, randomPhi(rng)});
+      g.points.push_back(
+          {{4.0f * rng.uniform() - 2.0f, 2.0f * rng.uniform() - 1.0f, 4.0f * rng.uniform() - 2.0f},
+           {0, 1, 0},
+           randomPhi(rng)});
     out.push_back(std::move(g));
   }
 }
@@ -519,8 +570,9 @@ std::vector<GatherPoint> pixelPoints(const Scene& scene, int side, uint64_t seed
 void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt) {
   const std::string path = opt.scenesDir + "/cornell-box.json";
   const std::string text = readText(path);
-  StabilityCase original = gatherCase("cornell", "the Cornell box as published (the reference of the next three)",
-                                      parseScene(text, path, opt.scenesDir));
+  StabilityCase original =
+      gatherCase("cornell", "the Cornell box as published (the reference of the next three)",
+                 parseScene(text, path, opt.scenesDir));
   original.points = pixelPoints(original.scene, 16, opt.seed);
   const auto random = randomSurfacePoints(original.scene, opt.pointsPerCase, opt.seed);
   original.points.insert(original.points.end(), random.begin(), random.end());
@@ -533,16 +585,18 @@ void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
   } copies[] = {
       {"cornell-scale-1e-4", "the Cornell box scaled by 1e-4 (0.056 across)", 1e-4, 0.0},
       {"cornell-scale-1e6", "the Cornell box scaled by 1e6 (5.6e8 across)", 1e6, 0.0},
-      {"cornell-translate-1e6", "the Cornell box translated by (1e6, 1e6, 1e6): float spacing 0.0625 there", 1.0,
-       1e6},
+      {"cornell-translate-1e6",
+       "the Cornell box translated by (1e6, 1e6, 1e6): float spacing 0.0625 there", 1.0, 1e6},
   };
   std::vector<StabilityCase> made;
   for (const auto& cp : copies) {
     nlohmann::json j = nlohmann::json::parse(text);
-    j["transform"] = {{"scale", cp.scale}, {"translate", {cp.translate, cp.translate, cp.translate}}};
-    StabilityCase c = gatherCase(cp.name, cp.stresses,
-                                 parseScene(j.dump(), std::string(cp.name) + " (cornell-box.json + transform)",
-                                            opt.scenesDir));
+    j["transform"] = {{"scale", cp.scale},
+                      {"translate", {cp.translate, cp.translate, cp.translate}}};
+    StabilityCase c =
+        gatherCase(cp.name, cp.stresses,
+                   parseScene(j.dump(), std::string(cp.name) + " (cornell-box.json + transform)",
+                              opt.scenesDir));
     c.sameAs = original.name;
     for (const GatherPoint& p : original.points) {
       GatherPoint q = p;
@@ -564,11 +618,14 @@ void badInputCases(std::vector<StabilityCase>& out) {
     const char* file;
     const char* error;
   } bad[] = {
-      {"bad-nan-vertex", "an OBJ vertex with a NaN coordinate", "extreme/bad-nan-vertex.json", "non-finite"},
-      {"bad-inf-vertex", "an OBJ vertex with an infinite coordinate", "extreme/bad-inf-vertex.json", "non-finite"},
-      {"bad-overflow-vertex", "an OBJ vertex of 1e39, beyond float's range", "extreme/bad-overflow-vertex.json",
-       "overflows"},
-      {"bad-transform-overflow", "a finite quad that the scene transform pushes beyond float's range",
+      {"bad-nan-vertex", "an OBJ vertex with a NaN coordinate", "extreme/bad-nan-vertex.json",
+       "non-finite"},
+      {"bad-inf-vertex", "an OBJ vertex with an infinite coordinate", "extreme/bad-inf-vertex.json",
+       "non-finite"},
+      {"bad-overflow-vertex", "an OBJ vertex of 1e39, beyond float's range",
+       "extreme/bad-overflow-vertex.json", "overflows"},
+      {"bad-transform-overflow",
+       "a finite quad that the scene transform pushes beyond float's range",
        "extreme/bad-transform-overflow.json", "overflow"},
   };
   for (const auto& b : bad) {

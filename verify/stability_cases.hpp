@@ -25,7 +25,7 @@ struct StabilityCase {
   std::string name;      // e.g. "grazing-1e-12"
   std::string stresses;  // one line: what the case is for
   StabilityCaseKind kind = StabilityCaseKind::Gather;
-  Scene scene;                     // finalized (not for BadInput)
+  Scene scene;                      // finalized (not for BadInput)
   std::vector<GatherPoint> points;  // where the gathers look from
 
   // The emitters are mutually unoccluded from every point and nothing else
@@ -51,7 +51,7 @@ struct StabilityCase {
 };
 
 struct StabilityCaseOptions {
-  std::string scenesDir;     // the repository's scenes/ (cornell-box.json, extreme/)
+  std::string scenesDir;      // the repository's scenes/ (cornell-box.json, extreme/)
   size_t pointsPerCase = 48;  // random / swept points per case (designed points come on top)
   uint64_t seed = 1;
 };

@@ -34,14 +34,16 @@ namespace {
 
 constexpr double kFat = 1e-12;
 
-void referenceGather(const Scene& scene, const SampleSet& set, const GatherFrame& frame, GatherHits& hits) {
+void referenceGather(const Scene& scene, const SampleSet& set, const GatherFrame& frame,
+                     GatherHits& hits) {
   const size_t n = set.size();
   hits.triangle.assign(n, kNoTriangle);
   hits.height.assign(n, kInfinity);
   const glm::dvec3 o(frame.origin), t(frame.frame.t), b(frame.frame.b), nn(frame.frame.n);
   std::vector<double> best(n, std::numeric_limits<double>::infinity());
   std::vector<glm::dvec3> dirs(n);
-  for (size_t i = 0; i < n; ++i) dirs[i] = double(set.positions()[i].x) * t + double(set.positions()[i].y) * b + nn;
+  for (size_t i = 0; i < n; ++i)
+    dirs[i] = double(set.positions()[i].x) * t + double(set.positions()[i].y) * b + nn;
   for (uint32_t tri = 0; tri < scene.triangleCount(); ++tri) {
     const glm::dvec3 v0(scene.vertex(tri, 0)), v1(scene.vertex(tri, 1)), v2(scene.vertex(tri, 2));
     const glm::dvec3 e1 = v1 - v0, e2 = v2 - v0, s = o - v0;
@@ -74,7 +76,8 @@ Color analyticIrradiance(const Scene& scene, const GatherFrame& frame) {
   for (uint32_t tri = 0; tri < scene.triangleCount(); ++tri) {
     const Material& m = scene.materialOf(tri);
     if (!m.isEmissive() || !(scene.triangleArea[tri] > 0.0f)) continue;
-    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o, glm::dvec3(scene.vertex(tri, 1)) - o,
+    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o,
+                             glm::dvec3(scene.vertex(tri, 1)) - o,
                              glm::dvec3(scene.vertex(tri, 2)) - o};
     if (!(glm::dot(glm::dvec3(scene.faceNormal[tri]), -q[0]) > 0.0)) continue;  // seen from behind
     e += glm::dvec3(m.radiance) * cosineWeightedSolidAngle(std::span<const glm::dvec3>(q, 3), n);
@@ -82,7 +85,9 @@ Color analyticIrradiance(const Scene& scene, const GatherFrame& frame) {
   return Color(e);
 }
 
-bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+bool finite(const Color& c) {
+  return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
 
 // Worst channel of |a - b| / max(|a|, |b|); 0 when both are 0.
 double relDiff(const Color& a, const Color& b) {
@@ -115,8 +120,8 @@ void summarise(std::vector<double> d, StabilityRow& row) {
 // What one method produced at every point of a case.
 struct MethodRun {
   std::string name;
-  std::vector<Color> irradiance;               // per point
-  std::vector<std::vector<uint32_t>> hitIds;   // per point, per sample
+  std::vector<Color> irradiance;              // per point
+  std::vector<std::vector<uint32_t>> hitIds;  // per point, per sample
   uint64_t nonFinite = 0;
 };
 
@@ -135,7 +140,8 @@ StabilityRow compareRuns(const std::string& caseName, const MethodRun& a, const 
   row.caseName = caseName;
   row.method = a.name + " vs " + b.name;
   std::vector<double> d;
-  for (size_t p = 0; p < a.irradiance.size(); ++p) d.push_back(relDiff(a.irradiance[p], b.irradiance[p]));
+  for (size_t p = 0; p < a.irradiance.size(); ++p)
+    d.push_back(relDiff(a.irradiance[p], b.irradiance[p]));
   summarise(std::move(d), row);
   row.agreement = agreementOf(a, b);
   row.nonFinite = a.nonFinite + b.nonFinite;
@@ -154,8 +160,10 @@ class EmissionPlusDirect final : public HitRadiance {
  public:
   EmissionPlusDirect(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights)
       : emission_(scene), direct_(embree, lights, scene.surfaceEpsilon()) {}
-  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin, Rng& rng) const override {
-    return emission_.radiance(triangle, point, towardOrigin, rng) + direct_.radiance(triangle, point, towardOrigin, rng);
+  Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
+                 Rng& rng) const override {
+    return emission_.radiance(triangle, point, towardOrigin, rng) +
+           direct_.radiance(triangle, point, towardOrigin, rng);
   }
 
  private:
@@ -166,14 +174,22 @@ class EmissionPlusDirect final : public HitRadiance {
 class Suite {
  public:
   Suite(const StabilitySuiteOptions& options, std::set<std::string> references)
-      : opt_(options), samples_(sampleSetFromSpec(options.samples)), references_(std::move(references)) {}
+      : opt_(options),
+        samples_(sampleSetFromSpec(options.samples)),
+        references_(std::move(references)) {}
 
   void run(const StabilityCase& c, std::vector<StabilityRow>& rows) {
     try {
       switch (c.kind) {
-        case StabilityCaseKind::Gather: gatherCase(c, rows); break;
-        case StabilityCaseKind::Photon: photonCase(c, rows); break;
-        case StabilityCaseKind::BadInput: badInputCase(c, rows); break;
+        case StabilityCaseKind::Gather:
+          gatherCase(c, rows);
+          break;
+        case StabilityCaseKind::Photon:
+          photonCase(c, rows);
+          break;
+        case StabilityCaseKind::BadInput:
+          badInputCase(c, rows);
+          break;
       }
     } catch (const std::exception& e) {
       StabilityRow row;
@@ -199,8 +215,10 @@ class Suite {
     for (size_t p = 0; p < frames.size(); ++p) {
       // An origin that is not finite (an eps that overflowed) poisons everything after it.
       r.nonFinite += !isFinite(frames[p].origin);
-      if (g) g->gather(frames[p], ctx);
-      else referenceGather(c.scene, set, frames[p], ctx.hits);
+      if (g)
+        g->gather(frames[p], ctx);
+      else
+        referenceGather(c.scene, set, frames[p], ctx.hits);
       r.nonFinite += nonFiniteHits(ctx.hits);
       // The same stream for every method, so only visibility differs.
       Rng rng(opt_.cases.seed, RngDomain::GatherPoints, p);
@@ -230,7 +248,8 @@ class Suite {
     const std::vector<GatherFrame> frames = framesOf(c);
 
     const MethodRun pf = runMethod("projection", projection.get(), c, frames, emission);
-    const MethodRun pd = runMethod("projection-double", projectionDouble.get(), c, frames, emission);
+    const MethodRun pd =
+        runMethod("projection-double", projectionDouble.get(), c, frames, emission);
     const MethodRun ry = runMethod("rays", rays.get(), c, frames, emission);
     const MethodRun ref = runMethod("reference", nullptr, c, frames, emission);
     const std::string edge = c.onEdge ? "on an edge by design: " + c.edgeNote : "";
@@ -242,8 +261,10 @@ class Suite {
     StabilityRow pr = compareRuns(c.name, pf, ry);
     pr.ok = pr.nonFinite == 0;
     if (pr.agreement < th.agreement) {
-      if (c.onEdge) pr.note = edge;
-      else pr.ok = false;
+      if (c.onEdge)
+        pr.note = edge;
+      else
+        pr.ok = false;
     }
     rows.push_back(pr);
 
@@ -274,7 +295,8 @@ class Suite {
             const double e = exact[p][ch];
             const double quad = std::abs(double(ref.irradiance[p][ch]) - e);
             const double err = std::abs(double(m->irradiance[p][ch]) - e);
-            const double scale = std::max({std::abs(e), std::abs(double(m->irradiance[p][ch])), 1e-300});
+            const double scale =
+                std::max({std::abs(e), std::abs(double(m->irradiance[p][ch])), 1e-300});
             excess = std::max(excess, (err - quad) / scale);
           }
           worstExcess = std::max(worstExcess, excess);
@@ -283,9 +305,11 @@ class Suite {
         summarise(std::move(d), r);
         r.agreement = m == &ref ? 1.0 : agreementOf(*m, ref);
         r.ok = r.nonFinite == 0 && beyond == 0;
-        if (m == &ref) r.note = "the dome's quadrature error (exact visibility)";
-        else if (beyond) r.note = std::to_string(beyond) + " points beyond the quadrature error (worst by " +
-                                  fmt("%.3g", worstExcess) + ")";
+        if (m == &ref)
+          r.note = "the dome's quadrature error (exact visibility)";
+        else if (beyond)
+          r.note = std::to_string(beyond) + " points beyond the quadrature error (worst by " +
+                   fmt("%.3g", worstExcess) + ")";
         rows.push_back(r);
       }
     }
@@ -300,7 +324,8 @@ class Suite {
     for (const Gather* g : {projection.get(), rays.get()}) {
       const std::string name(g->name());
       runs[name + " (emission)"] = runMethod(name + " (emission)", g, c, frames, emission);
-      runs[name + " (emission + direct)"] = runMethod(name + " (emission + direct)", g, c, frames, lit);
+      runs[name + " (emission + direct)"] =
+          runMethod(name + " (emission + direct)", g, c, frames, lit);
     }
     if (c.sameAs.empty()) {
       sameImage_[c.name] = std::move(runs);
@@ -313,7 +338,8 @@ class Suite {
       base.name = c.sameAs;
       StabilityRow r = compareRuns(c.name, run, base);
       r.ok = r.nonFinite == 0 && r.meanRelErr <= th.sameImage;
-      r.note = "mean " + fmt("%.3g", r.meanRelErr) + " (<= " + fmt("%.0e", th.sameImage) + " required)";
+      r.note =
+          "mean " + fmt("%.3g", r.meanRelErr) + " (<= " + fmt("%.0e", th.sameImage) + " required)";
       rows.push_back(r);
     }
   }
@@ -325,7 +351,8 @@ class Suite {
     RenderStats stats;
     runWithThreads(2, [&] { integrator.prepare(stats); });
     enableFlushToZero();
-    const std::string stored = "stored " + std::to_string(integrator.globalMap().size()) + " photons";
+    const std::string stored =
+        "stored " + std::to_string(integrator.globalMap().size()) + " photons";
 
     std::unique_ptr<HitRadiance> radiance;
     if (!integrator.radianceLookup().empty())
@@ -337,7 +364,8 @@ class Suite {
     const auto rays = makeGather("rays", embree, samples_);
     MethodRun pf = runMethod("projection", projection.get(), c, frames, *radiance);
     MethodRun ry = runMethod("rays", rays.get(), c, frames, *radiance);
-    const std::string what = integrator.radianceLookup().empty() ? " (emission: no photon lookup)" : " (photon Lo)";
+    const std::string what =
+        integrator.radianceLookup().empty() ? " (emission: no photon lookup)" : " (photon Lo)";
     pf.name += what;
     ry.name += what;
     StabilityRow r = compareRuns(c.name, pf, ry);
@@ -356,7 +384,8 @@ class Suite {
     StabilityRow ir;
     ir.caseName = c.name;
     ir.method = "photon image " + std::to_string(cd.width) + "x" + std::to_string(cd.height);
-    for (const Color& px : image.image.pixels) ir.nonFinite += !finite(px) || px.r < 0.0f || px.g < 0.0f || px.b < 0.0f;
+    for (const Color& px : image.image.pixels)
+      ir.nonFinite += !finite(px) || px.r < 0.0f || px.g < 0.0f || px.b < 0.0f;
     ir.ok = ir.nonFinite == 0;
     ir.note = stored;
     rows.push_back(ir);
@@ -425,20 +454,23 @@ nlohmann::json toJson(const StabilityReport& report) {
                     {"nonfinite", r.nonFinite},
                     {"ok", r.ok},
                     {"note", r.note}});
-  return {{"samples", report.samples}, {"seconds", report.seconds}, {"ok", report.allOk()}, {"rows", rows}};
+  return {{"samples", report.samples},
+          {"seconds", report.seconds},
+          {"ok", report.allOk()},
+          {"rows", rows}};
 }
 
 std::string formatStabilityTable(const StabilityReport& report) {
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-24s %-44s %10s %10s %11s %9s  %s\n", "case", "method", "max_rel", "p99_rel",
-                "agreement", "nonfinite", "verdict");
+  std::snprintf(line, sizeof line, "%-24s %-44s %10s %10s %11s %9s  %s\n", "case", "method",
+                "max_rel", "p99_rel", "agreement", "nonfinite", "verdict");
   out += line;
   for (const StabilityRow& r : report.rows) {
-    std::snprintf(line, sizeof line, "%-24s %-44s %10.3g %10.3g %11.7f %9llu  %s%s%s\n", r.caseName.c_str(),
-                  r.method.c_str(), r.maxRelErr, r.p99RelErr, r.agreement,
-                  static_cast<unsigned long long>(r.nonFinite), r.ok ? "ok" : "FAIL", r.note.empty() ? "" : "  ",
-                  r.note.c_str());
+    std::snprintf(line, sizeof line, "%-24s %-44s %10.3g %10.3g %11.7f %9llu  %s%s%s\n",
+                  r.caseName.c_str(), r.method.c_str(), r.maxRelErr, r.p99RelErr, r.agreement,
+                  static_cast<unsigned long long>(r.nonFinite), r.ok ? "ok" : "FAIL",
+                  r.note.empty() ? "" : "  ", r.note.c_str());
     out += line;
   }
   return out;

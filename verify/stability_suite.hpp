@@ -7,10 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "verify/stability_cases.hpp"
 
@@ -18,10 +17,11 @@ namespace gspm {
 
 // What "stable" means here (docs/stability.md explains each figure).
 struct StabilityThresholds {
-  double floatVsDouble = 1e-4;    // max relative irradiance difference, float vs double projection
-  double agreement = 0.999;       // projection vs rays: fraction of samples on the same triangle
-  double analyticSlack = 1e-4;    // beyond the dome's quadrature error, relative to E
-  double sameImage = 1e-3;        // scaled/translated Cornell box vs the original: mean relative difference
+  double floatVsDouble = 1e-4;  // max relative irradiance difference, float vs double projection
+  double agreement = 0.999;     // projection vs rays: fraction of samples on the same triangle
+  double analyticSlack = 1e-4;  // beyond the dome's quadrature error, relative to E
+  double sameImage =
+      1e-3;  // scaled/translated Cornell box vs the original: mean relative difference
 };
 
 struct StabilitySuiteOptions {

@@ -61,10 +61,18 @@ void runGather(benchmark::State& state, const char* method, bool withRadiance) {
   state.counters["triangles"] = double(f.scene.triangleCount());
 }
 
-void BM_Projection(benchmark::State& s) { runGather(s, "projection", false); }
-void BM_Rays(benchmark::State& s) { runGather(s, "rays", false); }
-void BM_ProjectionWithRadiance(benchmark::State& s) { runGather(s, "projection", true); }
-void BM_RaysWithRadiance(benchmark::State& s) { runGather(s, "rays", true); }
+void BM_Projection(benchmark::State& s) {
+  runGather(s, "projection", false);
+}
+void BM_Rays(benchmark::State& s) {
+  runGather(s, "rays", false);
+}
+void BM_ProjectionWithRadiance(benchmark::State& s) {
+  runGather(s, "projection", true);
+}
+void BM_RaysWithRadiance(benchmark::State& s) {
+  runGather(s, "rays", true);
+}
 
 void counts(benchmark::internal::Benchmark* b) {
   for (int c : kCounts) b->Arg(c);

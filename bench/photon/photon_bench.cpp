@@ -7,17 +7,17 @@
 //  - RadianceLookup::outgoing, the gather's per-sample Lo(y).
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true;
 // the ratios of medians are printed at the end.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <nanoflann.hpp>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
-#include <nanoflann.hpp>
-#include <tbb/global_control.h>
 
 #include "engine/embree_scene.hpp"
 #include "engine/light_sampler.hpp"
@@ -41,7 +41,7 @@ struct World {
   std::vector<Photon> photons;  // kMapPhotons global photons
   std::vector<Vec3> points;     // their positions, for raw nanoflann
   std::vector<Vec3> queryPoints, queryNormals;
-  std::unique_ptr<PhotonMap> map;        // leaf order (the default)
+  std::unique_ptr<PhotonMap> map;  // leaf order (the default)
   std::unique_ptr<PhotonMap> inputOrderMap;
   std::unique_ptr<PrecomputedIrradiance> pre;
   std::unique_ptr<RadianceLookup> lookup;
@@ -60,10 +60,12 @@ World& world() {
     PhotonSettings s;
     enableFlushToZero();
     // Emit until about kMapPhotons are stored, then keep exactly that many.
-    PhotonTraceResult r = tracePhotons(w->scene, *w->embree, *w->lights, PhotonPass::Global, kMapPhotons / 2, s);
+    PhotonTraceResult r =
+        tracePhotons(w->scene, *w->embree, *w->lights, PhotonPass::Global, kMapPhotons / 2, s);
     if (r.photons.size() < kMapPhotons)
       r = tracePhotons(w->scene, *w->embree, *w->lights, PhotonPass::Global,
-                       kMapPhotons * kMapPhotons / std::max<size_t>(1, r.photons.size()) / 2 + 1000, s);
+                       kMapPhotons * kMapPhotons / std::max<size_t>(1, r.photons.size()) / 2 + 1000,
+                       s);
     r.photons.resize(std::min(r.photons.size(), kMapPhotons));
     w->photons = r.photons;
     for (const Photon& p : w->photons) w->points.push_back(p.position);
@@ -96,7 +98,8 @@ World& world() {
 
 // Collected per repetition, medians printed at the end.
 std::map<std::string, std::vector<double>> g_rates;
-void record(benchmark::State& state, const std::string& name, double itemsPerSecondDivisor, double items) {
+void record(benchmark::State& state, const std::string& name, double itemsPerSecondDivisor,
+            double items) {
   (void)state;
   g_rates[name].push_back(items / itemsPerSecondDivisor);
 }
@@ -110,8 +113,9 @@ void BM_RawEmbreeRays(benchmark::State& state) {
   Rng rng(1, RngDomain::Test, 1);
   std::vector<Ray> rays(1 << 16);
   for (Ray& r : rays) {
-    const Vec3 o = b.lo + (b.hi - b.lo) * Vec3(0.05f + 0.9f * rng.uniform(), 0.05f + 0.9f * rng.uniform(),
-                                               0.05f + 0.9f * rng.uniform());
+    const Vec3 o =
+        b.lo + (b.hi - b.lo) * Vec3(0.05f + 0.9f * rng.uniform(), 0.05f + 0.9f * rng.uniform(),
+                                    0.05f + 0.9f * rng.uniform());
     const float z = 2.0f * rng.uniform() - 1.0f, phi = 2.0f * kPi * rng.uniform();
     const float s = std::sqrt(1.0f - z * z);
     r = Ray{o, Vec3(s * std::cos(phi), s * std::sin(phi), z), 0.0f, kInfinity};
@@ -134,14 +138,16 @@ void BM_PhotonTracingRays(benchmark::State& state) {
   uint64_t cast = 0, emitted = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    const PhotonTraceResult r = tracePhotons(w.scene, *w.embree, *w.lights, PhotonPass::Global, 100000, s);
+    const PhotonTraceResult r =
+        tracePhotons(w.scene, *w.embree, *w.lights, PhotonPass::Global, 100000, s);
     cast += r.raysCast;
     emitted += r.emitted;
     benchmark::DoNotOptimize(r.photons.data());
   }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   state.counters["rays_per_s"] = benchmark::Counter(double(cast), benchmark::Counter::kIsRate);
-  state.counters["photons_per_s"] = benchmark::Counter(double(emitted), benchmark::Counter::kIsRate);
+  state.counters["photons_per_s"] =
+      benchmark::Counter(double(emitted), benchmark::Counter::kIsRate);
   record(state, "photon_tracing_rays_per_s", sec, double(cast));
   record(state, "photons_traced_per_s", sec, double(emitted));
 }
@@ -153,10 +159,12 @@ struct PointCloud {
   size_t kdtree_get_point_count() const { return pts->size(); }
   float kdtree_get_pt(uint32_t i, size_t d) const { return (*pts)[i][int(d)]; }
   template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
 };
-using RawTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointCloud, float, uint32_t>,
-                                                    PointCloud, 3, uint32_t>;
+using RawTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<float, PointCloud, float, uint32_t>, PointCloud, 3, uint32_t>;
 
 void BM_RawNanoflannBuild(benchmark::State& state) {
   World& w = world();
@@ -191,7 +199,8 @@ void BM_PhotonMapBuild(benchmark::State& state) {
     state.ResumeTiming();
     ++n;
   }
-  record(state, leafOrder ? "photon_map_build_s" : "photon_map_build_input_order_s", double(n), sec);
+  record(state, leafOrder ? "photon_map_build_s" : "photon_map_build_input_order_s", double(n),
+         sec);
 }
 
 // ---- k-NN ------------------------------------------------------------------
@@ -238,7 +247,8 @@ void BM_PhotonMapKnn(benchmark::State& state) {
   }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   state.counters["queries_per_s"] = benchmark::Counter(double(done), benchmark::Counter::kIsRate);
-  record(state, leafOrder ? "photon_map_knn_per_s" : "photon_map_knn_input_order_per_s", sec, double(done));
+  record(state, leafOrder ? "photon_map_knn_per_s" : "photon_map_knn_input_order_per_s", sec,
+         double(done));
 }
 
 void BM_PhotonMapIrradianceEstimate(benchmark::State& state) {
@@ -251,7 +261,8 @@ void BM_PhotonMapIrradianceEstimate(benchmark::State& state) {
     const size_t i = q++ & 4095;
     benchmark::DoNotOptimize(w.map->irradiance(w.queryPoints[i], w.queryNormals[i], params));
   }
-  state.counters["queries_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["queries_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RadianceLookup(benchmark::State& state) {
@@ -259,16 +270,24 @@ void BM_RadianceLookup(benchmark::State& state) {
   size_t q = 0;
   for (auto _ : state) {
     const size_t i = q++ & 4095;
-    benchmark::DoNotOptimize(w.lookup->outgoing(w.lookupTris[i], w.queryPoints[i], w.queryNormals[i]));
+    benchmark::DoNotOptimize(
+        w.lookup->outgoing(w.lookupTris[i], w.queryPoints[i], w.queryNormals[i]));
   }
-  state.counters["lookups_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["lookups_per_s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // One thread for the like-for-like ratios (the raw loops are single-threaded).
 BENCHMARK(BM_RawEmbreeRays)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PhotonTracingRays)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RawNanoflannBuild)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
-BENCHMARK(BM_PhotonMapBuild)->ArgName("leaf_order")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_PhotonMapBuild)
+    ->ArgName("leaf_order")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 BENCHMARK(BM_RawNanoflannKnn)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PhotonMapKnn)->ArgName("leaf_order")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PhotonMapIrradianceEstimate)->Unit(benchmark::kMicrosecond);
@@ -288,7 +307,8 @@ int main(int argc, char** argv) {
   // Photon tracing runs on TBB; one thread so that it compares with the raw
   // single-threaded Embree loop (GSPM_BENCH_THREADS overrides).
   const char* env = std::getenv("GSPM_BENCH_THREADS");
-  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, env ? size_t(std::atoi(env)) : 1);
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                              env ? size_t(std::atoi(env)) : 1);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   world();
@@ -296,18 +316,23 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   auto m = [&](const char* k) { return median(g_rates[k]); };
   std::printf("\n--- medians over repetitions ---\n");
-  std::printf("photon tracing   %.2f Mrays/s vs raw Embree %.2f Mrays/s: ratio %.3f (%.2f Mphotons/s)\n",
-              m("photon_tracing_rays_per_s") * 1e-6, m("raw_embree_rays_per_s") * 1e-6,
-              m("photon_tracing_rays_per_s") / m("raw_embree_rays_per_s"), m("photons_traced_per_s") * 1e-6);
-  std::printf("kd-tree build    PhotonMap %.3f s vs raw nanoflann %.3f s (%zu photons): ratio %.3f\n",
-              m("photon_map_build_s"), m("raw_nanoflann_build_s"), world().photons.size(),
-              m("photon_map_build_s") / m("raw_nanoflann_build_s"));
-  std::printf("  input order    PhotonMap %.3f s: ratio %.3f\n", m("photon_map_build_input_order_s"),
+  std::printf(
+      "photon tracing   %.2f Mrays/s vs raw Embree %.2f Mrays/s: ratio %.3f (%.2f Mphotons/s)\n",
+      m("photon_tracing_rays_per_s") * 1e-6, m("raw_embree_rays_per_s") * 1e-6,
+      m("photon_tracing_rays_per_s") / m("raw_embree_rays_per_s"),
+      m("photons_traced_per_s") * 1e-6);
+  std::printf(
+      "kd-tree build    PhotonMap %.3f s vs raw nanoflann %.3f s (%zu photons): ratio %.3f\n",
+      m("photon_map_build_s"), m("raw_nanoflann_build_s"), world().photons.size(),
+      m("photon_map_build_s") / m("raw_nanoflann_build_s"));
+  std::printf("  input order    PhotonMap %.3f s: ratio %.3f\n",
+              m("photon_map_build_input_order_s"),
               m("photon_map_build_input_order_s") / m("raw_nanoflann_build_s"));
   std::printf("k-NN (k=%d)      PhotonMap %.2f us vs raw nanoflann %.2f us: ratio %.3f\n", kK,
               1e6 / m("photon_map_knn_per_s"), 1e6 / m("raw_nanoflann_knn_per_s"),
               m("raw_nanoflann_knn_per_s") / m("photon_map_knn_per_s"));
-  std::printf("  input order    PhotonMap %.2f us: ratio %.3f\n", 1e6 / m("photon_map_knn_input_order_per_s"),
+  std::printf("  input order    PhotonMap %.2f us: ratio %.3f\n",
+              1e6 / m("photon_map_knn_input_order_per_s"),
               m("raw_nanoflann_knn_per_s") / m("photon_map_knn_input_order_per_s"));
   return 0;
 }

@@ -8,11 +8,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <thread>
-
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
@@ -25,10 +23,13 @@ namespace fs = std::filesystem;
 using test::CommandRun;
 using test::lineCount;
 using test::slurp;
-CommandRun gspm(const std::string& args) { return test::runGspm(args); }
+CommandRun gspm(const std::string& args) {
+  return test::runGspm(args);
+}
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gspm-cli-out-" + name + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("gspm-cli-out-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -39,8 +40,8 @@ class BadInput : public ::testing::TestWithParam<std::pair<const char*, const ch
 TEST_P(BadInput, OneLineNamingFileAndFieldExitTwoNoOutput) {
   const auto [file, field] = GetParam();
   const fs::path d = scratch("bad");
-  const CommandRun r = gspm(std::string("render tests/data/") + file + " --quiet -o " + (d / "x.exr").string() +
-                     " --stats " + (d / "s.json").string());
+  const CommandRun r = gspm(std::string("render tests/data/") + file + " --quiet -o " +
+                            (d / "x.exr").string() + " --stats " + (d / "s.json").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(file), std::string::npos) << "names the file: " << r.err;
@@ -48,14 +49,17 @@ TEST_P(BadInput, OneLineNamingFileAndFieldExitTwoNoOutput) {
   EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SceneFiles, BadInput,
-    ::testing::Values(std::pair{"bad-syntax.json", "syntax"}, std::pair{"bad-misspelled-key.json", "unknown key"},
-                      std::pair{"bad-missing-mesh.json", "/file"}, std::pair{"bad-nan-obj.json", "nan-vertex.obj"},
-                      std::pair{"bad-inf-number.json", "finite"}, std::pair{"bad-albedo-range.json", "/albedo"},
-                      std::pair{"bad-no-camera.json", "/camera"}, std::pair{"bad-unknown-material.json", "/material"},
-                      std::pair{"bad-enum.json", "one of"}),
-    test::FileStemName());
+INSTANTIATE_TEST_SUITE_P(SceneFiles, BadInput,
+                         ::testing::Values(std::pair{"bad-syntax.json", "syntax"},
+                                           std::pair{"bad-misspelled-key.json", "unknown key"},
+                                           std::pair{"bad-missing-mesh.json", "/file"},
+                                           std::pair{"bad-nan-obj.json", "nan-vertex.obj"},
+                                           std::pair{"bad-inf-number.json", "finite"},
+                                           std::pair{"bad-albedo-range.json", "/albedo"},
+                                           std::pair{"bad-no-camera.json", "/camera"},
+                                           std::pair{"bad-unknown-material.json", "/material"},
+                                           std::pair{"bad-enum.json", "one of"}),
+                         test::FileStemName());
 
 TEST(Cli, BadFlagValuesExitTwo) {
   EXPECT_EQ(gspm("render scenes/cornell-box.json --resolution 12by5 -q").exitCode, 2);
@@ -67,8 +71,9 @@ TEST(Cli, BadFlagValuesExitTwo) {
 
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");
-  const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 2 --resolution 48x32 -q -o " +
-                     (d / "img.exr").string() + " --stats " + (d / "s.json").string());
+  const CommandRun r =
+      gspm("render scenes/cornell-box.json --integrator path --spp 2 --resolution 48x32 -q -o " +
+           (d / "img.exr").string() + " --stats " + (d / "s.json").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_TRUE(fs::exists(d / "img.exr"));
   ASSERT_TRUE(fs::exists(d / "img.png"));
@@ -79,7 +84,8 @@ TEST(Cli, RenderWritesExrPngAndStats) {
   for (const Color& c : img.pixels) sum += c.r + c.g + c.b;
   EXPECT_GT(sum, 0.0) << "the Cornell box is lit";
   const auto j = nlohmann::json::parse(slurp(d / "s.json"));
-  for (const char* key : {"scene", "integrator", "resolution", "spp", "threads", "seed", "time_s", "passes"})
+  for (const char* key :
+       {"scene", "integrator", "resolution", "spp", "threads", "seed", "time_s", "passes"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["resolution"], nlohmann::json({48, 32}));
   EXPECT_EQ(j["spp"], 2);
@@ -99,8 +105,8 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
         "--integrator photon --photons 20000 --gather rays"}) {
     for (int t : {1, 2}) {
       const CommandRun r = gspm("render scenes/cornell-box.json " + integrator +
-                                " --spp 2 --resolution 40x40 -q --threads " + std::to_string(t) + " -o " +
-                                (d / ("t" + std::to_string(t) + ".exr")).string());
+                                " --spp 2 --resolution 40x40 -q --threads " + std::to_string(t) +
+                                " -o " + (d / ("t" + std::to_string(t) + ".exr")).string());
       ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     const Image a = readImage((d / "t1.exr").string()), b = readImage((d / "t2.exr").string());
@@ -112,7 +118,8 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
 
 TEST(Cli, SceneWithoutLightRendersBlackWithAWarning) {
   const fs::path d = scratch("dark");
-  const CommandRun r = gspm("render tests/data/no-emitters.json --spp 1 --resolution 8x8 -o " + (d / "k.exr").string());
+  const CommandRun r = gspm("render tests/data/no-emitters.json --spp 1 --resolution 8x8 -o " +
+                            (d / "k.exr").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
   for (const Color& c : readImage((d / "k.exr").string()).pixels) EXPECT_EQ(c, Color(0.0f));
@@ -122,9 +129,22 @@ TEST(Cli, InterruptWritesFinishedTilesAndExitsNonZero) {
   const fs::path d = scratch("interrupt");
   const std::string out = (d / "part.exr").string(), stats = (d / "s.json").string();
   const std::string scene = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-  std::vector<std::string> args = {GSPM_GSPM_BINARY, "render", scene, "--integrator", "path", "--spp",
-                                   "4096", "--resolution", "64x64", "--threads", "1", "-q", "-o", out,
-                                   "--stats", stats};
+  std::vector<std::string> args = {GSPM_GSPM_BINARY,
+                                   "render",
+                                   scene,
+                                   "--integrator",
+                                   "path",
+                                   "--spp",
+                                   "4096",
+                                   "--resolution",
+                                   "64x64",
+                                   "--threads",
+                                   "1",
+                                   "-q",
+                                   "-o",
+                                   out,
+                                   "--stats",
+                                   stats};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -155,8 +175,8 @@ TEST(Cli, HelpExplainsEveryFlag) {
   EXPECT_NE(top.out.find("render"), std::string::npos);
   const CommandRun r = gspm("render --help");
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* flag : {"--output", "--spp", "--resolution", "--seed", "--threads", "--stats", "--quiet",
-                           "--integrator", "--photons", "--gather", "--samples"})
+  for (const char* flag : {"--output", "--spp", "--resolution", "--seed", "--threads", "--stats",
+                           "--quiet", "--integrator", "--photons", "--gather", "--samples"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 

@@ -12,7 +12,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gspm-test-" + name + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("gspm-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -62,7 +63,8 @@ TEST(ImageIo, FailedWriteLeavesNoFileAndOldFileSurvives) {
 
 TEST(ImageIo, WriteIntoMissingDirectoryThrows) {
   const fs::path d = freshDir("missing");
-  EXPECT_THROW(writeExr((d / "no" / "such" / "x.exr").string(), gradient(2, 2), {}), std::runtime_error);
+  EXPECT_THROW(writeExr((d / "no" / "such" / "x.exr").string(), gradient(2, 2), {}),
+               std::runtime_error);
   EXPECT_EQ(filesIn(d), 0u);
 }
 

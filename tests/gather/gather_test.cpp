@@ -1,15 +1,15 @@
 // The projection gather against the ray gather (same origin, frame and
 // directions), float against double, on random Cornell-box points and on the
 // extreme cases of DESIGN.md 6.
+#include "gather/gather.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <filesystem>
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
-#include "gather/gather.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/gradient_space_gather.hpp"
 #include "gather/sample_set_factory.hpp"
@@ -29,7 +29,8 @@ void compare(const GatherHits& a, const GatherHits& b, double heightTolerance, T
   for (size_t i = 0; i < a.triangle.size(); ++i) {
     ++t.total;
     for (const GatherHits* h : {&a, &b}) {
-      if (h->triangle[i] != kNoTriangle && !(std::isfinite(h->height[i]) && h->height[i] > 0.0f)) ++t.nonFinite;
+      if (h->triangle[i] != kNoTriangle && !(std::isfinite(h->height[i]) && h->height[i] > 0.0f))
+        ++t.nonFinite;
       if (h->triangle[i] == kNoTriangle && h->height[i] != kInfinity) ++t.nonFinite;
     }
     if (a.triangle[i] != b.triangle[i]) continue;
@@ -52,8 +53,9 @@ class CornellGather : public ::testing::Test {
     delete scene_;
   }
   // Both gathers at each frame; returns the tally.
-  static Tally run(const std::string& spec, const std::vector<GatherFrame>& frames, const char* a = "projection",
-                   const char* b = "rays", double heightTolerance = 1e-3) {
+  static Tally run(const std::string& spec, const std::vector<GatherFrame>& frames,
+                   const char* a = "projection", const char* b = "rays",
+                   double heightTolerance = 1e-3) {
     const auto set = sampleSetFromSpec(spec);
     const auto ga = makeGather(a, *embree_, set), gb = makeGather(b, *embree_, set);
     GatherContext ca, cb;
@@ -75,7 +77,8 @@ class CornellGather : public ::testing::Test {
   static std::vector<GatherFrame> spun(const Vec3& x, const Vec3& n, int rotations) {
     std::vector<GatherFrame> frames;
     for (int r = 0; r < rotations; ++r)
-      frames.push_back(GatherFrame::at(x, n, scene_->surfaceEpsilon(), 2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
+      frames.push_back(GatherFrame::at(x, n, scene_->surfaceEpsilon(),
+                                       2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
     return frames;
   }
   static Scene* scene_;
@@ -87,14 +90,16 @@ EmbreeScene* CornellGather::embree_ = nullptr;
 TEST_F(CornellGather, ProjectionAgreesWithRaysAtRandomPoints) {
   for (const char* spec : {"geodesic:145", "geodesic:685", "geodesic:2113"}) {
     const Tally t = run(spec, randomFrames(400, 7));
-    EXPECT_GE(t.fraction(), 0.9999) << spec << ": " << t.total - t.same << " of " << t.total << " differ";
+    EXPECT_GE(t.fraction(), 0.9999)
+        << spec << ": " << t.total - t.same << " of " << t.total << " differ";
     EXPECT_EQ(t.badHeights, 0u) << spec;
     EXPECT_EQ(t.nonFinite, 0u) << spec;
   }
 }
 
 TEST_F(CornellGather, FloatMatchesDouble) {
-  const Tally t = run("geodesic:2113", randomFrames(300, 8), "projection", "projection-double", 1e-4);
+  const Tally t =
+      run("geodesic:2113", randomFrames(300, 8), "projection", "projection-double", 1e-4);
   EXPECT_GE(t.fraction(), 0.99999) << t.total - t.same << " of " << t.total << " differ";
   EXPECT_EQ(t.badHeights, 0u);
   EXPECT_EQ(t.nonFinite, 0u);
@@ -125,7 +130,8 @@ TEST_F(CornellGather, ExtremeCasesAgree) {
   for (const Case& c : cases)
     for (const char* spec : {"geodesic:145", "geodesic:2113"}) {
       const Tally t = run(spec, spun(c.x, c.n, 64));
-      EXPECT_GE(t.fraction(), 0.9999) << c.what << " " << spec << ": " << t.total - t.same << " of " << t.total;
+      EXPECT_GE(t.fraction(), 0.9999)
+          << c.what << " " << spec << ": " << t.total - t.same << " of " << t.total;
       EXPECT_EQ(t.nonFinite, 0u) << c.what;
       const Tally d = run(spec, spun(c.x, c.n, 16), "projection", "projection-double", 1e-3);
       EXPECT_GE(d.fraction(), 0.9999) << c.what << " float vs double " << spec;
@@ -136,7 +142,8 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
   // Close the box: every sample of every gather must hit something, the
   // window's outermost ring included.
   Scene closed = test::cornellBox();
-  test::addQuad(closed, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)}, 0);
+  test::addQuad(closed,
+                {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)}, 0);
   closed.finalize();
   EmbreeScene embree(closed, 1);
   const auto set = sampleSetFromSpec("geodesic:2113");
@@ -162,7 +169,8 @@ TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   desc.name = "uneven copy";
   desc.positions = even->positions();
   desc.weights = even->weights();
-  desc.lines = std::array<LineFamily, 2>{even->lines(LineAxis::Vertical), even->lines(LineAxis::Horizontal)};
+  desc.lines =
+      std::array<LineFamily, 2>{even->lines(LineAxis::Vertical), even->lines(LineAxis::Horizontal)};
   for (auto& fam : *desc.lines)
     for (SampleLine& l : fam.lines) l.step = 0.0f;
   const auto uneven = std::make_shared<const SampleSet>(std::move(desc));
@@ -184,8 +192,8 @@ TEST(Gather, CornellSceneFileAgreement) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " missing";
   const Scene scene = loadScene(path);
   const EmbreeScene embree(scene, 1);
-  const GatherComparison c =
-      compareGathers(embree, sampleSetFromSpec("geodesic:2113"), randomSurfacePoints(scene, 2000, 0));
+  const GatherComparison c = compareGathers(embree, sampleSetFromSpec("geodesic:2113"),
+                                            randomSurfacePoints(scene, 2000, 0));
   EXPECT_GE(c.agreement, 0.9999);
   EXPECT_LE(c.emission.p99, 1e-3);
   EXPECT_EQ(c.nonFinite, 0u);

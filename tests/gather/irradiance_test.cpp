@@ -41,7 +41,8 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
   };
   double rmsBySpec[2] = {0, 0};
   int specIndex = 0;
-  for (const Bound& bound : {Bound{"geodesic:145", 1.0, 0.06}, Bound{"geodesic:2113", 0.14, 0.005}}) {
+  for (const Bound& bound :
+       {Bound{"geodesic:145", 1.0, 0.06}, Bound{"geodesic:2113", 0.14, 0.005}}) {
     const auto set = sampleSetFromSpec(bound.spec);
     Stats stats[2];
     int pointsCompared = 0, gathersDisagree = 0;
@@ -61,7 +62,8 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
         const Color c = emission.irradiance(f, *set, ctx.hits, rng);
         ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
         e[m] = double(c.r);
-        if (reference > 0.01 * double(le)) {  // a light of at least ~1/4 of its size seen from the floor centre
+        if (reference >
+            0.01 * double(le)) {  // a light of at least ~1/4 of its size seen from the floor centre
           stats[m].sumRef += reference;
           stats[m].sumErr += e[m] - reference;
           stats[m].sumSqRel += (e[m] - reference) * (e[m] - reference) / (reference * reference);
@@ -79,8 +81,8 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
       const double bias = stats[m].sumErr / stats[m].sumRef;
       EXPECT_LT(rms, bound.rms) << methods[m] << " " << bound.spec;
       EXPECT_LT(std::abs(bias), bound.bias) << methods[m] << " " << bound.spec;
-      std::printf("%s %s: rms relative error %.4f, bias %.5f over %d points\n", methods[m], bound.spec, rms, bias,
-                  stats[m].counted);
+      std::printf("%s %s: rms relative error %.4f, bias %.5f over %d points\n", methods[m],
+                  bound.spec, rms, bias, stats[m].counted);
       rmsBySpec[specIndex] = rms;
     }
     ++specIndex;
@@ -98,7 +100,8 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
   GatherComparisonOptions options;
   options.radiance = &direct;
   const auto points = randomSurfacePoints(scene, 150, 12);
-  const GatherComparison c = compareGathers(embree, sampleSetFromSpec("geodesic:365"), points, options);
+  const GatherComparison c =
+      compareGathers(embree, sampleSetFromSpec("geodesic:365"), points, options);
   EXPECT_EQ(c.points, 150u);
   EXPECT_GE(c.agreement, 0.9999);
   EXPECT_LE(c.emission.p99, 1e-3);
@@ -108,9 +111,11 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
   EXPECT_GT(c.usProjection, 0.0);
   EXPECT_GT(c.usRays, 0.0);
   const nlohmann::json j = toJson(c);
-  for (const char* key : {"scene", "samples", "points", "agreement", "irradiance_rel_diff", "us_per_point", "speedup"})
+  for (const char* key : {"scene", "samples", "points", "agreement", "irradiance_rel_diff",
+                          "us_per_point", "speedup"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* key : {"mean", "max", "p99"}) EXPECT_TRUE(j["irradiance_rel_diff"].contains(key)) << key;
+  for (const char* key : {"mean", "max", "p99"})
+    EXPECT_TRUE(j["irradiance_rel_diff"].contains(key)) << key;
   EXPECT_TRUE(j["us_per_point"].contains("projection"));
   EXPECT_TRUE(j["us_per_point"].contains("rays"));
 }
@@ -119,7 +124,8 @@ TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
   // Inside a closed box whose every face emits 1 toward the inside, E = pi
   // exactly at every point, for either gather and both weight kinds.
   Scene s = test::cornellBox(false);
-  test::addQuad(s, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)}, 0);
+  test::addQuad(s, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)},
+                0);
   for (Material& m : s.materials) {
     m.type = MaterialType::Emissive;
     m.radiance = Color(1.0f);

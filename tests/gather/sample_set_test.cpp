@@ -73,7 +73,8 @@ TEST(GeodesicDome, WeightsSumToPiAndAreSymmetric) {
 // sum_i w_i cos^k(theta_i) against the exact integral of cos^k cos d omega = 2 pi / (k + 2).
 double lobeError(const SampleSet& set, int k) {
   double sum = 0.0;
-  for (size_t i = 0; i < set.size(); ++i) sum += double(set.weights()[i]) * std::pow(double(set.directions()[i].z), k);
+  for (size_t i = 0; i < set.size(); ++i)
+    sum += double(set.weights()[i]) * std::pow(double(set.directions()[i].z), k);
   const double exact = 2.0 * M_PI / (k + 2);
   return std::abs(sum - exact) / exact;
 }
@@ -114,9 +115,10 @@ TEST(SampleSetFactory, SpecsAndCache) {
 }
 
 TEST(SampleSetFactory, BadSpecsSayWhatIsWrong) {
-  for (const char* spec : {"geodesic:100", "geodesic", "geodesic:", "hammersley:145", "geodesic:145,x=1",
-                           "geodesic:145,weights=fancy", "geodesic:n=1", "geodesic:145,a=-1", "geodesic:145,n=10",
-                           "geodesic:14x", "geodesic:a=0.5"}) {
+  for (const char* spec :
+       {"geodesic:100", "geodesic", "geodesic:", "hammersley:145", "geodesic:145,x=1",
+        "geodesic:145,weights=fancy", "geodesic:n=1", "geodesic:145,a=-1", "geodesic:145,n=10",
+        "geodesic:14x", "geodesic:a=0.5"}) {
     try {
       sampleSetFromSpec(spec);
       ADD_FAILURE() << spec << " accepted";

@@ -28,7 +28,8 @@ double weightSum(const SampleSet& set) {
 // Relative error of sum_i w_i cos^k(theta_i) against 2 pi / (k + 2).
 double lobeError(const SampleSet& set, int k) {
   double sum = 0.0;
-  for (size_t i = 0; i < set.size(); ++i) sum += double(set.weights()[i]) * std::pow(double(set.directions()[i].z), k);
+  for (size_t i = 0; i < set.size(); ++i)
+    sum += double(set.weights()[i]) * std::pow(double(set.directions()[i].z), k);
   const double exact = 2.0 * M_PI / (k + 2);
   return (sum - exact) / exact;
 }
@@ -53,18 +54,21 @@ TEST(PaperSampleSets, WeightsSumToPi) {
 
 TEST(PaperSampleSets, ConstantIsExact) {
   // E = sum w_i L for constant L: exact up to float rounding of the weights.
-  for (const char* spec : {"sillion-puech:145", "random:145", "poisson:2113", "sillion-puech:mu=1,mv=1"})
+  for (const char* spec :
+       {"sillion-puech:145", "random:145", "poisson:2113", "sillion-puech:mu=1,mv=1"})
     EXPECT_NEAR(weightSum(*sampleSetFromSpec(spec)) / M_PI, 1.0, 1e-6) << spec;
 }
 
 TEST(SillionPuech, GridNearestToThePapersCounts) {
-  const int expected[][3] = {{145, 5, 6}, {365, 9, 9}, {685, 12, 13}, {1301, 17, 18}, {2113, 22, 23}};
+  const int expected[][3] = {
+      {145, 5, 6}, {365, 9, 9}, {685, 12, 13}, {1301, 17, 18}, {2113, 22, 23}};
   for (const auto& e : expected) {
     const SillionPuechParams p = sillionPuechNearest(e[0]);
     EXPECT_EQ(p.mu, e[1]) << e[0];
     EXPECT_EQ(p.mv, e[2]) << e[0];
     EXPECT_LE(std::abs(sillionPuechCount(p) - e[0]), 10) << e[0];
-    EXPECT_EQ(sampleSetFromSpec("sillion-puech:" + std::to_string(e[0]))->size(), size_t(sillionPuechCount(p)));
+    EXPECT_EQ(sampleSetFromSpec("sillion-puech:" + std::to_string(e[0]))->size(),
+              size_t(sillionPuechCount(p)));
   }
 }
 
@@ -82,11 +86,13 @@ TEST(SillionPuech, LinesAtTangentsOfEvenAngles) {
     EXPECT_EQ(line.count, 13u);
     EXPECT_EQ(line.step, 0.0f);  // uneven: the gather reads the positions
     for (int j = -6; j <= 6; ++j)
-      EXPECT_FLOAT_EQ(set.positions()[line.firstIndex + uint32_t(j + 6)].y, float(std::tan(j * db)));
+      EXPECT_FLOAT_EQ(set.positions()[line.firstIndex + uint32_t(j + 6)].y,
+                      float(std::tan(j * db)));
   }
   // The outermost lines stay short of the horizon; the wider v-grid sets the window.
   EXPECT_FLOAT_EQ(set.window(), float(std::tan(6 * db)));
-  EXPECT_TRUE(std::isfinite(set.window()));  // 6 db = pi/2 - db/2: the last cell reaches the horizon
+  EXPECT_TRUE(
+      std::isfinite(set.window()));  // 6 db = pi/2 - db/2: the last cell reaches the horizon
   // Four-fold symmetric weights, largest at the zenith cell.
   const auto& w = set.weights();
   const size_t centre = 5 * 13 + 6;
@@ -127,7 +133,8 @@ TEST(UnorderedSets, RandomLobesWithinTheirStandardError) {
         EXPECT_LT(std::abs(e), 4.5 * sigma) << set.name() << " k=" << k;
         meanErr += e / seeds;
       }
-      EXPECT_LT(std::abs(meanErr), 4.5 * sigma / std::sqrt(double(seeds))) << "n=" << n << " k=" << k;  // unbiased
+      EXPECT_LT(std::abs(meanErr), 4.5 * sigma / std::sqrt(double(seeds)))
+          << "n=" << n << " k=" << k;  // unbiased
     }
 }
 
@@ -141,7 +148,8 @@ TEST(UnorderedSets, PoissonLobesBelowRandomError) {
       double rms = 0.0, mean = 0.0;
       const int seeds = 32;
       for (int seed = 1; seed <= seeds; ++seed) {
-        const double e = lobeError(makeUnorderedSet({UnorderedKind::Poisson, n, uint64_t(seed)}), k);
+        const double e =
+            lobeError(makeUnorderedSet({UnorderedKind::Poisson, n, uint64_t(seed)}), k);
         rms += e * e / seeds;
         mean += e / seeds;
       }
@@ -160,7 +168,8 @@ TEST(UnorderedSets, DeterministicForASeed) {
     EXPECT_FALSE(a.lineOrdered());
   }
   // Cached per count and seed; a different seed is a different set.
-  EXPECT_EQ(sampleSetFromSpec("poisson:145").get(), sampleSetFromSpec("poisson:n=145,seed=1").get());
+  EXPECT_EQ(sampleSetFromSpec("poisson:145").get(),
+            sampleSetFromSpec("poisson:n=145,seed=1").get());
   EXPECT_NE(sampleSetFromSpec("poisson:145").get(), sampleSetFromSpec("poisson:145,seed=2").get());
   EXPECT_EQ(sampleSetFromSpec("random:145,seed=2")->name(), "random:n=145,seed=2");
 }
@@ -186,9 +195,10 @@ TEST(UnorderedSets, PoissonKeepsItsMinimumDistance) {
 }
 
 TEST(PaperSampleSets, BadSpecs) {
-  for (const char* spec : {"sillion-puech", "sillion-puech:145,mu=3", "sillion-puech:mu=3", "sillion-puech:mu=0,mv=2",
-                           "random", "random:0", "random:145,seed=-1", "random:145,mu=2", "poisson:145,n=146",
-                           "poisson:x", "random:145,seed=1,seed=2"}) {
+  for (const char* spec :
+       {"sillion-puech", "sillion-puech:145,mu=3", "sillion-puech:mu=3", "sillion-puech:mu=0,mv=2",
+        "random", "random:0", "random:145,seed=-1", "random:145,mu=2", "poisson:145,n=146",
+        "poisson:x", "random:145,seed=1,seed=2"}) {
     try {
       sampleSetFromSpec(spec);
       ADD_FAILURE() << spec << " accepted";
@@ -205,14 +215,16 @@ TEST(PaperSampleSets, BothGathersOnTheCornellBox) {
   const Scene scene = test::cornellBox();
   const EmbreeScene embree(scene, 1);
   const std::vector<GatherPoint> points = randomSurfacePoints(scene, 200, 3);
-  for (const char* spec : {"sillion-puech:145", "sillion-puech:1301", "random:365", "poisson:365"}) {
+  for (const char* spec :
+       {"sillion-puech:145", "sillion-puech:1301", "random:365", "poisson:365"}) {
     const auto set = sampleSetFromSpec(spec);
     const auto rays = makeGather("rays", embree, set);
     std::unique_ptr<Gather> projection;
     try {
       projection = makeGather("projection", embree, set);
     } catch (const InternalError&) {
-      ASSERT_FALSE(set->lineOrdered()) << spec;  // only unordered sets may be refused, and only for now
+      ASSERT_FALSE(set->lineOrdered())
+          << spec;  // only unordered sets may be refused, and only for now
     }
     GatherContext cr, cp;
     uint64_t same = 0, total = 0, hits = 0;

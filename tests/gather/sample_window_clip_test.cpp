@@ -1,12 +1,13 @@
 // Clipping to the sample window's frustum: snapped vertices inside the
 // window, nothing lost at the border, no NaN for grazing or horizon-touching
 // triangles in float.
+#include "gather/sample_window_clip.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/rng.hpp"
-#include "gather/sample_window_clip.hpp"
 
 namespace gspm {
 namespace {
@@ -19,8 +20,10 @@ void expectInsideWindow(const glm::vec<3, Real>* poly, int n, Real wide, const c
     ASSERT_GE(p.z, Real(0)) << what;
     if (p.z > Real(0)) {
       const Real u = p.x / p.z, v = p.y / p.z;
-      EXPECT_LE(std::abs(u), wide * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon())) << what;
-      EXPECT_LE(std::abs(v), wide * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon())) << what;
+      EXPECT_LE(std::abs(u), wide * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon()))
+          << what;
+      EXPECT_LE(std::abs(v), wide * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon()))
+          << what;
     }
   }
 }
@@ -31,7 +34,8 @@ TEST(SampleWindowClip, RandomTrianglesStayInsideAndSnap) {
   int clippedCount = 0;
   for (int i = 0; i < 20000; ++i) {
     glm::vec3 tri[3];
-    for (auto& p : tri) p = glm::vec3(rng.uniform() * 200 - 100, rng.uniform() * 200 - 100, rng.uniform() * 20 - 5);
+    for (auto& p : tri)
+      p = glm::vec3(rng.uniform() * 200 - 100, rng.uniform() * 200 - 100, rng.uniform() * 20 - 5);
     glm::vec3 out[kMaxClippedVertices];
     const int n = clipToSampleWindow(tri, 3, wide, out);
     ASSERT_TRUE(n == 0 || (n >= 3 && n <= kMaxClippedVertices));
@@ -101,8 +105,12 @@ void grazing() {
   EXPECT_NEAR(double(range(out, n, 0).second), double(wide), 4e-7 * double(wide));
 }
 
-TEST(SampleWindowClip, GrazingTrianglesFloat) { grazing<float>(); }
-TEST(SampleWindowClip, GrazingTrianglesDouble) { grazing<double>(); }
+TEST(SampleWindowClip, GrazingTrianglesFloat) {
+  grazing<float>();
+}
+TEST(SampleWindowClip, GrazingTrianglesDouble) {
+  grazing<double>();
+}
 
 TEST(SampleWindowClip, EntirelyOutsideOrBelowGivesNothing) {
   const float wide = widenedWindow(10.0f);

@@ -19,9 +19,12 @@ inline void addQuad(Scene& s, const std::array<Vec3, 4>& p, uint32_t material) {
 
 // Light quad of the box: x in [213, 343], z in [227, 332], y = 548.8, facing down.
 inline std::array<Vec3, 4> cornellLightQuad() {
-  return {Vec3(343, 548.8f, 227), Vec3(343, 548.8f, 332), Vec3(213, 548.8f, 332), Vec3(213, 548.8f, 227)};
+  return {Vec3(343, 548.8f, 227), Vec3(343, 548.8f, 332), Vec3(213, 548.8f, 332),
+          Vec3(213, 548.8f, 227)};
 }
-inline Color cornellLightRadiance() { return Color(17, 12, 4); }
+inline Color cornellLightRadiance() {
+  return Color(17, 12, 4);
+}
 
 inline Scene cornellBox(bool withBlocks = true) {
   Scene s;
@@ -43,13 +46,18 @@ inline Scene cornellBox(bool withBlocks = true) {
   using V = Vec3;
   addQuad(s, {V(552.8f, 0, 0), V(0, 0, 0), V(0, 0, 559.2f), V(549.6f, 0, 559.2f)}, white);
   addQuad(s, {V(556, 548.8f, 0), V(556, 548.8f, 227), V(0, 548.8f, 227), V(0, 548.8f, 0)}, white);
-  addQuad(s, {V(556, 548.8f, 332), V(556, 548.8f, 559.2f), V(0, 548.8f, 559.2f), V(0, 548.8f, 332)}, white);
-  addQuad(s, {V(556, 548.8f, 227), V(556, 548.8f, 332), V(343, 548.8f, 332), V(343, 548.8f, 227)}, white);
-  addQuad(s, {V(213, 548.8f, 227), V(213, 548.8f, 332), V(0, 548.8f, 332), V(0, 548.8f, 227)}, white);
+  addQuad(s, {V(556, 548.8f, 332), V(556, 548.8f, 559.2f), V(0, 548.8f, 559.2f), V(0, 548.8f, 332)},
+          white);
+  addQuad(s, {V(556, 548.8f, 227), V(556, 548.8f, 332), V(343, 548.8f, 332), V(343, 548.8f, 227)},
+          white);
+  addQuad(s, {V(213, 548.8f, 227), V(213, 548.8f, 332), V(0, 548.8f, 332), V(0, 548.8f, 227)},
+          white);
   addQuad(s, cornellLightQuad(), lightM);
-  addQuad(s, {V(549.6f, 0, 559.2f), V(0, 0, 559.2f), V(0, 548.8f, 559.2f), V(556, 548.8f, 559.2f)}, white);
+  addQuad(s, {V(549.6f, 0, 559.2f), V(0, 0, 559.2f), V(0, 548.8f, 559.2f), V(556, 548.8f, 559.2f)},
+          white);
   addQuad(s, {V(0, 0, 559.2f), V(0, 0, 0), V(0, 548.8f, 0), V(0, 548.8f, 559.2f)}, green);
-  addQuad(s, {V(552.8f, 0, 0), V(549.6f, 0, 559.2f), V(556, 548.8f, 559.2f), V(556, 548.8f, 0)}, red);
+  addQuad(s, {V(552.8f, 0, 0), V(549.6f, 0, 559.2f), V(556, 548.8f, 559.2f), V(556, 548.8f, 0)},
+          red);
   if (withBlocks) {
     addQuad(s, {V(130, 165, 65), V(82, 165, 225), V(240, 165, 272), V(290, 165, 114)}, white);
     addQuad(s, {V(290, 0, 114), V(290, 165, 114), V(240, 165, 272), V(240, 0, 272)}, white);

@@ -27,7 +27,8 @@ void compare(const GatherHits& a, const GatherHits& b, double heightTolerance, T
   for (size_t i = 0; i < a.triangle.size(); ++i) {
     ++t.total;
     for (const GatherHits* h : {&a, &b}) {
-      if (h->triangle[i] != kNoTriangle && !(std::isfinite(h->height[i]) && h->height[i] > 0.0f)) ++t.nonFinite;
+      if (h->triangle[i] != kNoTriangle && !(std::isfinite(h->height[i]) && h->height[i] > 0.0f))
+        ++t.nonFinite;
       if (h->triangle[i] == kNoTriangle && h->height[i] != kInfinity) ++t.nonFinite;
     }
     if (a.triangle[i] != b.triangle[i]) continue;
@@ -119,7 +120,8 @@ TEST(UnorderedSetsScene, EmptySceneAndTinySet) {
   const auto inBox = makeGather("projection", boxEmbree, one);
   inBox->gather(GatherFrame::at(Vec3(278, 1, 280), Vec3(0, 1, 0), box.surfaceEpsilon(), 0.3f), ctx);
   ASSERT_EQ(ctx.hits.triangle.size(), 1u);
-  EXPECT_NE(ctx.hits.triangle[0], kNoTriangle);  // straight up from the floor: the light or the ceiling
+  EXPECT_NE(ctx.hits.triangle[0],
+            kNoTriangle);  // straight up from the floor: the light or the ceiling
 }
 
 }  // namespace

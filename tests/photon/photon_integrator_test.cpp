@@ -3,11 +3,11 @@
 // precomputed radiance lookup against the direct k-NN estimate.
 #include "photon/photon_integrator.hpp"
 
-#include <algorithm>
-#include <cstdio>
-
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdio>
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
@@ -54,7 +54,8 @@ TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
     const float z = 2.0f * dirs.uniform() - 1.0f, phi = 2.0f * kPi * dirs.uniform();
     const float r = std::sqrt(1.0f - z * z);
     Rng rng(2, RngDomain::Pixel, uint64_t(i));
-    sum += double(integrator.radiance(Ray{Vec3(0.5f), Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
+    sum += double(
+        integrator.radiance(Ray{Vec3(0.5f), Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
   }
   const double mean = sum / n;
   std::printf("furnace: mean radiance %.4f, expected %.4f\n", mean, double(Le / (1.0f - a)));
@@ -87,7 +88,8 @@ TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
   integrator.prepare(stats);
   EXPECT_TRUE(integrator.hasCausticMap());
   EXPECT_GT(integrator.causticMap().size(), 0u);
-  EXPECT_EQ(stats.section("photons").at("stored_caustic").get<size_t>(), integrator.causticMap().size());
+  EXPECT_EQ(stats.section("photons").at("stored_caustic").get<size_t>(),
+            integrator.causticMap().size());
   // The indirect term must not count the global map's caustic photons again.
   EXPECT_EQ(integrator.indirectPathMask(), PhotonFilter::kIndirectOnly);
 }
@@ -98,8 +100,8 @@ TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
   const uint32_t floor = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
   const uint32_t light = testing::addMaterial(s, MaterialType::Emissive, Color(0.0f), Color(5.0f));
   testing::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
-  testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f}, {-0.1f, 0.5f, 0.1f},
-                   {0, 1, 0}, light);  // faces up, away from the floor
+  testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
+                   {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
   s.finalize();
   auto t = setUp(std::move(s));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(5000), true);
@@ -125,7 +127,8 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
   EXPECT_FALSE(stats.section("photons").at("warnings").empty());
   for (int i = 0; i < 100; ++i) {
     Rng rng(1, RngDomain::Pixel, uint64_t(i));
-    const Color c = integrator.radiance(Ray{Vec3(0.5f), glm::normalize(Vec3(0.3f, -1.0f, 0.01f * float(i)))}, rng);
+    const Color c = integrator.radiance(
+        Ray{Vec3(0.5f), glm::normalize(Vec3(0.3f, -1.0f, 0.01f * float(i)))}, rng);
     EXPECT_TRUE(isFinite(c));
     EXPECT_GE(c.r, 0.0f);
   }
@@ -238,13 +241,16 @@ TEST(RadianceLookup, CloseToDirectEstimateAndCheap) {
   RenderStats stats;
   integrator.prepare(stats);
   ASSERT_FALSE(integrator.radianceLookup().empty());
-  const LookupError err = measureLookupError(t->scene, integrator.globalMap(), integrator.radianceLookup(),
-                                             integrator.estimateParams(PhotonFilter::kAllPaths), 4000, 5);
-  std::printf("lookup vs k-NN: %d points, mean relative %.4f, rms relative %.4f; against a k=%d "
-              "estimate: lookup %.4f, k-NN %.4f; k-NN %.2f us, lookup %.1f ns; %zu precomputed points, %zu texels\n",
-              err.points, err.meanRelative, err.rmsRelative, 8 * integrator.settings().k, err.lookupVsReference,
-              err.knnVsReference, err.knnSeconds * 1e6, err.lookupSeconds * 1e9,
-              integrator.precomputedIrradiance().size(), integrator.radianceLookup().texelCount());
+  const LookupError err =
+      measureLookupError(t->scene, integrator.globalMap(), integrator.radianceLookup(),
+                         integrator.estimateParams(PhotonFilter::kAllPaths), 4000, 5);
+  std::printf(
+      "lookup vs k-NN: %d points, mean relative %.4f, rms relative %.4f; against a k=%d "
+      "estimate: lookup %.4f, k-NN %.4f; k-NN %.2f us, lookup %.1f ns; %zu precomputed points, %zu "
+      "texels\n",
+      err.points, err.meanRelative, err.rmsRelative, 8 * integrator.settings().k,
+      err.lookupVsReference, err.knnVsReference, err.knnSeconds * 1e6, err.lookupSeconds * 1e9,
+      integrator.precomputedIrradiance().size(), integrator.radianceLookup().texelCount());
   EXPECT_GT(err.points, 1000);
   // The k-NN estimate's own noise (~1/sqrt(k)) dominates the difference; the
   // lookup must be about as close to a low-noise estimate as k-NN is.

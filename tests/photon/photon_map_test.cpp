@@ -1,10 +1,10 @@
 // Photon map: packed records, kd-tree queries against brute force, estimates.
 #include "photon/photon_map.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "engine/rng.hpp"
 
@@ -70,7 +70,8 @@ TEST(PhotonMap, KnnMatchesBruteForce) {
   Rng rng(3, RngDomain::Test, 3);
   std::vector<PhotonNeighbor> out(128);
   for (int q = 0; q < 300; ++q) {
-    const Vec3 p(rng.uniform() * 1.2f - 0.1f, rng.uniform() * 1.2f - 0.1f, rng.uniform() * 1.2f - 0.1f);
+    const Vec3 p(rng.uniform() * 1.2f - 0.1f, rng.uniform() * 1.2f - 0.1f,
+                 rng.uniform() * 1.2f - 0.1f);
     const int k = std::vector<int>{1, 8, 50, 128}[size_t(q % 4)];
     const float maxR = std::vector<float>{0.05f, 0.2f, 10.0f}[size_t(q % 3)];
     PhotonFilter f;
@@ -84,7 +85,8 @@ TEST(PhotonMap, KnnMatchesBruteForce) {
     std::vector<uint32_t> got;
     for (int i = 0; i < count; ++i) got.push_back(out[size_t(i)].index);
     std::sort(got.begin(), got.end());
-    EXPECT_EQ(got, bruteKnn(photons, p, k, maxR, f)) << "query " << q << " k " << k << " r " << maxR;
+    EXPECT_EQ(got, bruteKnn(photons, p, k, maxR, f))
+        << "query " << q << " k " << k << " r " << maxR;
   }
 }
 

@@ -1,10 +1,10 @@
 // Photon tracing: power conservation in a closed box, path tags, determinism.
 #include "photon/photon_tracer.hpp"
 
-#include <cstring>
-
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+
+#include <cstring>
 
 #include "test_scenes.hpp"
 
@@ -33,7 +33,8 @@ TEST(PhotonTracer, ClosedBoxConservesPowerPerBounce) {
   auto t = setUp(testing::closedBoxWithLight(albedo, Color(10.0f, 8.0f, 6.0f)));
   PhotonSettings settings;
   const uint64_t n = 200000;
-  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, n, settings);
+  const PhotonTraceResult r =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, n, settings);
   EXPECT_EQ(r.emitted, n);
   glm::dvec3 first(0.0), second(0.0);
   uint64_t firstCount = 0;
@@ -64,15 +65,19 @@ TEST(PhotonTracer, SameMapForAnyThreadCount) {
   auto run = [&](int threads) {
     tbb::task_arena arena(threads);
     PhotonTraceResult r;
-    arena.execute([&] { r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 30000, settings); });
+    arena.execute([&] {
+      r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 30000, settings);
+    });
     return r;
   };
   const PhotonTraceResult one = run(1), two = run(2), four = run(4);
   ASSERT_GT(one.photons.size(), 30000u);
   ASSERT_EQ(one.photons.size(), two.photons.size());
   ASSERT_EQ(one.photons.size(), four.photons.size());
-  EXPECT_EQ(0, std::memcmp(one.photons.data(), two.photons.data(), one.photons.size() * sizeof(Photon)));
-  EXPECT_EQ(0, std::memcmp(one.photons.data(), four.photons.data(), one.photons.size() * sizeof(Photon)));
+  EXPECT_EQ(
+      0, std::memcmp(one.photons.data(), two.photons.data(), one.photons.size() * sizeof(Photon)));
+  EXPECT_EQ(
+      0, std::memcmp(one.photons.data(), four.photons.data(), one.photons.size() * sizeof(Photon)));
   EXPECT_EQ(one.raysCast, two.raysCast);
 }
 
@@ -99,9 +104,11 @@ TEST(PhotonTracer, CausticPassKeepsOnlySpecularToDiffusePaths) {
 TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
   auto t = setUp(testing::cornellRoom(false));
   PhotonSettings settings;
-  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 20000, settings);
+  const PhotonTraceResult r =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 20000, settings);
   for (const Photon& p : r.photons) EXPECT_NE(p.path(), PhotonPath::Caustic);
-  const PhotonTraceResult c = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Caustic, 20000, settings);
+  const PhotonTraceResult c =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Caustic, 20000, settings);
   EXPECT_TRUE(c.photons.empty());
 }
 
@@ -112,7 +119,8 @@ TEST(PhotonTracer, NoLightsNoPhotons) {
   testing::addBoxInward(s, Vec3(0.0f), Vec3(1.0f), w);
   s.finalize();
   auto t = setUp(std::move(s));
-  const PhotonTraceResult r = tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
+  const PhotonTraceResult r =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
   EXPECT_TRUE(r.photons.empty());
 }
 

@@ -31,8 +31,9 @@ inline void addQuad(Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, const Vec3& facing
 
 // The six inward-facing walls of the box [lo, hi]; wallMat[i] for -x,+x,-y,+y,-z,+z.
 inline void addBoxInward(Scene& s, Vec3 lo, Vec3 hi, const uint32_t wallMat[6]) {
-  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                     {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
   addQuad(s, p[0], p[3], p[7], p[4], {1, 0, 0}, wallMat[0]);   // x = lo
   addQuad(s, p[1], p[2], p[6], p[5], {-1, 0, 0}, wallMat[1]);  // x = hi
   addQuad(s, p[0], p[1], p[5], p[4], {0, 1, 0}, wallMat[2]);   // y = lo (floor)
@@ -43,8 +44,9 @@ inline void addBoxInward(Scene& s, Vec3 lo, Vec3 hi, const uint32_t wallMat[6]) 
 
 // Outward-facing closed cube [lo, hi] (for mirror or glass objects).
 inline void addBoxOutward(Scene& s, Vec3 lo, Vec3 hi, uint32_t mat) {
-  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                     {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
   addQuad(s, p[0], p[3], p[7], p[4], {-1, 0, 0}, mat);
   addQuad(s, p[1], p[2], p[6], p[5], {1, 0, 0}, mat);
   addQuad(s, p[0], p[1], p[5], p[4], {0, -1, 0}, mat);
@@ -86,7 +88,8 @@ inline Scene cornellRoom(bool specularObjects) {
   const uint32_t white = addMaterial(s, MaterialType::Diffuse, Color(0.75f));
   const uint32_t red = addMaterial(s, MaterialType::Diffuse, Color(0.65f, 0.06f, 0.05f));
   const uint32_t green = addMaterial(s, MaterialType::Diffuse, Color(0.12f, 0.45f, 0.09f));
-  const uint32_t light = addMaterial(s, MaterialType::Emissive, Color(0.78f), Color(17.0f, 12.0f, 4.0f));
+  const uint32_t light =
+      addMaterial(s, MaterialType::Emissive, Color(0.78f), Color(17.0f, 12.0f, 4.0f));
   const uint32_t m[6] = {red, green, white, white, white, white};
   addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
   addQuad(s, {0.38f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.62f},

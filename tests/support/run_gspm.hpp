@@ -41,8 +41,8 @@ inline CommandRun runGspm(const std::string& args) {
   const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
   const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
   std::ostringstream cmd;  // (string + chains trip a false -Wrestrict in GCC 12)
-  cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >" << out.string()
-      << " 2>" << err.string() << " </dev/null";
+  cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >"
+      << out.string() << " 2>" << err.string() << " </dev/null";
   const int status = std::system(cmd.str().c_str());
   CommandRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -7,15 +7,17 @@
 namespace gspm::test {
 
 // Quad a-b-c-d as two triangles (a, b, c), (a, c, d); normal by the right-hand rule.
-inline void addQuad(Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, uint32_t material, uint32_t shape = 0) {
+inline void addQuad(Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, uint32_t material,
+                    uint32_t shape = 0) {
   s.addTriangle(a, b, c, material, shape);
   s.addTriangle(a, c, d, material, shape);
 }
 
 // Axis-aligned box [lo, hi] with every face's normal pointing inward.
 inline void addInwardBox(Scene& s, Vec3 lo, Vec3 hi, uint32_t material) {
-  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                     {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
   addQuad(s, p[0], p[1], p[2], p[3], material);  // z = lo, normal +z
   addQuad(s, p[5], p[4], p[7], p[6], material);  // z = hi, normal -z
   addQuad(s, p[4], p[0], p[3], p[7], material);  // x = lo, normal +x

@@ -1,13 +1,14 @@
 // The paper's tables (verify/paper_tables.hpp): Lambert's exact irradiance on
 // the Figure 6 scene against numerical integration, and small runs of both
 // tables -- complete rows, the JSON keys, projection and rays alike.
+#include "verify/paper_tables.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 #include "engine/scene_loader.hpp"
-#include "verify/paper_tables.hpp"
 
 namespace gspm {
 namespace {
@@ -17,7 +18,8 @@ const std::string kScenes = std::string(GSPM_SOURCE_DIR) + "/scenes";
 // E(x) = sum over emitter triangles of L * integral cos(x) cos(y) / r^2 dA,
 // by the midpoint rule on a fine grid of each triangle (the integrand is
 // smooth away from x, and x is never on an emitter).
-double numericalIrradiance(const Scene& scene, const glm::dvec3& x, const glm::dvec3& n, int steps) {
+double numericalIrradiance(const Scene& scene, const glm::dvec3& x, const glm::dvec3& n,
+                           int steps) {
   double e = 0.0;
   for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
     const Material& m = scene.materialOf(t);
@@ -95,7 +97,8 @@ TEST(PaperTables, Table1RowsCompleteAndTheGathersAgree) {
   for (size_t i = 0; i < rays.rows.size(); ++i) {
     EXPECT_EQ(rays.rows[i].gather, "rays");
     if (report.rows[i].gather != "projection") continue;
-    EXPECT_NEAR(rays.rows[i].rmseAnalytic, report.rows[i].rmseAnalytic, 0.02 + 1e-3 * report.rows[i].rmseAnalytic)
+    EXPECT_NEAR(rays.rows[i].rmseAnalytic, report.rows[i].rmseAnalytic,
+                0.02 + 1e-3 * report.rows[i].rmseAnalytic)
         << report.rows[i].set;
   }
 }
@@ -113,14 +116,18 @@ TEST(PaperTables, Table2AndTheJsonRows) {
   for (const PaperTableRow& r : report.rows) {
     if (r.table != 2) continue;
     ++table2;
-    if (r.missing.empty()) EXPECT_GT(r.msPerPoint, 0.0) << r.set << " " << r.gather;
-    else EXPECT_EQ(r.gather, "projection") << r.set;  // only the projection may be missing, and says why
+    if (r.missing.empty())
+      EXPECT_GT(r.msPerPoint, 0.0) << r.set << " " << r.gather;
+    else
+      EXPECT_EQ(r.gather, "projection")
+          << r.set;  // only the projection may be missing, and says why
   }
   EXPECT_EQ(table2, 6u);  // poisson, sillion-puech, geodesic x projection, rays
   const nlohmann::json j = toJson(report);
   ASSERT_EQ(j["rows"].size(), report.rows.size());
   for (const auto& row : j["rows"])
-    for (const char* key : {"table", "scheme", "weights", "samples", "stddev", "rmse_analytic", "ms_per_point", "gather"})
+    for (const char* key : {"table", "scheme", "weights", "samples", "stddev", "rmse_analytic",
+                            "ms_per_point", "gather"})
       EXPECT_TRUE(row.contains(key)) << key;
   const std::string md = formatPaperTablesMarkdown(report);
   EXPECT_NE(md.find("| geodesic | exact |"), std::string::npos) << md;

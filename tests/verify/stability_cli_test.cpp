@@ -2,6 +2,7 @@
 // render` on a mesh with NaN, Inf or out-of-range coordinates prints one line
 // naming the file and exits 2; `gspm stability` exits 0 on a stable case.
 #include <gtest/gtest.h>
+
 #include <filesystem>
 
 #include "tests/support/run_gspm.hpp"
@@ -14,16 +15,20 @@ namespace fs = std::filesystem;
 using test::CommandRun;
 using test::lineCount;
 using test::slurp;
-CommandRun gspm(const std::string& args) { return test::runGspm(args); }
+CommandRun gspm(const std::string& args) {
+  return test::runGspm(args);
+}
 
 class BadMesh : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
 TEST_P(BadMesh, RenderGivesOneLineAndExitCodeTwo) {
   const auto [scene, names] = GetParam();
-  const fs::path outDir = fs::temp_directory_path() / ("gspm-stability-bad-" + std::to_string(::getpid()));
+  const fs::path outDir =
+      fs::temp_directory_path() / ("gspm-stability-bad-" + std::to_string(::getpid()));
   fs::remove_all(outDir);
   fs::create_directories(outDir);
-  const CommandRun r = gspm(std::string("render scenes/extreme/") + scene + " --quiet -o " + (outDir / "x.exr").string());
+  const CommandRun r = gspm(std::string("render scenes/extreme/") + scene + " --quiet -o " +
+                            (outDir / "x.exr").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(names), std::string::npos) << "names '" << names << "': " << r.err;
@@ -32,16 +37,19 @@ TEST_P(BadMesh, RenderGivesOneLineAndExitCodeTwo) {
 
 INSTANTIATE_TEST_SUITE_P(
     Extreme, BadMesh,
-    ::testing::Values(std::pair{"bad-nan-vertex.json", "nan-vertex.obj:5: vertex 3 has a non-finite coordinate"},
-                      std::pair{"bad-inf-vertex.json", "inf-vertex.obj:5: vertex 3 has a non-finite coordinate"},
-                      std::pair{"bad-overflow-vertex.json", "overflow-vertex.obj"},
-                      std::pair{"bad-transform-overflow.json", "/shapes/0"}),
+    ::testing::Values(
+        std::pair{"bad-nan-vertex.json", "nan-vertex.obj:5: vertex 3 has a non-finite coordinate"},
+        std::pair{"bad-inf-vertex.json", "inf-vertex.obj:5: vertex 3 has a non-finite coordinate"},
+        std::pair{"bad-overflow-vertex.json", "overflow-vertex.obj"},
+        std::pair{"bad-transform-overflow.json", "/shapes/0"}),
     test::FileStemName());
 
 TEST(StabilityCommand, StableCaseExitsZeroAndWritesJson) {
-  const fs::path json = fs::temp_directory_path() / ("gspm-stability-" + std::to_string(::getpid()) + ".json");
-  const CommandRun r = gspm("stability --case wall-foot --case bad-nan-vertex --points 2 --samples geodesic:145 --json " +
-                     json.string());
+  const fs::path json =
+      fs::temp_directory_path() / ("gspm-stability-" + std::to_string(::getpid()) + ".json");
+  const CommandRun r = gspm(
+      "stability --case wall-foot --case bad-nan-vertex --points 2 --samples geodesic:145 --json " +
+      json.string());
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("wall-foot"), std::string::npos) << r.out;
   EXPECT_NE(slurp(json).find("\"max_rel_err\""), std::string::npos);

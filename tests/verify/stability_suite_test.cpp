@@ -4,12 +4,12 @@
 // cases built on an edge); analytic cases within the dome's quadrature error;
 // the scaled and translated Cornell boxes matching the original; bad input
 // rejected with one line.
+#include "verify/stability_suite.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
-
-#include "verify/stability_suite.hpp"
 
 namespace gspm {
 namespace {
@@ -47,15 +47,17 @@ void expectCaseOk(const std::string& name) {
     ++rowsOfCase;
     EXPECT_EQ(r.nonFinite, 0u) << r.method;
     EXPECT_TRUE(r.ok) << r.method << ": max " << r.maxRelErr << " p99 " << r.p99RelErr << " mean "
-                      << r.meanRelErr << " agreement " << r.agreement << " nonfinite " << r.nonFinite
-                      << " -- " << r.note;
+                      << r.meanRelErr << " agreement " << r.agreement << " nonfinite "
+                      << r.nonFinite << " -- " << r.note;
   }
   EXPECT_GT(rowsOfCase, 0u);
 }
 
 class StabilityCaseTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(StabilityCaseTest, EveryVerdictOk) { expectCaseOk(GetParam()); }
+TEST_P(StabilityCaseTest, EveryVerdictOk) {
+  expectCaseOk(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(Cases, StabilityCaseTest, ::testing::ValuesIn(caseNames()),
                          [](const auto& p) {
@@ -85,7 +87,8 @@ TEST(StabilitySuite, RowsCoverEveryComparison) {
   EXPECT_TRUE(has("cornell-scale-1e-4", "projection (emission + direct) vs cornell"));
   const nlohmann::json j = toJson(report);
   ASSERT_FALSE(j["rows"].empty());
-  for (const char* key : {"case", "method", "max_rel_err", "p99_rel_err", "agreement", "nonfinite", "ok"})
+  for (const char* key :
+       {"case", "method", "max_rel_err", "p99_rel_err", "agreement", "nonfinite", "ok"})
     EXPECT_TRUE(j["rows"][0].contains(key)) << key;
 }
 
@@ -108,7 +111,9 @@ TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
 // Still open: with eps finite, every method (rays included) misses the wall
 // at 1e30 that Lambert's formula sees (relative error 1). Left disabled until
 // it is understood; see docs/stability.md.
-TEST(StabilityRegression, DISABLED_FarGeometryMatchesLambert) { expectCaseOk("far-1e30"); }
+TEST(StabilityRegression, DISABLED_FarGeometryMatchesLambert) {
+  expectCaseOk("far-1e30");
+}
 
 // The Cornell box translated by 1e6: eps = 64 FLT_EPSILON |max corner| = 13.2
 // (2.4% of the box; the original's is 0.0096) moves every gather origin, and
