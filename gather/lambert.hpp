@@ -7,6 +7,8 @@
 #include <glm/glm.hpp>
 #include <span>
 
+#include "engine/scene.hpp"
+
 namespace gspm {
 
 // Integral of max(cos theta, 0) d omega over the directions through the
@@ -16,5 +18,13 @@ namespace gspm {
 // vertices. Returns a value in [0, pi].
 double cosineWeightedSolidAngle(std::span<const glm::dvec3> vertices,
                                 const glm::dvec3& normal = glm::dvec3(0.0, 0.0, 1.0));
+
+// Exact irradiance at x (unit normal n) from the scene's emitters, by
+// Lambert's polygon formula over every emitter triangle whose front face x
+// sees: E = sum L_t * (cosine-weighted solid angle of t). It is the true
+// irradiance where nothing occludes the emitters, as everywhere on the
+// floor of scenes/paper/figure6.json and in the stability suite's
+// emitter-only cases.
+Color unoccludedEmitterIrradiance(const Scene& scene, const Vec3& x, const Vec3& n);
 
 }  // namespace gspm

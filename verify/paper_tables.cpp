@@ -23,22 +23,6 @@
 
 namespace gspm {
 
-Color unoccludedEmitterIrradiance(const Scene& scene, const Vec3& x, const Vec3& n) {
-  const glm::dvec3 o(x), nn(n);
-  glm::dvec3 e(0.0);
-  for (uint32_t tri = 0; tri < scene.triangleCount(); ++tri) {
-    const Material& m = scene.materialOf(tri);
-    if (!m.isEmissive() || !(scene.triangleArea[tri] > 0.0f)) continue;
-    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o,
-                             glm::dvec3(scene.vertex(tri, 1)) - o,
-                             glm::dvec3(scene.vertex(tri, 2)) - o};
-    if (!(glm::dot(glm::dvec3(scene.faceNormal[tri]), -q[0]) > 0.0))
-      continue;  // x is behind it: no light
-    e += glm::dvec3(m.radiance) * cosineWeightedSolidAngle(std::span<const glm::dvec3>(q, 3), nn);
-  }
-  return Color(e);
-}
-
 namespace {
 
 struct Scheme {

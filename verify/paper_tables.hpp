@@ -20,13 +20,6 @@
 
 namespace gspm {
 
-// Exact irradiance at x (unit normal n) from the scene's emitters, by
-// Lambert's polygon formula over every emitter triangle whose front face x
-// sees: E = sum L_t * (cosine-weighted solid angle of t). It is the true
-// irradiance where nothing occludes the emitters, as everywhere on the
-// floor of scenes/paper/figure6.json.
-Color unoccludedEmitterIrradiance(const Scene& scene, const Vec3& x, const Vec3& n);
-
 struct PaperTablesOptions {
   std::string scenesDir;  // the repository's scenes/ (paper/figure6.json, paper/cornell-box.json)
   bool table1 = true, table2 = true;

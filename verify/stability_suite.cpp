@@ -69,22 +69,6 @@ void referenceGather(const Scene& scene, const SampleSet& set, const GatherFrame
   }
 }
 
-// Lambert's formula over the front-facing emitter triangles, from o.
-Color analyticIrradiance(const Scene& scene, const GatherFrame& frame) {
-  const glm::dvec3 o(frame.origin), n(frame.frame.n);
-  glm::dvec3 e(0.0);
-  for (uint32_t tri = 0; tri < scene.triangleCount(); ++tri) {
-    const Material& m = scene.materialOf(tri);
-    if (!m.isEmissive() || !(scene.triangleArea[tri] > 0.0f)) continue;
-    const glm::dvec3 q[3] = {glm::dvec3(scene.vertex(tri, 0)) - o,
-                             glm::dvec3(scene.vertex(tri, 1)) - o,
-                             glm::dvec3(scene.vertex(tri, 2)) - o};
-    if (!(glm::dot(glm::dvec3(scene.faceNormal[tri]), -q[0]) > 0.0)) continue;  // seen from behind
-    e += glm::dvec3(m.radiance) * cosineWeightedSolidAngle(std::span<const glm::dvec3>(q, 3), n);
-  }
-  return Color(e);
-}
-
 bool finite(const Color& c) {
   return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
@@ -278,7 +262,8 @@ class Suite {
 
     if (c.analytic) {
       std::vector<Color> exact;
-      for (const GatherFrame& f : frames) exact.push_back(analyticIrradiance(c.scene, f));
+      for (const GatherFrame& f : frames)
+        exact.push_back(unoccludedEmitterIrradiance(c.scene, f.origin, f.frame.n));
       // The reference row is the dome's quadrature error itself.
       for (const MethodRun* m : {&pf, &pd, &ry, &ref}) {
         StabilityRow r;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "engine/scene_loader.hpp"
+#include "gather/lambert.hpp"
 
 namespace gspm {
 namespace {
