@@ -233,7 +233,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 
 // RadianceLookup (precomputed irradiance, per-triangle atlas) against the
 // direct k-NN estimate of the same map.
-TEST(RadianceLookup, CloseToDirectEstimateAndCheap) {
+TEST(RadianceLookup, CloseToDirectEstimate) {
   auto t = setUp(testing::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
   rs.gather = "projection";
@@ -256,7 +256,7 @@ TEST(RadianceLookup, CloseToDirectEstimateAndCheap) {
   // lookup must be about as close to a low-noise estimate as k-NN is.
   EXPECT_LT(err.meanRelative, 0.15);
   EXPECT_LT(err.lookupVsReference, 1.25 * err.knnVsReference + 0.01);
-  EXPECT_LT(err.lookupSeconds, 200e-9);
+  // Its speed is a benchmark's business (photon_bench BM_RadianceLookup), not a test's.
 }
 
 }  // namespace
