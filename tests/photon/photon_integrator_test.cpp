@@ -16,19 +16,7 @@
 namespace gspm {
 namespace {
 
-struct Setup {
-  Scene scene;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<LightSampler> lights;
-};
-
-std::unique_ptr<Setup> setUp(Scene scene) {
-  auto t = std::make_unique<Setup>();
-  t->scene = std::move(scene);
-  t->embree = std::make_unique<EmbreeScene>(t->scene);
-  t->lights = std::make_unique<LightSampler>(t->scene);
-  return t;
-}
+using testing::setUp;
 
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
@@ -147,7 +135,7 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 }
 
 // Reference: a plain path tracer with next-event estimation.
-Color pathTrace(const Setup& t, Ray ray, Rng& rng) {
+Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
   const float eps = t.scene.surfaceEpsilon();
   Color L(0.0f), T(1.0f);
   bool countEmission = true;

@@ -11,19 +11,7 @@
 namespace gspm {
 namespace {
 
-struct Traced {
-  Scene scene;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<LightSampler> lights;
-};
-
-std::unique_ptr<Traced> setUp(Scene scene) {
-  auto t = std::make_unique<Traced>();
-  t->scene = std::move(scene);
-  t->embree = std::make_unique<EmbreeScene>(t->scene);
-  t->lights = std::make_unique<LightSampler>(t->scene);
-  return t;
-}
+using testing::setUp;
 
 // Closed box: every photon's first hit is stored with the power it left the
 // light with, so the first-bounce photons carry exactly the lights' power;

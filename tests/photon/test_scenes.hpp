@@ -2,8 +2,11 @@
 // are known (power conservation, the furnace), a Cornell-like room.
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "engine/embree_scene.hpp"
+#include "engine/light_sampler.hpp"
 #include "engine/scene.hpp"
 
 namespace gspm::testing {
@@ -106,6 +109,22 @@ inline Scene cornellRoom(bool specularObjects) {
   }
   s.finalize();
   return s;
+}
+
+// A scene with its BVH and light sampler, which keep references to it (hence
+// the heap: the three move together).
+struct TracedScene {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+  std::unique_ptr<LightSampler> lights;
+};
+
+inline std::unique_ptr<TracedScene> setUp(Scene scene) {
+  auto t = std::make_unique<TracedScene>();
+  t->scene = std::move(scene);
+  t->embree = std::make_unique<EmbreeScene>(t->scene);
+  t->lights = std::make_unique<LightSampler>(t->scene);
+  return t;
 }
 
 }  // namespace gspm::testing
