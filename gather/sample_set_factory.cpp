@@ -49,61 +49,6 @@ bool parseDouble(const std::string& s, double& out) {
   return used == s.size() && std::isfinite(out);
 }
 
-GeodesicDomeParams parseGeodesic(const std::string& spec, const std::vector<std::string>& args) {
-  GeodesicDomeParams p;
-  std::optional<int> count, frequency;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    const size_t eq = arg.find('=');
-    if (eq == std::string::npos) {
-      int c = 0;
-      if (i != 0 || !parseInt(arg, c))
-        bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
-      count = c;
-      continue;
-    }
-    const std::string key = arg.substr(0, eq), value = arg.substr(eq + 1);
-    if (key == "n") {
-      int f = 0;
-      if (!parseInt(value, f) || f < 2 || f > 1000) bad(spec, "n must be an integer in 2..1000");
-      frequency = f;
-    } else if (key == "a") {
-      if (!parseDouble(value, p.shape) || !(p.shape > 0.0) || p.shape > 100.0)
-        bad(spec, "a must be a number in (0, 100]");
-    } else if (key == "weights") {
-      if (value == "exact")
-        p.weights = DomeWeights::Exact;
-      else if (value == "plain")
-        p.weights = DomeWeights::Plain;
-      else
-        bad(spec, "weights must be exact or plain");
-    } else {
-      bad(spec, "unknown option \"" + key + "\" (options: n, a, weights, order)");
-    }
-  }
-  if (count) {
-    const std::optional<int> f = geodesicDomeFrequency(*count);
-    if (!f) {
-      int below = 2;
-      while (geodesicDomeCount(below + 1) <= *count) ++below;
-      bad(spec, std::to_string(*count) + " is not a geodesic dome count 2n(n-1)+1; nearest are " +
-                    std::to_string(geodesicDomeCount(below)) + " and " +
-                    std::to_string(geodesicDomeCount(below + 1)));
-    }
-    if (frequency && *frequency != *f) bad(spec, "count and n disagree");
-    frequency = f;
-  }
-  if (!frequency) bad(spec, "needs a sample count or n=");
-  p.frequency = *frequency;
-  return p;
-}
-
-// One built set: its canonical name (the cache key) and how to build it.
-struct ParsedSpec {
-  std::string name;
-  std::function<SampleSet()> build;
-};
-
 // Positional count first, then key=value options; `keys` lists the options.
 struct SpecArgs {
   std::optional<int> count;
@@ -133,6 +78,51 @@ SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args
   }
   return out;
 }
+
+GeodesicDomeParams parseGeodesic(const std::string& spec, const SpecArgs& a) {
+  GeodesicDomeParams p;
+  std::optional<int> count = a.count, frequency;
+  if (a.options.count("n")) {
+    int f = 0;
+    if (!parseInt(a.options.at("n"), f) || f < 2 || f > 1000)
+      bad(spec, "n must be an integer in 2..1000");
+    frequency = f;
+  }
+  if (a.options.count("a")) {
+    if (!parseDouble(a.options.at("a"), p.shape) || !(p.shape > 0.0) || p.shape > 100.0)
+      bad(spec, "a must be a number in (0, 100]");
+  }
+  if (a.options.count("weights")) {
+    const std::string& w = a.options.at("weights");
+    if (w == "exact")
+      p.weights = DomeWeights::Exact;
+    else if (w == "plain")
+      p.weights = DomeWeights::Plain;
+    else
+      bad(spec, "weights must be exact or plain");
+  }
+  if (count) {
+    const std::optional<int> f = geodesicDomeFrequency(*count);
+    if (!f) {
+      int below = 2;
+      while (geodesicDomeCount(below + 1) <= *count) ++below;
+      bad(spec, std::to_string(*count) + " is not a geodesic dome count 2n(n-1)+1; nearest are " +
+                    std::to_string(geodesicDomeCount(below)) + " and " +
+                    std::to_string(geodesicDomeCount(below + 1)));
+    }
+    if (frequency && *frequency != *f) bad(spec, "count and n disagree");
+    frequency = f;
+  }
+  if (!frequency) bad(spec, "needs a sample count or n=");
+  p.frequency = *frequency;
+  return p;
+}
+
+// One built set: its canonical name (the cache key) and how to build it.
+struct ParsedSpec {
+  std::string name;
+  std::function<SampleSet()> build;
+};
 
 int intOption(const std::string& spec, const SpecArgs& a, const std::string& key, int lo, int hi) {
   int v = 0;
@@ -215,18 +205,11 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
     // box (gspm compare, one thread): bins 2.8 us vs lines 4.6 us at 145,
     // even at 365, lines ahead from 685 (6.1 vs 8.0) to 2113 (7.5 vs 12.6).
     // So the default, order=auto, is bins up to 365 samples, lines above.
-    std::vector<std::string> domeArgs;
-    std::string order = "auto";
-    for (const std::string& arg : args) {
-      if (arg.rfind("order=", 0) != 0) {
-        domeArgs.push_back(arg);
-        continue;
-      }
-      order = arg.substr(6);
-      if (order != "lines" && order != "bins" && order != "auto")
-        bad(spec, "order must be auto, lines or bins");
-    }
-    const GeodesicDomeParams params = parseGeodesic(spec, domeArgs);
+    const SpecArgs a = parseArgs(spec, args, {"n", "a", "weights", "order"});
+    const std::string order = a.options.count("order") ? a.options.at("order") : "auto";
+    if (order != "lines" && order != "bins" && order != "auto")
+      bad(spec, "order must be auto, lines or bins");
+    const GeodesicDomeParams params = parseGeodesic(spec, a);
     const bool bins =
         order == "bins" || (order == "auto" && geodesicDomeCount(params.frequency) <= 365);
     const std::string name = geodesicDomeName(params) + (bins ? ",order=bins" : "");
