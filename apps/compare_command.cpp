@@ -28,7 +28,7 @@ struct CompareArgs {
 std::vector<GatherPoint> pixelPoints(const Scene& scene, const EmbreeScene& embree, uint64_t seed) {
   std::vector<GatherPoint> out;
   const CameraDesc& cd = *scene.camera;
-  const Camera cam(cd, cd.width, cd.height);
+  const Camera cam(scene);
   Rng rng(seed, RngDomain::GatherPoints, ~0ull);
   for (int y = 0; y < cd.height; ++y)
     for (int x = 0; x < cd.width; ++x) {
@@ -86,7 +86,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     opt.seed = s.seed;
     opt.threads = threads;
     opt.quiet = a.flags.quiet;
-    images[i] = renderImage(Camera(*scene.camera, width, height), integrator, opt).image;
+    images[i] = renderImage(Camera(scene, width, height), integrator, opt).image;
     writeExrAndPng(stem + "-" + names[i] + ".exr", images[i], {{"gather", names[i]}});
   }
   Image diff(width, height), shown(width, height);

@@ -109,14 +109,13 @@ int runRender(RenderArgs& a) {
   RenderResult result;
   {
     StageTimer t(stats, "render");
-    result = renderImage(Camera(*scene.camera, width, height), *integrator, opt);
+    result = renderImage(Camera(scene, width, height), *integrator, opt);
   }
   std::signal(SIGINT, previous);
   integrator->report(stats);
 
   if (defaultOut)
     std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ImageMetadata meta = {{"scene", a.scene},
                         {"integrator", integrator->name()},
                         {"spp", std::to_string(opt.spp)},
@@ -132,12 +131,14 @@ int runRender(RenderArgs& a) {
   }
   stats.addTime("total",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  (void)total;
   if (!a.statsPath.empty()) {
     nlohmann::json j = stats.toJson();
     j["scene"] = a.scene;
     j["integrator"] = integrator->name();
     j["resolution"] = {width, height};
+    // world = origin + scale * the coordinates the renderer works in
+    j["frame"] = {{"origin", {scene.frame.origin.x, scene.frame.origin.y, scene.frame.origin.z}},
+                  {"scale", scene.frame.scale}};
     j["spp"] = opt.spp;
     j["threads"] = threads;
     j["seed"] = opt.seed;

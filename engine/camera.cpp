@@ -2,11 +2,19 @@
 
 #include <cmath>
 
+#include "engine/error.hpp"
+
 namespace gspm {
 
-Camera::Camera(const CameraDesc& desc, int width, int height)
-    : position_(desc.position), width_(width), height_(height) {
-  forward_ = glm::normalize(desc.lookAt - desc.position);
+Camera::Camera(const Scene& scene) : Camera(scene, scene.camera->width, scene.camera->height) {}
+
+Camera::Camera(const Scene& scene, int width, int height) : width_(width), height_(height) {
+  GSPM_CHECK(scene.camera.has_value());
+  const CameraDesc& desc = *scene.camera;
+  position_ = scene.frame.toLocal(desc.position);
+  // The direction in double, from world coordinates: the frame only moves and
+  // scales by powers of two, so it leaves directions alone.
+  forward_ = Vec3(glm::normalize(desc.lookAt - desc.position));
   // Right-handed: looking down +z with up +y puts +x on the left (the Cornell
   // box's red wall at x = 552.8 appears on the left, as in the photographs).
   right_ = glm::normalize(glm::cross(forward_, desc.up));

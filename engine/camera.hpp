@@ -8,7 +8,10 @@ namespace gspm {
 
 class Camera {
  public:
-  Camera(const CameraDesc& desc, int width, int height);
+  // The scene's camera (which must exist) in the scene's frame, at the
+  // camera's own resolution or at width x height.
+  explicit Camera(const Scene& scene);
+  Camera(const Scene& scene, int width, int height);
 
   // (x, y) in pixels, origin at the top-left corner, y down.
   Ray generateRay(float x, float y) const;

@@ -1,21 +1,55 @@
 #include "engine/scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gspm {
 
-void Scene::addTriangle(const Vec3& a, const Vec3& b, const Vec3& c, uint32_t material,
-                        uint32_t shape) {
-  const uint32_t base = static_cast<uint32_t>(positions.size());
-  positions.push_back(a);
-  positions.push_back(b);
-  positions.push_back(c);
+SceneFrame SceneFrame::around(const glm::dvec3& lo, const glm::dvec3& hi) {
+  SceneFrame f;
+  const double diagonal = glm::length(hi - lo);
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal)) return f;
+  const int e = std::ilogb(diagonal);
+  if (e > 30 || e < -30) f.scale = std::ldexp(1.0, e + 1);
+  const double grid = std::ldexp(1.0, e + 3);
+  f.origin = glm::round(0.5 * (lo + hi) / grid) * grid;
+  return f;
+}
+
+void Scene::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                        uint32_t material, uint32_t shape) {
+  const uint32_t base = static_cast<uint32_t>(positions.size() + worldCorners_.size());
+  worldCorners_.push_back(a);
+  worldCorners_.push_back(b);
+  worldCorners_.push_back(c);
   triangles.emplace_back(base, base + 1, base + 2);
   triangleMaterial.push_back(material);
   triangleShape.push_back(shape);
 }
 
 void Scene::finalize() {
+  // Triangles added after an earlier finalize(): the corners already placed
+  // go back to world coordinates (exactly: the frame is a power-of-two scale
+  // and a shift) and the frame is chosen afresh for all of them.
+  if (!positions.empty()) {
+    std::vector<glm::dvec3> world;
+    world.reserve(positions.size() + worldCorners_.size());
+    for (const Vec3& p : positions) world.push_back(frame.toWorld(p));
+    world.insert(world.end(), worldCorners_.begin(), worldCorners_.end());
+    worldCorners_ = std::move(world);
+    positions.clear();
+  }
+  glm::dvec3 lo(kInfinity), hi(-kInfinity);
+  for (const glm::dvec3& p : worldCorners_) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  frame = SceneFrame::around(lo, hi);
+  positions.reserve(worldCorners_.size());
+  for (const glm::dvec3& p : worldCorners_) positions.push_back(frame.toLocal(p));
+  worldCorners_.clear();
+  worldCorners_.shrink_to_fit();
+
   faceNormal.resize(triangles.size());
   triangleArea.resize(triangles.size());
   bounds = Bounds{};

@@ -33,9 +33,11 @@ struct Material {
   bool isDiffuse() const { return type == MaterialType::Diffuse || type == MaterialType::Emissive; }
 };
 
+// Position and target in world coordinates (double, like the scene file); the
+// Camera maps them into the scene's frame.
 struct CameraDesc {
-  Vec3 position{0.0f, 0.0f, 0.0f};
-  Vec3 lookAt{0.0f, 0.0f, 1.0f};
+  glm::dvec3 position{0.0, 0.0, 0.0};
+  glm::dvec3 lookAt{0.0, 0.0, 1.0};
   Vec3 up{0.0f, 1.0f, 0.0f};
   float fovYDegrees = 40.0f;  // vertical field of view
   int width = 512;
@@ -56,7 +58,7 @@ struct RenderSettings {
   int64_t photons = 200000;
   int64_t causticPhotons = 100000;
   int k = 64;
-  float maxRadius = 0.0f;  // 0: relative to scene size (photon map decides)
+  float maxRadius = 0.0f;  // world units; 0: relative to scene size (photon map decides)
 };
 
 struct Bounds {
@@ -75,10 +77,30 @@ struct Bounds {
   }
 };
 
+// Where the scene's float coordinates sit in the world: world = origin +
+// scale * local. Rendering happens in local coordinates, so a scene far from
+// the world's origin keeps float's resolution (the Cornell box moved by 1e6
+// would otherwise sit on a 0.0625 grid), and one of extreme size stays where
+// float products cannot overflow. Ordinary scenes get the identity.
+struct SceneFrame {
+  glm::dvec3 origin{0.0};
+  double scale = 1.0;  // a power of two: scaling is exact in float
+
+  // The frame for geometry within [lo, hi]: the origin is the centre rounded
+  // to a multiple of 2^(floor(log2 diagonal) + 3), so a scene around 0 keeps
+  // origin 0; the scale is 1 unless the diagonal is outside 2^-30..2^30.
+  static SceneFrame around(const glm::dvec3& lo, const glm::dvec3& hi);
+
+  bool identity() const { return origin == glm::dvec3(0.0) && scale == 1.0; }
+  glm::dvec3 toWorld(const Vec3& local) const { return origin + scale * glm::dvec3(local); }
+  Vec3 toLocal(const glm::dvec3& world) const { return Vec3((world - origin) / scale); }
+};
+
 class Scene {
  public:
   std::string sourcePath;  // file it was loaded from, for messages and stats
-  std::vector<Vec3> positions;
+  SceneFrame frame;          // chosen by finalize() from the geometry's bounds
+  std::vector<Vec3> positions;  // local coordinates (see SceneFrame), set by finalize()
   std::vector<glm::uvec3> triangles;
   std::vector<uint32_t> triangleMaterial;  // index into materials
   std::vector<uint32_t> triangleShape;     // index into shapeNames
@@ -87,14 +109,17 @@ class Scene {
   std::optional<CameraDesc> camera;
   RenderSettings settings;
 
-  // Derived by finalize(): unit face normals (from the winding), areas, bounds.
+  // Derived by finalize(): unit face normals (from the winding), areas, bounds (local).
   std::vector<Vec3> faceNormal;
   std::vector<float> triangleArea;
   Bounds bounds;
 
-  // Adds a triangle of material `material` belonging to shape `shape`.
-  void addTriangle(const Vec3& a, const Vec3& b, const Vec3& c, uint32_t material, uint32_t shape);
-  // Computes the derived data; call after the last addTriangle.
+  // Adds a triangle, corners in world coordinates, of material `material`
+  // belonging to shape `shape`.
+  void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                   uint32_t material, uint32_t shape);
+  // Chooses the frame, converts the corners into it and computes the derived
+  // data; call after the last addTriangle (again if more are added).
   void finalize();
 
   size_t triangleCount() const { return triangles.size(); }
@@ -102,12 +127,15 @@ class Scene {
   Vec3 vertex(uint32_t tri, int k) const { return positions[triangles[tri][k]]; }
   // Point on triangle `tri` at barycentrics (b1, b2) (Embree's u, v).
   Vec3 pointOn(uint32_t tri, float b1, float b2) const;
-  float size() const { return bounds.diagonal(); }
+  float size() const { return bounds.diagonal(); }  // local units
   // Offset that lifts a point off a surface: relative to the scene's extent
   // and position so it works from 1e-4 to 1e6 scale (DESIGN.md §2).
   float surfaceEpsilon() const;
   bool hasSpecular() const;
   bool hasEmitters() const;
+
+ private:
+  std::vector<glm::dvec3> worldCorners_;  // addTriangle's input until finalize()
 };
 
 }  // namespace gspm

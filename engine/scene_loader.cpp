@@ -67,6 +67,11 @@ double fitFloat(const JsonValue& v, double x) {
   if (std::fabs(x) > kFloatMax) v.fail(v.name() + " overflows single precision");
   return x;
 }
+// World coordinates stay within float's range (the renderer's local frame
+// could hold more, but a scene file beyond it is almost surely a mistake).
+bool fitsFloat(const glm::dvec3& p) {
+  return std::fabs(p.x) <= kFloatMax && std::fabs(p.y) <= kFloatMax && std::fabs(p.z) <= kFloatMax;
+}
 Color floatColor(const JsonValue& v, const Range& range) {
   const glm::dvec3 c = v.asVec3(range);
   for (int k = 0; k < 3; ++k) fitFloat(v, c[k]);
@@ -124,10 +129,10 @@ class SceneReader {
     if (!(glm::length(up) > 0.0) ||
         glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
       doc_.fail(o.pointer() + "/up", "up must not be zero or parallel to the viewing direction");
-    cam.position = Vec3(position);
-    cam.lookAt = Vec3(lookAt);
+    cam.position = position;
+    cam.lookAt = lookAt;
     cam.up = Vec3(glm::normalize(up));
-    if (!isFinite(cam.position) || !isFinite(cam.lookAt))
+    if (!fitsFloat(position) || !fitsFloat(lookAt))
       o.fail("camera position/look_at overflow float after the scene transform");
     scene_.camera = cam;
   }
@@ -247,10 +252,10 @@ class SceneReader {
   // relative to the surface when a transform mirrors.
   void addTriangle(const Placement& place, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c,
                    uint32_t material, uint32_t shape) {
-    const Vec3 pa(sceneTransform_.point(place.local.point(a)));
-    const Vec3 pb(sceneTransform_.point(place.local.point(b)));
-    const Vec3 pc(sceneTransform_.point(place.local.point(c)));
-    if (!isFinite(pa) || !isFinite(pb) || !isFinite(pc))
+    const glm::dvec3 pa = sceneTransform_.point(place.local.point(a));
+    const glm::dvec3 pb = sceneTransform_.point(place.local.point(b));
+    const glm::dvec3 pc = sceneTransform_.point(place.local.point(c));
+    if (!fitsFloat(pa) || !fitsFloat(pb) || !fitsFloat(pc))
       doc_.fail(place.pointer, "vertex coordinates overflow float after the transform");
     if (place.local.mirrors() == sceneTransform_.mirrors())
       scene_.addTriangle(pa, pb, pc, material, shape);

@@ -78,6 +78,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   section["warnings"] = nlohmann::json::array();
 
   PhotonTraceResult globalTrace, causticTrace;
+  std::vector<Photon> precomputeSites;
   {
     StageTimer timer(stats, "photon_trace");
     enableFlushToZero();
@@ -90,6 +91,9 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   }
   {
     StageTimer timer(stats, "photon_build");
+    if (plan_.irradiancePrecompute.run)
+      precomputeSites = PrecomputedIrradiance::everyNth(globalTrace.photons,
+                                                        settings_.resolvedPrecomputeStride());
     global_.build(std::move(globalTrace.photons));
     caustic_.build(std::move(causticTrace.photons));
   }
@@ -102,7 +106,8 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   if (plan_.irradiancePrecompute.run && !global_.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
     const int stride = settings_.resolvedPrecomputeStride();
-    precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths), stride);
+    precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
+                       std::move(precomputeSites));
     // Texels about as far apart as the precomputed points: the k-NN radius
     // from the mean photon density on diffuse surfaces, shrunk by sqrt(stride).
     double area = 0.0;

@@ -12,7 +12,7 @@ struct PhotonSettings {
   int64_t globalPhotons = 200000;   // emitted in the global pass
   int64_t causticPhotons = 100000;  // emitted in the caustic pass
   int k = 64;                       // photons per estimate
-  float maxRadius = 0.0f;           // search radius cap, world units (resolved, > 0)
+  float maxRadius = 0.0f;           // search radius cap, scene-frame units (resolved, > 0)
   // Photons whose stored normal is further than this from the query normal
   // are rejected (cos 25 deg): keeps a wall's photons off the floor at corners.
   float normalCosine = 0.9f;
@@ -41,7 +41,9 @@ struct PhotonSettings {
     s.globalPhotons = rs.photons < 0 ? 0 : rs.photons;
     s.causticPhotons = rs.causticPhotons < 0 ? 0 : rs.causticPhotons;
     s.k = rs.k < 1 ? 1 : rs.k;
-    s.maxRadius = rs.maxRadius > 0.0f ? rs.maxRadius : defaultMaxRadius(scene);
+    // The setting is in world units, the photon map in the scene's frame.
+    s.maxRadius = rs.maxRadius > 0.0f ? float(double(rs.maxRadius) / scene.frame.scale)
+                                      : defaultMaxRadius(scene);
     s.maxDepth = rs.maxDepth < 1 ? 1 : rs.maxDepth;
     s.seed = rs.seed;
     s.quiet = quiet;

@@ -10,24 +10,24 @@
 
 namespace gspm {
 
-void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params,
-                                  int stride) {
-  const std::vector<Photon>& photons = global.photons();
+std::vector<Photon> PrecomputedIrradiance::everyNth(const std::vector<Photon>& traced,
+                                                    int stride) {
   const size_t step = static_cast<size_t>(std::max(1, stride));
-  const size_t count = (photons.size() + step - 1) / step;
-  std::vector<Photon> points(count);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256),
+  std::vector<Photon> sites;
+  sites.reserve((traced.size() + step - 1) / step);
+  for (size_t i = 0; i < traced.size(); i += step) sites.push_back(traced[i]);
+  return sites;
+}
+
+void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params,
+                                  std::vector<Photon> sites) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 256),
                     [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i) {
-                        const Photon& src = photons[i * step];
-                        Photon& dst = points[i];
-                        dst.position = src.position;
-                        dst.packedDirection = src.packedDirection;
-                        dst.packedNormal = src.packedNormal;
-                        dst.power = global.irradiance(src.position, src.normal(), params);
-                      }
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        sites[i].power =
+                            global.irradiance(sites[i].position, sites[i].normal(), params);
                     });
-  points_.build(std::move(points));
+  points_.build(std::move(sites));
 }
 
 bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, float maxRadius,

@@ -23,9 +23,13 @@ namespace gspm {
 
 class PrecomputedIrradiance {
  public:
-  // Estimates irradiance at photons 0, stride, 2 stride, ... of `global`
-  // (parallel, deterministic).
-  void build(const PhotonMap& global, const EstimateParams& params, int stride);
+  // The points to precompute at: photons 0, stride, 2 stride, ... of `traced`,
+  // the photons in the order they were traced. Not the map's leaf order: the
+  // tree's layout moves when float rounding does (a scaled copy of a scene),
+  // and a choice of points that followed it would change the image's noise.
+  static std::vector<Photon> everyNth(const std::vector<Photon>& traced, int stride);
+  // Estimates irradiance from `global` at `sites` (parallel, deterministic).
+  void build(const PhotonMap& global, const EstimateParams& params, std::vector<Photon> sites);
 
   size_t size() const { return points_.size(); }
   size_t bytes() const { return points_.bytes(); }

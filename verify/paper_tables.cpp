@@ -80,7 +80,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
   const int res = opt.resolution;
-  const Camera camera(*scene.camera, res, res);
+  const Camera camera(scene, res, res);
   const float eps = scene.surfaceEpsilon();
 
   // One gather point per pixel centre that sees a diffuse surface.

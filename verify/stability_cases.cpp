@@ -231,13 +231,17 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     b.quad({-1e30f, 1e20f, 1e30f}, {1e30f, 1e20f, 1e30f}, {1e30f, 1e30f, 1e30f},
            {-1e30f, 1e30f, 1e30f}, b.emitter(1.0f), {0, 0, 0});
     StabilityCase c = gatherCase(
-        "far-1e30", "a wall 1e30 away and 1e30 tall (coordinates near float's range; eps ~ 1e25)",
+        "far-1e30",
+        "a wall 1e30 away and 1e30 tall (coordinates near float's range; the scene frame "
+        "scales by 2^-101)",
         b.finish({0, 0, -1e29f}, {0, 1e29f, 1e30f}));
     c.analytic = true;
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 21);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1e28f * (rng.uniform() - 0.5f), -eps, 1e28f * (rng.uniform() - 0.5f)},
+      c.points.push_back({c.scene.frame.toLocal({1e28 * (rng.uniform() - 0.5), 0.0,
+                                                 1e28 * (rng.uniform() - 0.5)}) -
+                              Vec3(0, eps, 0),
                           {0, 1, 0},
                           randomPhi(rng)});
     out.push_back(std::move(c));
@@ -553,7 +557,7 @@ std::string readText(const std::string& path) {
 std::vector<GatherPoint> pixelPoints(const Scene& scene, int side, uint64_t seed) {
   EmbreeScene embree(scene, 1);
   std::vector<GatherPoint> out;
-  const Camera cam(*scene.camera, side, side);
+  const Camera cam(scene, side, side);
   Rng rng(seed, RngDomain::Test, 60);
   for (int y = 0; y < side; ++y)
     for (int x = 0; x < side; ++x) {
@@ -600,7 +604,8 @@ void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     c.sameAs = original.name;
     for (const GatherPoint& p : original.points) {
       GatherPoint q = p;
-      q.x = Vec3(cp.scale * glm::dvec3(p.x) + glm::dvec3(cp.translate));
+      q.x = c.scene.frame.toLocal(cp.scale * original.scene.frame.toWorld(p.x) +
+                                  glm::dvec3(cp.translate));
       c.points.push_back(q);
     }
     made.push_back(std::move(c));

@@ -359,8 +359,7 @@ class Suite {
     rows.push_back(r);
 
     // A tiny image through the integrator: every pixel finite.
-    const CameraDesc& cd = *c.scene.camera;
-    const Camera camera(cd, cd.width, cd.height);
+    const Camera camera(c.scene);
     RenderOptions ro;
     ro.spp = c.photon.spp;
     ro.threads = 2;
@@ -368,7 +367,7 @@ class Suite {
     const RenderResult image = renderImage(camera, integrator, ro);
     StabilityRow ir;
     ir.caseName = c.name;
-    ir.method = "photon image " + std::to_string(cd.width) + "x" + std::to_string(cd.height);
+    ir.method = "photon image " + std::to_string(camera.width()) + "x" + std::to_string(camera.height());
     for (const Color& px : image.image.pixels)
       ir.nonFinite += !finite(px) || px.r < 0.0f || px.g < 0.0f || px.b < 0.0f;
     ir.ok = ir.nonFinite == 0;

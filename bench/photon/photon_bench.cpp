@@ -82,7 +82,7 @@ World& world() {
     params.k = kK;
     params.maxRadius = w->maxRadius;
     w->pre = std::make_unique<PrecomputedIrradiance>();
-    w->pre->build(*w->map, params, kK / 4);
+    w->pre->build(*w->map, params, PrecomputedIrradiance::everyNth(w->map->photons(), kK / 4));
     w->lookup = std::make_unique<RadianceLookup>();
     w->lookup->build(w->scene, *w->pre, w->maxRadius / 16.0f, w->maxRadius, 0.9f);
     // Queries for the lookup: the triangle under each query point (cast down its normal).

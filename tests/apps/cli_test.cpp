@@ -9,9 +9,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "engine/film.hpp"
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
 
@@ -113,6 +115,34 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     for (size_t i = 0; i < a.pixels.size(); ++i)
       ASSERT_EQ(a.pixels[i], b.pixels[i]) << integrator << ": pixel " << i;
+  }
+}
+
+// The Cornell box scaled by 1e-4 and 1e6 and moved by 1e6 renders the image
+// of the original (docs/stability.md): the scene frame keeps float's
+// resolution, and nothing the photon passes choose follows the kd-tree's
+// float-dependent layout.
+TEST(Cli, ScaledAndTranslatedCornellBoxRenderTheSameImage) {
+  const fs::path d = scratch("transform");
+  const std::string text = slurp(fs::path(GSPM_SOURCE_DIR) / "scenes/cornell-box.json");
+  const std::string common = " --integrator photon --photons 20000 --spp 2 --resolution 40x40 -q";
+  for (const char* gather : {"projection", "rays"}) {
+    const std::string flags = common + " --gather " + gather;
+    ASSERT_EQ(gspm("render scenes/cornell-box.json" + flags + " -o " + (d / "a.exr").string())
+                  .exitCode,
+              0);
+    const Image original = readImage((d / "a.exr").string());
+    for (const char* transform : {R"("scale": 1e-4)", R"("scale": 1e6)",
+                                  R"("translate": [1e6, 1e6, 1e6])"}) {
+      std::string json = text;
+      json.insert(json.find('{') + 1, std::string("\"transform\": {") + transform + "},");
+      std::ofstream(d / "moved.json") << json;
+      const CommandRun r =
+          gspm("render " + (d / "moved.json").string() + flags + " -o " + (d / "b.exr").string());
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      const ImageError e = compareImages(readImage((d / "b.exr").string()), original);
+      EXPECT_LE(e.meanRelDiff, 1e-3) << gather << " " << transform;
+    }
   }
 }
 

@@ -19,7 +19,7 @@ RenderResult renderFurnace(const Scene& scene, int spp, int threads) {
   opt.threads = threads;
   opt.quiet = true;
   opt.seed = 5;
-  return renderImage(Camera(*scene.camera, 16, 16), pt, opt);
+  return renderImage(Camera(scene, 16, 16), pt, opt);
 }
 
 TEST(PathTracer, FurnaceBoxRadianceIsLeOverOneMinusAlbedo) {
@@ -56,7 +56,7 @@ TEST(PathTracer, CancelledRenderKeepsFinishedTilesOnly) {
   opt.spp = 1;
   opt.quiet = true;
   opt.cancel = &cancel;
-  const RenderResult r = renderImage(Camera(*scene.camera, 16, 16), pt, opt);
+  const RenderResult r = renderImage(Camera(scene, 16, 16), pt, opt);
   EXPECT_TRUE(r.cancelled);
   EXPECT_EQ(r.tilesDone, 0);
   for (const Color& c : r.image.pixels) EXPECT_EQ(c, Color(0.0f));

@@ -59,8 +59,8 @@ TEST(SceneLoaderCornellBox, Loads) {
   EXPECT_EQ(s.settings.spp, 16);
 
   ASSERT_TRUE(s.camera.has_value());
-  EXPECT_EQ(s.camera->position, Vec3(278, 273, -800));
-  EXPECT_EQ(s.camera->lookAt, Vec3(278, 273, 0));
+  EXPECT_EQ(s.camera->position, glm::dvec3(278, 273, -800));
+  EXPECT_EQ(s.camera->lookAt, glm::dvec3(278, 273, 0));
   EXPECT_EQ(s.camera->up, Vec3(0, 1, 0));
   EXPECT_NEAR(s.camera->fovYDegrees, 39.3077f, 1e-4f);
   EXPECT_EQ(s.camera->width, 512);
@@ -224,21 +224,29 @@ TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
                                         ", \"translate\": [" + std::to_string(shift) + ", 0, 0]},");
     const Scene s = parseScene(json, "scaled.json", kSourceDir + "/scenes");
     ASSERT_EQ(s.triangleCount(), plain.triangleCount());
-    auto moved = [&](const Vec3& p) {
-      return Vec3(glm::dvec3(p) * scale + glm::dvec3(shift, 0.0, 0.0));
-    };
-    const float tol = 1e-6f * float(std::fabs(scale) * 1000.0 + std::fabs(shift));
-    auto near = [&](const Vec3& a, const Vec3& b) { return glm::length(a - b) <= tol; };
+    auto moved = [&](const glm::dvec3& p) { return p * scale + glm::dvec3(shift, 0.0, 0.0); };
+    // Local coordinates keep float's relative precision whatever the shift.
+    const double tol = 1e-6 * std::fabs(scale) * 1000.0;
+    auto near = [&](const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b) <= tol; };
     EXPECT_TRUE(near(s.camera->position, moved(plain.camera->position))) << scale;
     EXPECT_TRUE(near(s.camera->lookAt, moved(plain.camera->lookAt))) << scale;
     for (uint32_t t = 0; t < s.triangleCount(); ++t) {
       // A mirroring scale swaps two corners to keep the normal's sense.
-      EXPECT_TRUE(near(s.vertex(t, 0), moved(plain.vertex(t, 0)))) << scale << " " << t;
+      EXPECT_TRUE(near(s.frame.toWorld(s.vertex(t, 0)), moved(plain.frame.toWorld(plain.vertex(t, 0)))))
+          << scale << " " << t;
       EXPECT_NEAR(glm::dot(s.faceNormal[t], plain.faceNormal[t]), scale < 0 ? -1.0f : 1.0f, 1e-5f)
           << scale << " " << t;
     }
+    // The Cornell box keeps its coordinates; moved by 1e6 it gets an origin
+    // near it (local coordinates within a few box sizes of 0).
+    EXPECT_TRUE(plain.frame.identity());
+    EXPECT_EQ(s.frame.scale, 1.0);
+    if (shift == 1e6) {
+      EXPECT_GT(s.frame.origin.x, 0.99e6);
+      EXPECT_LT(std::fabs(s.bounds.lo.x), 5e3f);
+    }
     const double size = double(plain.size()) * std::fabs(scale);
-    EXPECT_NEAR(double(s.size()), size, 1e-5 * size);
+    EXPECT_NEAR(double(s.size()) * s.frame.scale, size, 1e-5 * size);
   }
 }
 
@@ -249,9 +257,9 @@ TEST(SceneLoaderTransform, ShapeTransformScaleRotateTranslate) {
                     "transform": {"scale": [2, 3, 4], "rotate_y": 90, "translate": [10, 20, 30]}}]})",
                              "inline.json", kData);
   // (1,0,0) -> scale (2,0,0) -> rotate +90 about y (x -> -z) -> (0,0,-2) -> +t.
-  EXPECT_EQ(s.vertex(0, 0), Vec3(10, 20, 28));
-  EXPECT_EQ(s.vertex(0, 1), Vec3(10, 23, 30));
-  EXPECT_EQ(s.vertex(0, 2), Vec3(14, 20, 30));
+  EXPECT_EQ(s.frame.toWorld(s.vertex(0, 0)), glm::dvec3(10, 20, 28));
+  EXPECT_EQ(s.frame.toWorld(s.vertex(0, 1)), glm::dvec3(10, 23, 30));
+  EXPECT_EQ(s.frame.toWorld(s.vertex(0, 2)), glm::dvec3(14, 20, 30));
 }
 
 // ---- bad input -----------------------------------------------------------------

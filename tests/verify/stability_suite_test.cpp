@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace gspm {
 namespace {
@@ -22,17 +23,11 @@ StabilitySuiteOptions suiteOptions() {
   return o;
 }
 
-// Cases the suite finds unstable, each waiting for a fix outside verify/
-// (docs/stability.md, "Instabilities found"); each has a DISABLED_ test below.
-const std::vector<std::string> kKnownUnstable = {"far-1e30", "cornell-translate-1e6"};
-
 std::vector<std::string> caseNames() {
   StabilityCaseOptions o = suiteOptions().cases;
   o.pointsPerCase = 1;
   std::vector<std::string> names;
-  for (const StabilityCase& c : stabilityCases(o))
-    if (std::find(kKnownUnstable.begin(), kKnownUnstable.end(), c.name) == kKnownUnstable.end())
-      names.push_back(c.name);
+  for (const StabilityCase& c : stabilityCases(o)) names.push_back(c.name);
   return names;
 }
 
@@ -92,12 +87,13 @@ TEST(StabilitySuite, RowsCoverEveryComparison) {
     EXPECT_TRUE(j["rows"][0].contains(key)) << key;
 }
 
-// Regression tests of the instabilities found (disabled until the fixes in
-// engine/ land; docs/stability.md has the figures and the proposed fixes).
+// Regression tests of the instabilities found (docs/stability.md); the cases
+// themselves run above, far-1e30 and cornell-translate-1e6 among them.
 
 // Coordinates of 1e30: Bounds::diagonal() and the magnitude term of
-// Scene::surfaceEpsilon() square them in float, overflow to inf, and every
-// gather origin becomes NaN.
+// Scene::surfaceEpsilon() squared them in float, overflowed to inf, and every
+// gather origin became NaN. The scene frame now scales such a scene by a
+// power of two into float's comfortable range.
 TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
   StabilityCaseOptions o = suiteOptions().cases;
   o.pointsPerCase = 1;
@@ -105,22 +101,15 @@ TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
     if (c.name == "far-1e30") {
       EXPECT_TRUE(std::isfinite(c.scene.surfaceEpsilon())) << c.scene.surfaceEpsilon();
       EXPECT_TRUE(std::isfinite(c.scene.size())) << c.scene.size();
+      EXPECT_LT(c.scene.size(), 2.0f);
+      EXPECT_GT(c.scene.frame.scale, 1e29);
+    } else if (c.name == "cornell-translate-1e6") {
+      // Moved by 1e6, the box's local coordinates stay within a few box sizes of 0.
+      EXPECT_GT(c.scene.frame.origin.x, 0.99e6);
+      EXPECT_LT(std::max(std::fabs(c.scene.bounds.lo.x), std::fabs(c.scene.bounds.hi.x)), 3000.0f);
+    } else if (c.name == "cornell") {
+      EXPECT_TRUE(c.scene.frame.identity());
     }
-}
-
-// Still open: with eps finite, every method (rays included) misses the wall
-// at 1e30 that Lambert's formula sees (relative error 1). Left disabled until
-// it is understood; see docs/stability.md.
-TEST(StabilityRegression, DISABLED_FarGeometryMatchesLambert) {
-  expectCaseOk("far-1e30");
-}
-
-// The Cornell box translated by 1e6: eps = 64 FLT_EPSILON |max corner| = 13.2
-// (2.4% of the box; the original's is 0.0096) moves every gather origin, and
-// directLight's shadow rays stop 1e-4 * dist = 0.05 short of the light, less
-// than float's spacing (0.0625) there, so they hit the light's own plane.
-TEST(StabilityRegression, DISABLED_TranslatedCornellBoxGivesTheSameImage) {
-  expectCaseOk("cornell-translate-1e6");
 }
 
 }  // namespace
