@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "engine/rng.hpp"
 
@@ -69,53 +70,106 @@ RadianceLookup::GatherView RadianceLookup::viewFrom(uint32_t triangle, const Vec
   return g;
 }
 
+namespace {
+
+// A chart of the atlas: origin + s e1 + t e2 over s, t in [0, 1], the whole
+// square (a parallelogram, two triangles) or the half s + t <= 1 (one).
+struct Chart {
+  Vec3 origin{0.0f}, e1{0.0f}, e2{0.0f};
+  bool parallelogram = false;
+};
+
+// Triangles t and t + 1 as one parallelogram chart (a quad or box face split
+// along a diagonal, as the loader and most meshes do): same material and
+// shape, a shared diagonal d0 d1, and the two other corners x, y with
+// x + y = d0 + d1. The chart then has origin d0 and edges x - d0, y - d0.
+std::optional<Chart> parallelogram(const Scene& scene, uint32_t t) {
+  if (t + 1 >= scene.triangleCount()) return std::nullopt;
+  const uint32_t u = t + 1;
+  if (scene.triangleMaterial[t] != scene.triangleMaterial[u] ||
+      scene.triangleShape[t] != scene.triangleShape[u] ||
+      glm::dot(scene.faceNormal[t], scene.faceNormal[u]) < 0.99999f)
+    return std::nullopt;
+  for (int i = 0; i < 3; ++i)  // x = corner i of t, not shared
+    for (int j = 0; j < 3; ++j) {  // y = corner j of u, not shared
+      const Vec3 x = scene.vertex(t, i), y = scene.vertex(u, j);
+      const Vec3 d0 = scene.vertex(t, (i + 1) % 3), d1 = scene.vertex(t, (i + 2) % 3);
+      const Vec3 o0 = scene.vertex(u, (j + 1) % 3), o1 = scene.vertex(u, (j + 2) % 3);
+      const bool shared = (o0 == d0 && o1 == d1) || (o0 == d1 && o1 == d0);
+      if (!shared) continue;
+      const float size = glm::length(d1 - d0);
+      if (!(size > 0.0f) || glm::length(x + y - d0 - d1) > 1e-5f * size) return std::nullopt;
+      return Chart{d0, x - d0, y - d0, true};
+    }
+  return std::nullopt;
+}
+
+}  // namespace
+
 void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
                            float searchRadius, float normalCosine) {
   constexpr uint32_t kMaxResolution = 64;
   constexpr size_t kMaxTexels = size_t(1) << 25;  // 32M texels (384 MB): a hard cap
   texelSize_ = texelSize > 0.0f ? texelSize : 1.0f;
-  tris_.assign(scene.triangleCount(), Tri{});
+  const uint32_t count = static_cast<uint32_t>(scene.triangleCount());
+  tris_.assign(count, Tri{});
+  partner_.resize(count);
+  std::vector<Chart> charts(count);
   size_t total = 0;
-  for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
+  for (uint32_t t = 0; t < count; ++t) {
+    partner_[t] = t;
+    if (t > 0 && partner_[t - 1] == t) continue;  // the second half of a parallelogram
     const Material& m = scene.materialOf(t);
-    Tri& tri = tris_[t];
     if (!m.isDiffuse()) continue;
-    const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a, e2 = scene.vertex(t, 2) - a;
+    Chart chart;
+    if (auto pair = parallelogram(scene, t)) {
+      chart = *pair;
+      partner_[t] = t + 1;
+    } else {
+      chart = {scene.vertex(t, 0), scene.vertex(t, 1) - scene.vertex(t, 0),
+               scene.vertex(t, 2) - scene.vertex(t, 0), false};
+    }
+    Tri& tri = tris_[t];
+    const Vec3 e1 = chart.e1, e2 = chart.e2;
     const double e11 = glm::dot(e1, e1), e12 = glm::dot(e1, e2), e22 = glm::dot(e2, e2);
     const double det = e11 * e22 - e12 * e12;
-    tri.origin = a;
+    tri.origin = chart.origin;
     tri.normal = scene.faceNormal[t];
     tri.albedoOverPi = m.albedo * kInvPi;
     if (det > 0.0 && std::isfinite(det)) {
       tri.dual1 = Vec3((e22 * glm::dvec3(e1) - e12 * glm::dvec3(e2)) / det);
       tri.dual2 = Vec3((e11 * glm::dvec3(e2) - e12 * glm::dvec3(e1)) / det);
     }
-    const float longest =
-        std::sqrt(static_cast<float>(std::max({e11, e22, double(glm::dot(e2 - e1, e2 - e1))})));
-    const float want = std::ceil(longest / texelSize_);
+    // Texels no farther apart than texelSize along the chart's longest extent.
+    const double longest = chart.parallelogram
+                               ? std::max(e11, e22)
+                               : std::max({e11, e22, double(glm::dot(e2 - e1, e2 - e1))});
+    const float want = std::ceil(static_cast<float>(std::sqrt(longest)) / texelSize_);
     tri.resolution = static_cast<uint32_t>(std::clamp(want, 1.0f, float(kMaxResolution)));
     tri.offset = static_cast<uint32_t>(total);
     total += 2u * tri.resolution * tri.resolution;
+    charts[t] = chart;
   }
   if (total > kMaxTexels) {
     // Too fine for the memory cap: fall back to a single texel per side.
     total = 0;
-    for (Tri& tri : tris_) {
-      if (tri.resolution == 0) continue;
+    for (uint32_t t = 0; t < count; ++t) {
+      Tri& tri = tris_[t];
+      if (tri.resolution == 0 || (t > 0 && partner_[t - 1] == t)) continue;
       tri.resolution = 1;
       tri.offset = static_cast<uint32_t>(total);
       total += 2;
     }
   }
-  texels_.assign(total, Color(0.0f));
+  // One texel of padding: the gather reads texels 16 bytes at a time.
+  texels_.assign(total + 1, Color(0.0f));
 
-  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(scene.triangleCount()), 4),
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, count, 4),
                     [&](const tbb::blocked_range<uint32_t>& range) {
                       for (uint32_t t = range.begin(); t != range.end(); ++t) {
                         const Tri& tri = tris_[t];
-                        if (tri.resolution == 0) continue;
-                        const Vec3 a = scene.vertex(t, 0), e1 = scene.vertex(t, 1) - a,
-                                   e2 = scene.vertex(t, 2) - a;
+                        if (tri.resolution == 0 || (t > 0 && partner_[t - 1] == t)) continue;
+                        const Chart& chart = charts[t];
                         const uint32_t res = tri.resolution;
                         const float inv = 1.0f / static_cast<float>(res);
                         for (uint32_t side = 0; side < 2; ++side) {
@@ -125,16 +179,16 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
                             for (uint32_t i = 0; i < res; ++i) {
                               float b1 = (static_cast<float>(i) + 0.5f) * inv,
                                     b2 = (static_cast<float>(j) + 0.5f) * inv;
-                              // Texels past the hypotenuse are read by bilinear interpolation
-                              // near it: give them the value at the nearest edge point, pulled
-                              // a hair inside.
+                              // A triangle's texels past the hypotenuse are read near it:
+                              // give them the value at the nearest edge point, pulled a
+                              // hair inside.
                               const float s = b1 + b2;
                               const float limit = 1.0f - 0.25f * inv;
-                              if (s > limit) {
+                              if (!chart.parallelogram && s > limit) {
                                 b1 *= limit / s;
                                 b2 *= limit / s;
                               }
-                              const Vec3 p = a + b1 * e1 + b2 * e2;
+                              const Vec3 p = chart.origin + b1 * chart.e1 + b2 * chart.e2;
                               Color E;
                               pre.nearest(p, n, searchRadius, normalCosine, E);
                               out[j * res + i] = E;
@@ -142,6 +196,12 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
                         }
                       }
                     });
+  // The second half of each parallelogram reads its first half's chart.
+  for (uint32_t t = 0; t + 1 < count; ++t)
+    if (partner_[t] == t + 1) {
+      tris_[t + 1] = tris_[t];
+      partner_[t + 1] = t;
+    }
 }
 
 LookupError measureLookupError(const Scene& scene, const PhotonMap& global,

@@ -53,6 +53,10 @@ class RadianceLookup {
 
   bool empty() const { return tris_.empty(); }
   size_t triangleCount() const { return tris_.size(); }
+  // The other half of `triangle`'s parallelogram chart, or `triangle` itself:
+  // the two halves of a split quad share one chart (the same texels, the same
+  // view), so a gather's run of samples may cross the diagonal.
+  uint32_t partner(uint32_t triangle) const { return partner_[triangle]; }
   // Outgoing radiance albedo/pi * E at a point of triangle `triangle` seen
   // from the side of `normal` (the face normal turned toward the viewer).
   // Zero for non-diffuse triangles: a mirror's or glass's Lo is not a
@@ -85,21 +89,27 @@ class RadianceLookup {
   // the cost) bought nothing measurable (mean relative difference against
   // the path-traced Cornell box 0.04354 nearest, 0.04346 bilinear).
   static Color outgoing(const GatherView& g, float u, float v, float h) {
-    const float x = std::clamp(g.cx + h * (g.ax * u + g.bx * v + g.gx), 0.0f, g.maxCoord);
-    const float y = std::clamp(g.cy + h * (g.ay * u + g.by * v + g.gy), 0.0f, g.maxCoord);
+    return g.albedoOverPi * irradiance(g, u, v, h);
+  }
+  // The irradiance texel alone (Lo = albedoOverPi * this). max(0, x) maps a
+  // NaN coordinate to texel 0 rather than out of the atlas.
+  static const Color& irradiance(const GatherView& g, float u, float v, float h) {
+    const float x = std::min(std::max(0.0f, g.cx + h * (g.ax * u + g.bx * v + g.gx)), g.maxCoord);
+    const float y = std::min(std::max(0.0f, g.cy + h * (g.ay * u + g.by * v + g.gy)), g.maxCoord);
     const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-    return g.albedoOverPi * g.texels[yi * g.res + xi];
+    return g.texels[yi * g.res + xi];
   }
 
-  size_t texelCount() const { return texels_.size(); }
+  size_t texelCount() const { return texels_.empty() ? 0 : texels_.size() - 1; }
   size_t bytes() const {
-    return texels_.capacity() * sizeof(Color) + tris_.capacity() * sizeof(Tri);
+    return texels_.capacity() * sizeof(Color) + tris_.capacity() * sizeof(Tri) +
+           partner_.capacity() * sizeof(uint32_t);
   }
   float texelSize() const { return texelSize_; }
 
  private:
   struct Tri {
-    Vec3 origin{0.0f};  // vertex 0
+    Vec3 origin{0.0f};  // the chart's corner (vertex 0 of a lone triangle)
     Vec3 dual1{0.0f};   // b1 = dot(p - origin, dual1)
     Vec3 dual2{0.0f};   // b2 = dot(p - origin, dual2)
     Vec3 normal{0.0f};  // unit face normal (front side)
@@ -125,8 +135,9 @@ class RadianceLookup {
     return (1.0f - fy) * ((1.0f - fx) * a + fx * b) + fy * ((1.0f - fx) * c + fx * e);
   }
 
-  std::vector<Tri> tris_;
-  std::vector<Color> texels_;  // irradiance
+  std::vector<Tri> tris_;  // per triangle; both halves of a parallelogram hold its chart
+  std::vector<uint32_t> partner_;
+  std::vector<Color> texels_;  // irradiance, plus one texel of padding at the end
   float texelSize_ = 0.0f;
 };
 
