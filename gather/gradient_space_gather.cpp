@@ -196,6 +196,30 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
 
 }  // namespace
 
+// lower_bound and upper_bound of a line's sorted along-coordinates without
+// data-dependent branches (the comparisons become conditional moves): the
+// loop runs log2(count) times whatever the key, so it never mispredicts.
+template <typename Real, typename Int>
+Int firstNotBelow(const Real* x, Int count, Real key) {
+  const Real* base = x;
+  for (Int len = count; len > 1;) {
+    const Int half = len / 2;
+    base = base[half] < key ? base + half : base;
+    len -= half;
+  }
+  return Int(base - x) + Int(count > 0 && *base < key);
+}
+template <typename Real, typename Int>
+Int firstAbove(const Real* x, Int count, Real key) {
+  const Real* base = x;
+  for (Int len = count; len > 1;) {
+    const Int half = len / 2;
+    base = base[half] <= key ? base + half : base;
+    len -= half;
+  }
+  return Int(base - x) + Int(count > 0 && *base <= key);
+}
+
 template <typename Real>
 int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
   // binFirst[b] is the first line whose own bin is >= b, with bins computed
@@ -477,9 +501,9 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
           if (!(fam.invStep[size_t(j)] >
                 Real(0))) {  // uneven line: binary search of its sorted coordinates
             const Real* begin = along + fam.start[size_t(j)];
-            const Real* end = begin + Int(fam.last[size_t(j)]) + 1;
-            i = fam.start[size_t(j)] + Int(std::lower_bound(begin, end, l[q]) - begin);
-            iEnd = fam.start[size_t(j)] + Int(std::upper_bound(begin, end, h[q]) - begin) - 1;
+            const Int count = Int(fam.last[size_t(j)]) + 1;
+            i = fam.start[size_t(j)] + firstNotBelow(begin, count, l[q]);
+            iEnd = fam.start[size_t(j)] + firstAbove(begin, count, h[q]) - 1;
           }
         }
         if (i > iEnd) continue;
