@@ -17,8 +17,9 @@ class PhotonMapRadiance final : public HitRadiance {
                  Rng&) const override {
     return lookup_.outgoing(triangle, point, towardOrigin);
   }
-  // Per sample only an affine map and a bilinear read: each triangle's atlas
-  // mapping is set up once per gather point (RadianceLookup::GatherView).
+  // Per sample only an affine map and a nearest-texel read: each chart's
+  // mapping is set up once per gather point (RadianceLookup::GatherView), and
+  // runs of samples on one chart are summed eight at a time (AVX2).
   Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
                    Rng&) const override;
 

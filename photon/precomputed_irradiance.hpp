@@ -5,10 +5,11 @@
 // (k nearest photons, cone filter) evaluated once at every stride-th photon;
 // a lookup is then the nearest precomputed point with an agreeing normal.
 // That nearest search is still a kd-tree query (~1 us), far too slow for a
-// gather of 2113 samples, so RadianceLookup resamples it once into a
-// per-triangle atlas: a few texels per triangle and side, on a grid over the
-// barycentric square, read bilinearly from (triangle, point, normal) in a few
-// tens of nanoseconds and no search at all.
+// gather of 2113 samples, so RadianceLookup resamples it once into an
+// atlas: one chart per triangle, or per parallelogram of two triangles (a
+// split quad), a few texels per chart and side on a grid over its
+// barycentric square, read from (triangle, point, normal) in a few tens of
+// nanoseconds and no search at all.
 #pragma once
 
 #include <algorithm>
