@@ -74,6 +74,23 @@ void BM_RaysWithRadiance(benchmark::State& s) {
   runGather(s, "rays", true);
 }
 
+// The projection gather over the paper's ordered and unordered sets
+// (Table 2's schemes), for profiling one against another.
+void BM_ProjectionScheme(benchmark::State& state, const char* scheme) {
+  enableFlushToZero();
+  Fixture& f = Fixture::get();
+  const auto set = sampleSetFromSpec(std::string(scheme) + ":" + std::to_string(state.range(0)) +
+                                     (std::string(scheme) == "geodesic" ? ",order=lines" : ""));
+  const auto gather = makeGather("projection", *f.embree, set);
+  GatherContext ctx;
+  size_t i = 0;
+  for (auto _ : state) {
+    gather->gather(f.frames[i++ & 1023], ctx);
+    benchmark::DoNotOptimize(ctx.hits.triangle.data());
+  }
+  state.counters["samples"] = double(set->size());
+}
+
 void counts(benchmark::internal::Benchmark* b) {
   for (int c : kCounts) b->Arg(c);
   b->Unit(benchmark::kMicrosecond);
@@ -83,6 +100,9 @@ BENCHMARK(BM_Projection)->Apply(counts);
 BENCHMARK(BM_Rays)->Apply(counts);
 BENCHMARK(BM_ProjectionWithRadiance)->Apply(counts);
 BENCHMARK(BM_RaysWithRadiance)->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, geodesic_lines, "geodesic")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, sillion_puech, "sillion-puech")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, poisson, "poisson")->Apply(counts);
 
 }  // namespace
 }  // namespace gspm
