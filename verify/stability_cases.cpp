@@ -239,8 +239,8 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     const float eps = c.scene.surfaceEpsilon();
     Rng rng(opt.seed, RngDomain::Test, 21);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({c.scene.frame.toLocal({1e28 * (rng.uniform() - 0.5), 0.0,
-                                                 1e28 * (rng.uniform() - 0.5)}) -
+      c.points.push_back({c.scene.frame.toLocal({1e28 * (rng.uniformDouble() - 0.5), 0.0,
+                                                 1e28 * (rng.uniformDouble() - 0.5)}) -
                               Vec3(0, eps, 0),
                           {0, 1, 0},
                           randomPhi(rng)});
