@@ -72,14 +72,18 @@ I32 mask32(const I& m) {
     return __builtin_convertvector(m, I32);
 }
 
-// Bit q set where lane q of the mask is true.
+// Bit q set where lane q of the mask is true (one instruction with AVX;
+// built without it, -DGSPM_GATHER_X86_64_V3=OFF, a loop over the lanes).
 template <typename I>
 unsigned laneBits(const I& m) {
+#if defined(__AVX__)
   if constexpr (sizeof(I) == 32 && sizeof(m[0]) == 4) {
     __m256i x;
     std::memcpy(&x, &m, sizeof x);
     return unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(x)));
-  } else {
+  } else
+#endif
+  {
     unsigned bits = 0u;
     for (int q = 0; q < kBlock; ++q) bits |= unsigned(m[q] != 0) << q;
     return bits;
