@@ -1,11 +1,19 @@
 // The final gather's two costs per gather point on the Cornell box (default
-// photon settings), apart: visibility (the projection gather, and the ray
-// gather along the same directions) and the photon map's Lo lookup over the
-// hits (PhotonMapRadiance::irradiance on stored hits, gather points in random
-// order). Issue 4 asks that the lookup cost no more than the visibility.
-//   final_gather_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// photon settings, 1024 random surface points): visibility (the projection
+// gather, and the ray gather along the same directions) alone, and followed
+// by the photon map's Lo lookup over its hits (PhotonMapRadiance). Issue 4 asks that the lookup cost no more than the visibility, and
+// that projection be >= 10x faster than rays at 2113 samples with lookups:
+// the ratios of the medians over repetitions are printed at the end. The
+// machine is shared and swings in speed: interleave the repetitions, so that
+// every ratio compares runs from the same stretch of time.
+//   final_gather_bench --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
+//                      --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +57,22 @@ struct World {
   }
 };
 
+// Microseconds per gather point of each repetition, by name and sample count.
+std::map<std::pair<std::string, int>, std::vector<double>> g_us;
+
+// Times the benchmark's loop body on its own clock (one repetition = one call).
+template <typename Body>
+void timed(benchmark::State& state, const std::string& name, Body&& body) {
+  const auto t0 = std::chrono::steady_clock::now();
+  size_t iterations = 0;
+  for (auto _ : state) {
+    body(iterations++);
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  if (iterations) g_us[{name, int(state.range(0))}].push_back(us / double(iterations));
+}
+
 std::shared_ptr<const SampleSet> samples(const benchmark::State& state) {
   return sampleSetFromSpec("geodesic:" + std::to_string(state.range(0)));
 }
@@ -59,32 +83,29 @@ void BM_Visibility(benchmark::State& state, const char* method) {
   const auto set = samples(state);
   const auto gather = makeGather(method, *w.embree, set);
   GatherContext ctx;
-  size_t i = 0;
-  for (auto _ : state) {
-    gather->gather(w.frames[i++ % kPoints], ctx);
+  timed(state, method, [&](size_t i) {
+    gather->gather(w.frames[i % kPoints], ctx);
     benchmark::DoNotOptimize(ctx.hits.triangle.data());
-  }
+  });
 }
 
-void BM_Lookup(benchmark::State& state) {
+// The gather and then the photon Lo sum over its hits, as the renderer does
+// them (the hits still in cache): the lookup's cost is this minus the
+// visibility alone.
+void BM_WithLookup(benchmark::State& state, const char* method) {
   enableFlushToZero();
   World& w = World::get();
   const auto set = samples(state);
-  const auto gather = makeGather("projection", *w.embree, set);
-  std::vector<GatherHits> hits(kPoints);
-  GatherContext ctx;
-  for (size_t i = 0; i < kPoints; ++i) {
-    gather->gather(w.frames[i], ctx);
-    hits[i] = ctx.hits;
-  }
+  const auto gather = makeGather(method, *w.embree, set);
   const PhotonMapRadiance radiance(w.integrator->radianceLookup());
+  GatherContext ctx;
   Rng rng(0, RngDomain::Test, 0);
   Color sum(0.0f);
-  size_t i = 0;
-  for (auto _ : state) {
-    const size_t k = i++ % kPoints;
-    sum += radiance.irradiance(w.frames[k], *set, hits[k], rng);
-  }
+  timed(state, std::string(method) + "+lookup", [&](size_t i) {
+    const GatherFrame& f = w.frames[i % kPoints];
+    gather->gather(f, ctx);
+    sum += radiance.irradiance(f, *set, ctx.hits, rng);
+  });
   benchmark::DoNotOptimize(sum);
 }
 
@@ -95,9 +116,34 @@ void counts(benchmark::internal::Benchmark* b) {
 
 BENCHMARK_CAPTURE(BM_Visibility, projection, "projection")->Apply(counts);
 BENCHMARK_CAPTURE(BM_Visibility, rays, "rays")->Apply(counts);
-BENCHMARK(BM_Lookup)->Apply(counts);
+BENCHMARK_CAPTURE(BM_WithLookup, projection, "projection")->Apply(counts);
+BENCHMARK_CAPTURE(BM_WithLookup, rays, "rays")->Apply(counts);
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 
 }  // namespace
 }  // namespace gspm
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using namespace gspm;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\n--- medians over repetitions, us per gather point ---\n");
+  for (int count : {145, 2113}) {
+    const double p = median(g_us[{"projection", count}]), r = median(g_us[{"rays", count}]),
+                 pl = median(g_us[{"projection+lookup", count}]),
+                 rl = median(g_us[{"rays+lookup", count}]);
+    if (p <= 0.0 || r <= 0.0 || pl <= 0.0 || rl <= 0.0) continue;
+    std::printf(
+        "%4d samples: projection %.2f, rays %.2f; with lookups %.2f, %.2f; lookup %.2f "
+        "(lookup / projection %.2f); speedup %.1fx visibility, %.1fx with lookups\n",
+        count, p, r, pl, rl, pl - p, (pl - p) / p, r / p, rl / pl);
+  }
+  return 0;
+}
