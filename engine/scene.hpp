@@ -98,8 +98,8 @@ struct SceneFrame {
 
 class Scene {
  public:
-  std::string sourcePath;  // file it was loaded from, for messages and stats
-  SceneFrame frame;          // chosen by finalize() from the geometry's bounds
+  std::string sourcePath;       // file it was loaded from, for messages and stats
+  SceneFrame frame;             // chosen by finalize() from the geometry's bounds
   std::vector<Vec3> positions;  // local coordinates (see SceneFrame), set by finalize()
   std::vector<glm::uvec3> triangles;
   std::vector<uint32_t> triangleMaterial;  // index into materials
@@ -116,8 +116,8 @@ class Scene {
 
   // Adds a triangle, corners in world coordinates, of material `material`
   // belonging to shape `shape`.
-  void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                   uint32_t material, uint32_t shape);
+  void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, uint32_t material,
+                   uint32_t shape);
   // Chooses the frame, converts the corners into it and computes the derived
   // data; call after the last addTriangle (again if more are added).
   void finalize();

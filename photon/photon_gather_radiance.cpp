@@ -65,15 +65,16 @@ inline void addEight(const View& l, const Vec2* uv, const float* w, const float*
   // texel index y res + x, exact in float (below 2^24), times 3 floats per texel
   const __m256i t = _mm256_cvttps_epi32(_mm256_fmadd_ps(y, l.res, x));
   alignas(32) int32_t offset[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(offset), _mm256_add_epi32(t, _mm256_add_epi32(t, t)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(offset),
+                     _mm256_add_epi32(t, _mm256_add_epi32(t, t)));
   const __m256i live =
       _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(count)),
                          _mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneIndex)));
   alignas(32) float weight[8];
   _mm256_store_ps(weight, _mm256_and_ps(_mm256_loadu_ps(w + a), _mm256_castsi256_ps(live)));
   for (int k = 0; k < 8; ++k)
-    acc.s[k & 3] = _mm_fmadd_ps(_mm_set1_ps(weight[k]), _mm_loadu_ps(l.texels + offset[k]),
-                                acc.s[k & 3]);
+    acc.s[k & 3] =
+        _mm_fmadd_ps(_mm_set1_ps(weight[k]), _mm_loadu_ps(l.texels + offset[k]), acc.s[k & 3]);
 }
 
 // sum of w_i Lo_i over the run of samples from `a` on that hit triangle `tri`
@@ -125,8 +126,7 @@ View makeView(const RadianceLookup::GatherView& g) {
   return g;
 }
 Color runRadiance(const View& g, uint32_t tri, uint32_t partner, const uint32_t* hit,
-                  const Vec2* uv, const float* w, const float* h, size_t a, size_t n,
-                  size_t& end) {
+                  const Vec2* uv, const float* w, const float* h, size_t a, size_t n, size_t& end) {
   Color run(0.0f);
   for (end = a; end < n && (hit[end] == tri || hit[end] == partner); ++end)
     if (g.res != 0) run += w[end] * RadianceLookup::irradiance(g, uv[end].x, uv[end].y, h[end]);
@@ -185,8 +185,8 @@ Color PhotonMapRadiance::irradiance(const GatherFrame& frame, const SampleSet& s
       cache.stamp[tri] = cache.generation;
     }
     size_t end = a;
-    sum += runRadiance(cache.views[tri], tri, lookup_.partner(tri), hitTriangle, uv, weight,
-                       height, a, n, end);
+    sum += runRadiance(cache.views[tri], tri, lookup_.partner(tri), hitTriangle, uv, weight, height,
+                       a, n, end);
     a = end;
   }
   return toColor(sum);

@@ -11,8 +11,7 @@
 
 namespace gspm {
 
-std::vector<Photon> PrecomputedIrradiance::everyNth(const std::vector<Photon>& traced,
-                                                    int stride) {
+std::vector<Photon> PrecomputedIrradiance::everyNth(const std::vector<Photon>& traced, int stride) {
   const size_t step = static_cast<size_t>(std::max(1, stride));
   std::vector<Photon> sites;
   sites.reserve((traced.size() + step - 1) / step);
@@ -22,12 +21,11 @@ std::vector<Photon> PrecomputedIrradiance::everyNth(const std::vector<Photon>& t
 
 void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params,
                                   std::vector<Photon> sites) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 256),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i)
-                        sites[i].power =
-                            global.irradiance(sites[i].position, sites[i].normal(), params);
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, sites.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i)
+          sites[i].power = global.irradiance(sites[i].position, sites[i].normal(), params);
+      });
   points_.build(std::move(sites));
 }
 
@@ -90,7 +88,7 @@ std::optional<Chart> parallelogram(const Scene& scene, uint32_t t) {
       scene.triangleShape[t] != scene.triangleShape[u] ||
       glm::dot(scene.faceNormal[t], scene.faceNormal[u]) < 0.99999f)
     return std::nullopt;
-  for (int i = 0; i < 3; ++i)  // x = corner i of t, not shared
+  for (int i = 0; i < 3; ++i)      // x = corner i of t, not shared
     for (int j = 0; j < 3; ++j) {  // y = corner j of u, not shared
       const Vec3 x = scene.vertex(t, i), y = scene.vertex(u, j);
       const Vec3 d0 = scene.vertex(t, (i + 1) % 3), d1 = scene.vertex(t, (i + 2) % 3);

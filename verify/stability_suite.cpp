@@ -367,7 +367,8 @@ class Suite {
     const RenderResult image = renderImage(camera, integrator, ro);
     StabilityRow ir;
     ir.caseName = c.name;
-    ir.method = "photon image " + std::to_string(camera.width()) + "x" + std::to_string(camera.height());
+    ir.method =
+        "photon image " + std::to_string(camera.width()) + "x" + std::to_string(camera.height());
     for (const Color& px : image.image.pixels)
       ir.nonFinite += !finite(px) || px.r < 0.0f || px.g < 0.0f || px.b < 0.0f;
     ir.ok = ir.nonFinite == 0;

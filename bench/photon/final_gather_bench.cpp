@@ -1,11 +1,11 @@
 // The final gather's two costs per gather point on the Cornell box (default
 // photon settings, 1024 random surface points): visibility (the projection
 // gather, and the ray gather along the same directions) alone, and followed
-// by the photon map's Lo lookup over its hits (PhotonMapRadiance). Issue 4 asks that the lookup cost no more than the visibility, and
-// that projection be >= 10x faster than rays at 2113 samples with lookups:
-// the ratios of the medians over repetitions are printed at the end. The
-// machine is shared and swings in speed: interleave the repetitions, so that
-// every ratio compares runs from the same stretch of time.
+// by the photon map's Lo lookup over its hits (PhotonMapRadiance). Issue 4 asks that the lookup
+// cost no more than the visibility, and that projection be >= 10x faster than rays at 2113 samples
+// with lookups: the ratios of the medians over repetitions are printed at the end. The machine is
+// shared and swings in speed: interleave the repetitions, so that every ratio compares runs from
+// the same stretch of time.
 //   final_gather_bench --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
 //                      --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>

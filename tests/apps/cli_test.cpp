@@ -128,12 +128,12 @@ TEST(Cli, ScaledAndTranslatedCornellBoxRenderTheSameImage) {
   const std::string common = " --integrator photon --photons 20000 --spp 2 --resolution 40x40 -q";
   for (const char* gather : {"projection", "rays"}) {
     const std::string flags = common + " --gather " + gather;
-    ASSERT_EQ(gspm("render scenes/cornell-box.json" + flags + " -o " + (d / "a.exr").string())
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        gspm("render scenes/cornell-box.json" + flags + " -o " + (d / "a.exr").string()).exitCode,
+        0);
     const Image original = readImage((d / "a.exr").string());
-    for (const char* transform : {R"("scale": 1e-4)", R"("scale": 1e6)",
-                                  R"("translate": [1e6, 1e6, 1e6])"}) {
+    for (const char* transform :
+         {R"("scale": 1e-4)", R"("scale": 1e6)", R"("translate": [1e6, 1e6, 1e6])"}) {
       std::string json = text;
       json.insert(json.find('{') + 1, std::string("\"transform\": {") + transform + "},");
       std::ofstream(d / "moved.json") << json;

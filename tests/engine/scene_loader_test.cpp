@@ -232,7 +232,8 @@ TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
     EXPECT_TRUE(near(s.camera->lookAt, moved(plain.camera->lookAt))) << scale;
     for (uint32_t t = 0; t < s.triangleCount(); ++t) {
       // A mirroring scale swaps two corners to keep the normal's sense.
-      EXPECT_TRUE(near(s.frame.toWorld(s.vertex(t, 0)), moved(plain.frame.toWorld(plain.vertex(t, 0)))))
+      EXPECT_TRUE(
+          near(s.frame.toWorld(s.vertex(t, 0)), moved(plain.frame.toWorld(plain.vertex(t, 0)))))
           << scale << " " << t;
       EXPECT_NEAR(glm::dot(s.faceNormal[t], plain.faceNormal[t]), scale < 0 ? -1.0f : 1.0f, 1e-5f)
           << scale << " " << t;

@@ -25,7 +25,8 @@ Prepared cornell() {
   p.t = testing::setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
   RenderSettings rs = p.t->scene.settings;
   rs.photons = 40000;
-  p.integrator = std::make_unique<PhotonIntegrator>(p.t->scene, *p.t->embree, *p.t->lights, rs, true);
+  p.integrator =
+      std::make_unique<PhotonIntegrator>(p.t->scene, *p.t->embree, *p.t->lights, rs, true);
   RenderStats stats;
   p.integrator->prepare(stats);
   return p;
@@ -53,9 +54,8 @@ TEST(PhotonMapRadiance, BatchSumMatchesPerSampleLookups) {
           const auto view = lookup.viewFrom(tri, f.origin, f.frame);
           if (view.res == 0) continue;
           expected += double(set->weights()[i]) *
-                      glm::dvec3(RadianceLookup::outgoing(view, set->positions()[i].x,
-                                                          set->positions()[i].y,
-                                                          ctx.hits.height[i]));
+                      glm::dvec3(RadianceLookup::outgoing(
+                          view, set->positions()[i].x, set->positions()[i].y, ctx.hits.height[i]));
         }
         const Color got = radiance.irradiance(f, *set, ctx.hits, rng);
         for (int c = 0; c < 3; ++c)
