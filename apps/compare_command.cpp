@@ -27,11 +27,10 @@ struct CompareArgs {
 // First diffuse hit of the ray through each pixel centre (no specular bounces).
 std::vector<GatherPoint> pixelPoints(const Scene& scene, const EmbreeScene& embree, uint64_t seed) {
   std::vector<GatherPoint> out;
-  const CameraDesc& cd = *scene.camera;
   const Camera cam(scene);
   Rng rng(seed, RngDomain::GatherPoints, ~0ull);
-  for (int y = 0; y < cd.height; ++y)
-    for (int x = 0; x < cd.width; ++x) {
+  for (int y = 0; y < cam.height(); ++y)
+    for (int x = 0; x < cam.width(); ++x) {
       const Ray r = cam.generateRay(x + 0.5f, y + 0.5f);
       const RayHit h = embree.intersect(r);
       if (!h.hit()) continue;

@@ -3,6 +3,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -198,31 +199,36 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
   }
 }
 
-}  // namespace
+// The bounding rectangle of a projected polygon: min and max of a, then of b.
+template <typename Real>
+std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
+  std::array<Real, 4> e = {a[0], a[0], b[0], b[0]};
+  for (int k = 1; k < nv; ++k) {
+    e[0] = std::min(e[0], a[k]);
+    e[1] = std::max(e[1], a[k]);
+    e[2] = std::min(e[2], b[k]);
+    e[3] = std::max(e[3], b[k]);
+  }
+  return e;
+}
 
-// lower_bound and upper_bound of a line's sorted along-coordinates without
+// The first of a line's count sorted along-coordinates x that is >= key
+// (lower_bound), or with kAbove that is > key (upper_bound), without
 // data-dependent branches (the comparisons become conditional moves): the
 // loop runs log2(count) times whatever the key, so it never mispredicts.
-template <typename Real, typename Int>
-Int firstNotBelow(const Real* x, Int count, Real key) {
+template <bool kAbove, typename Real, typename Int>
+Int firstPast(const Real* x, Int count, Real key) {
+  auto before = [key](Real value) { return kAbove ? value <= key : value < key; };
   const Real* base = x;
   for (Int len = count; len > 1;) {
     const Int half = len / 2;
-    base = base[half] < key ? base + half : base;
+    base = before(base[half]) ? base + half : base;
     len -= half;
   }
-  return Int(base - x) + Int(count > 0 && *base < key);
+  return Int(base - x) + Int(count > 0 && before(*base));
 }
-template <typename Real, typename Int>
-Int firstAbove(const Real* x, Int count, Real key) {
-  const Real* base = x;
-  for (Int len = count; len > 1;) {
-    const Int half = len / 2;
-    base = base[half] <= key ? base + half : base;
-    len -= half;
-  }
-  return Int(base - x) + Int(count > 0 && *base <= key);
-}
+
+}  // namespace
 
 template <typename Real>
 int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
@@ -430,13 +436,7 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
                                           const uint32_t* id, Real* depth, uint32_t* ids) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
-  Real amin = a[0], amax = a[0], bmin = b[0], bmax = b[0];
-  for (int k = 1; k < nv; ++k) {
-    amin = std::min(amin, a[k]);
-    amax = std::max(amax, a[k]);
-    bmin = std::min(bmin, b[k]);
-    bmax = std::max(bmax, b[k]);
-  }
+  const auto [amin, amax, bmin, bmax] = extent(a, b, nv);
   // Lines within the polygon's a-range (and a hair beyond it).
   const Real lowA = amin - slack(amin);
   const Real highA = amax + slack(amax);
@@ -506,8 +506,8 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
                 Real(0))) {  // uneven line: binary search of its sorted coordinates
             const Real* begin = along + fam.start[size_t(j)];
             const Int count = Int(fam.last[size_t(j)]) + 1;
-            i = fam.start[size_t(j)] + firstNotBelow(begin, count, l[q]);
-            iEnd = fam.start[size_t(j)] + firstAbove(begin, count, h[q]) - 1;
+            i = fam.start[size_t(j)] + firstPast<false>(begin, count, l[q]);
+            iEnd = fam.start[size_t(j)] + firstPast<true>(begin, count, h[q]) - 1;
           }
         }
         if (i > iEnd) continue;
@@ -531,13 +531,7 @@ void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int 
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const BinGrid& g = bins_;
-  Real umin = u[0], umax = u[0], vmin = v[0], vmax = v[0];
-  for (int k = 1; k < nv; ++k) {
-    umin = std::min(umin, u[k]);
-    umax = std::max(umax, u[k]);
-    vmin = std::min(vmin, v[k]);
-    vmax = std::max(vmax, v[k]);
-  }
+  const auto [umin, umax, vmin, vmax] = extent(u, v, nv);
   // Twice the slack: a bin's edge is computed with rounding too.
   const int c0 = g.binOf(umin - Real(2) * slack(umin)), c1 = g.binOf(umax + Real(2) * slack(umax));
   const int r0 = g.binOf(vmin - Real(2) * slack(vmin)), r1 = g.binOf(vmax + Real(2) * slack(vmax));

@@ -1,5 +1,6 @@
 #include "photon/photon_gather_radiance.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #if defined(__AVX2__) && defined(__FMA__)
@@ -138,8 +139,9 @@ Color toColor(const Color& c) {
 
 #endif
 
-// Per-thread views of the charts met in the current gather, stamped with a
-// generation number so nothing is cleared between gather points.
+// Per-thread views of the charts met in the current gather (indexed by the
+// chart's first triangle), stamped with a generation number so nothing is
+// cleared between gather points.
 struct ViewCache {
   std::vector<View> views;
   std::vector<uint32_t> stamp;
@@ -180,13 +182,15 @@ Color PhotonMapRadiance::irradiance(const GatherFrame& frame, const SampleSet& s
       ++a;
       continue;
     }
-    if (cache.stamp[tri] != cache.generation) {
-      cache.views[tri] = makeView(lookup_.viewFrom(tri, frame.origin, frame.frame));
-      cache.stamp[tri] = cache.generation;
+    // One view per chart: both halves of a parallelogram are stamped under the first.
+    const uint32_t partner = lookup_.partner(tri), chart = std::min(tri, partner);
+    if (cache.stamp[chart] != cache.generation) {
+      cache.views[chart] = makeView(lookup_.viewFrom(chart, frame.origin, frame.frame));
+      cache.stamp[chart] = cache.generation;
     }
     size_t end = a;
-    sum += runRadiance(cache.views[tri], tri, lookup_.partner(tri), hitTriangle, uv, weight, height,
-                       a, n, end);
+    sum +=
+        runRadiance(cache.views[chart], tri, partner, hitTriangle, uv, weight, height, a, n, end);
     a = end;
   }
   return toColor(sum);

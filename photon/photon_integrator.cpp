@@ -78,6 +78,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   section["warnings"] = nlohmann::json::array();
 
   PhotonTraceResult globalTrace, causticTrace;
+  const int stride = settings_.resolvedPrecomputeStride();  // of the irradiance precompute
   std::vector<Photon> precomputeSites;
   {
     StageTimer timer(stats, "photon_trace");
@@ -92,8 +93,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   {
     StageTimer timer(stats, "photon_build");
     if (plan_.irradiancePrecompute.run)
-      precomputeSites = PrecomputedIrradiance::everyNth(globalTrace.photons,
-                                                        settings_.resolvedPrecomputeStride());
+      precomputeSites = PrecomputedIrradiance::everyNth(globalTrace.photons, stride);
     global_.build(std::move(globalTrace.photons));
     caustic_.build(std::move(causticTrace.photons));
   }
@@ -105,7 +105,6 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
   if (plan_.irradiancePrecompute.run && !global_.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
-    const int stride = settings_.resolvedPrecomputeStride();
     precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
                        std::move(precomputeSites));
     // Texels about as far apart as the precomputed points: the k-NN radius

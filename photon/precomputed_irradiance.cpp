@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <optional>
 
 #include "engine/rng.hpp"
@@ -112,17 +113,20 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
   const uint32_t count = static_cast<uint32_t>(scene.triangleCount());
   tris_.assign(count, Tri{});
   partner_.resize(count);
+  std::iota(partner_.begin(), partner_.end(), 0u);
+  // The second half of a parallelogram: its first half holds the chart.
+  auto secondHalf = [&](uint32_t t) { return partner_[t] < t; };
   std::vector<Chart> charts(count);
   size_t total = 0;
   for (uint32_t t = 0; t < count; ++t) {
-    partner_[t] = t;
-    if (t > 0 && partner_[t - 1] == t) continue;  // the second half of a parallelogram
+    if (secondHalf(t)) continue;
     const Material& m = scene.materialOf(t);
     if (!m.isDiffuse()) continue;
     Chart chart;
     if (auto pair = parallelogram(scene, t)) {
       chart = *pair;
       partner_[t] = t + 1;
+      partner_[t + 1] = t;
     } else {
       chart = {scene.vertex(t, 0), scene.vertex(t, 1) - scene.vertex(t, 0),
                scene.vertex(t, 2) - scene.vertex(t, 0), false};
@@ -153,7 +157,7 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
     total = 0;
     for (uint32_t t = 0; t < count; ++t) {
       Tri& tri = tris_[t];
-      if (tri.resolution == 0 || (t > 0 && partner_[t - 1] == t)) continue;
+      if (tri.resolution == 0 || secondHalf(t)) continue;
       tri.resolution = 1;
       tri.offset = static_cast<uint32_t>(total);
       total += 2;
@@ -166,7 +170,7 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
                     [&](const tbb::blocked_range<uint32_t>& range) {
                       for (uint32_t t = range.begin(); t != range.end(); ++t) {
                         const Tri& tri = tris_[t];
-                        if (tri.resolution == 0 || (t > 0 && partner_[t - 1] == t)) continue;
+                        if (tri.resolution == 0 || secondHalf(t)) continue;
                         const Chart& chart = charts[t];
                         const uint32_t res = tri.resolution;
                         const float inv = 1.0f / static_cast<float>(res);
@@ -195,11 +199,8 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
                       }
                     });
   // The second half of each parallelogram reads its first half's chart.
-  for (uint32_t t = 0; t + 1 < count; ++t)
-    if (partner_[t] == t + 1) {
-      tris_[t + 1] = tris_[t];
-      partner_[t + 1] = t;
-    }
+  for (uint32_t t = 0; t < count; ++t)
+    if (secondHalf(t)) tris_[t] = tris_[partner_[t]];
 }
 
 LookupError measureLookupError(const Scene& scene, const PhotonMap& global,

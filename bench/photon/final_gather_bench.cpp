@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/median.hpp"
 #include "engine/embree_scene.hpp"
 #include "engine/light_sampler.hpp"
 #include "engine/rng.hpp"
@@ -119,11 +120,7 @@ BENCHMARK_CAPTURE(BM_Visibility, rays, "rays")->Apply(counts);
 BENCHMARK_CAPTURE(BM_WithLookup, projection, "projection")->Apply(counts);
 BENCHMARK_CAPTURE(BM_WithLookup, rays, "rays")->Apply(counts);
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 }  // namespace
 }  // namespace gspm

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/median.hpp"
 #include "engine/embree_scene.hpp"
 #include "engine/light_sampler.hpp"
 #include "engine/rng.hpp"
@@ -293,11 +294,7 @@ BENCHMARK(BM_PhotonMapKnn)->ArgName("leaf_order")->Arg(1)->Arg(0)->Unit(benchmar
 BENCHMARK(BM_PhotonMapIrradianceEstimate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RadianceLookup)->Unit(benchmark::kNanosecond);
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 }  // namespace
 }  // namespace gspm

@@ -25,9 +25,7 @@ namespace fs = std::filesystem;
 using test::CommandRun;
 using test::lineCount;
 using test::slurp;
-CommandRun gspm(const std::string& args) {
-  return test::runGspm(args);
-}
+constexpr auto& gspm = test::runGspm;
 
 fs::path scratch(const std::string& name) {
   const fs::path d =
@@ -83,7 +81,7 @@ TEST(Cli, RenderWritesExrPngAndStats) {
   EXPECT_EQ(img.width, 48);
   EXPECT_EQ(img.height, 32);
   double sum = 0;
-  for (const Color& c : img.pixels) sum += c.r + c.g + c.b;
+  for (const Color& c : img.pixels) sum += double(c.r + c.g + c.b);
   EXPECT_GT(sum, 0.0) << "the Cornell box is lit";
   const auto j = nlohmann::json::parse(slurp(d / "s.json"));
   for (const char* key :

@@ -27,9 +27,9 @@ TEST(PathTracer, FurnaceBoxRadianceIsLeOverOneMinusAlbedo) {
     const Scene scene = test::makeFurnaceBox(albedo, 1.0f);
     const RenderResult r = renderFurnace(scene, 64, 0);
     double mean = 0.0;
-    for (const Color& c : r.image.pixels) mean += c.g;
+    for (const Color& c : r.image.pixels) mean += double(c.g);
     mean /= static_cast<double>(r.image.pixels.size());
-    const double expected = 1.0 / (1.0 - albedo);
+    const double expected = 1.0 / (1.0 - double(albedo));
     EXPECT_NEAR(mean, expected, 0.01 * expected) << "albedo " << albedo;
   }
 }

@@ -240,7 +240,9 @@ TEST(PaperSampleSets, BothGathersOnTheCornellBox) {
       }
     }
     EXPECT_GT(hits, 0u) << spec;
-    if (projection) EXPECT_GT(double(same) / double(total), 0.999) << spec;
+    if (projection) {
+      EXPECT_GT(double(same) / double(total), 0.999) << spec;
+    }
   }
 }
 

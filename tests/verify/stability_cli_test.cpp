@@ -15,9 +15,7 @@ namespace fs = std::filesystem;
 using test::CommandRun;
 using test::lineCount;
 using test::slurp;
-CommandRun gspm(const std::string& args) {
-  return test::runGspm(args);
-}
+constexpr auto& gspm = test::runGspm;
 
 class BadMesh : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
