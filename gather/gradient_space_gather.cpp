@@ -36,6 +36,10 @@ constexpr double kCoplanarTolerance = 1e-6;
 // Lines (or samples) processed together (one AVX register of floats).
 constexpr int kBlock = 8;
 
+// The longest line for which a family is sampled span by span (Family::
+// shortLines): measured at the crossover, gather_bench Scheme/*.
+constexpr uint32_t kShortLine = 16;
+
 // kBlock lanes of Real and of a same-width integer (GCC/Clang vector extensions).
 template <typename Real>
 struct Lanes;
@@ -89,6 +93,22 @@ unsigned laneBits(const I& m) {
     for (int q = 0; q < kBlock; ++q) bits |= unsigned(m[q] != 0) << q;
     return bits;
   }
+}
+
+// p[q] = value[q] where mask[q]; the other lanes are not written, so a
+// later load of them does not wait for this store (AVX2's masked stores).
+template <typename V, typename M>
+inline void storeMasked(void* p, const M& mask, const V& value) {
+#if defined(__AVX2__)
+  if constexpr (sizeof(V) == 32 && sizeof(value[0]) == 4) {
+    __m256i m, x;
+    std::memcpy(&m, &mask, sizeof m);
+    std::memcpy(&x, &value, sizeof x);
+    _mm256_maskstore_epi32(static_cast<int*>(p), m, x);
+    return;
+  }
+#endif
+  store(p, mask ? value : load<V>(p));
 }
 
 template <typename Real>
@@ -199,6 +219,33 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
   }
 }
 
+// The depth test of samples [i, iEnd], which lie on the lines jb..jb+7 of a
+// block, kBlock at a time: sample k, on line j = lineOf[k], is inside if its
+// along-coordinate is within that line's [l, h]; w = base + bCoef * along
+// with base, and the side of a quad's diagonal sBase, per line (lane j - jb).
+template <typename Real, typename Int>
+inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
+                          typename Lanes<Real>::V h, typename Lanes<Real>::V base, Real bCoef,
+                          typename Lanes<Real>::V sBase, Real sB, uint32_t idA, uint32_t idB,
+                          const Real* along, const int32_t* lineOf, Real* depth, uint32_t* ids) {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
+  const U32 a = U32{} + idA, b = U32{} + idB;
+  for (; i <= iEnd; i += kBlock) {
+    // Lane indices wrap modulo kBlock in the shuffle (past iEnd: masked).
+    const I lane = __builtin_convertvector(load<I32>(lineOf + i) - jb, I);
+    const V al = load<V>(along + i);
+    const V w = __builtin_shuffle(base, lane) + bCoef * al;
+    const V d = load<V>(depth + i);
+    const I nearer = (al >= __builtin_shuffle(l, lane)) & (al <= __builtin_shuffle(h, lane)) &
+                     (w > d) & (lanes <= iEnd - i);
+    const I32 sideA = mask32((__builtin_shuffle(sBase, lane) + sB * al) >= Real(0));
+    storeMasked(depth + i, nearer, w);
+    storeMasked(ids + i, mask32(nearer), sideA ? a : b);
+  }
+}
+
 // The bounding rectangle of a projected polygon: min and max of a, then of b.
 template <typename Real>
 std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
@@ -238,6 +285,8 @@ int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
   const int bin =
       std::clamp(int((p / (warp + std::abs(p)) + Real(1)) * halfBins), 0, int(binFirst.size()) - 1);
   int j = binFirst[size_t(bin)];
+  // (position is padded past the last line with +max, so j = lines reads that.)
+  if (oneLinePerBin) return j + int(position[size_t(j)] < p);
   while (j < lines && position[size_t(j)] < p) ++j;
   return j;
 }
@@ -263,11 +312,13 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
 
   if (ordered_) {
     along_.assign(set.size() + kBlock, Real(0));
+    lineOf_.assign(set.size() + kBlock, 0);
     for (int axis = 0; axis < 2; ++axis) {
       const LineFamily& src = set.lines(LineAxis(axis));
       Family& fam = families_[axis];
       fam.lines = int(src.lines.size());
       fam.warp = Real(src.warpScale);
+      uint32_t longest = 0;
       for (const SampleLine& line : src.lines) {
         fam.position.push_back(Real(line.position));
         // One-sample lines count as evenly spaced with any step.
@@ -280,16 +331,28 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
         for (uint32_t k = 0; k < line.count; ++k) {
           const Vec2 uv = set.positions()[line.firstIndex + k];
           along_[line.firstIndex + k] = Real(axis == 0 ? uv.y : uv.x);
+          lineOf_[line.firstIndex + k] = int32_t(&line - src.lines.data());
         }
+        longest = std::max(longest, line.count);
       }
-      const int bins = std::max(16, 4 * fam.lines);
-      fam.halfBins = Real(bins) / Real(2);
-      fam.binFirst.assign(size_t(bins), fam.lines);
-      for (int j = fam.lines - 1; j >= 0; --j) {
-        const Real p = fam.position[size_t(j)];
-        const int bin =
-            std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
-        for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b) fam.binFirst[size_t(b)] = j;
+      fam.shortLines = longest <= kShortLine;
+      // Bins for the position -> line lookup, refined until no bin holds two
+      // lines (the dome's lines are even in s: 4 bins a line suffice).
+      for (int bins = std::max(16, 4 * fam.lines);; bins *= 2) {
+        fam.halfBins = Real(bins) / Real(2);
+        fam.binFirst.assign(size_t(bins), fam.lines);
+        int previous = -1;
+        fam.oneLinePerBin = true;
+        for (int j = fam.lines - 1; j >= 0; --j) {
+          const Real p = fam.position[size_t(j)];
+          const int bin = std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins),
+                                     0, bins - 1);
+          fam.oneLinePerBin &= bin != previous;
+          previous = bin;
+          for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b)
+            fam.binFirst[size_t(b)] = j;
+        }
+        if (fam.oneLinePerBin || bins >= (1 << 16)) break;
       }
       // Pad to whole blocks plus one: padding lines lie beyond every polygon
       // and hold no samples.
@@ -479,6 +542,17 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       V l, h;
       I nonEmpty;
       edges.interval(p, l, h, nonEmpty);
+      if (fam.shortLines) {
+        const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & nonEmpty);
+        if (bits == 0u) continue;
+        const int jFirst = jb + __builtin_ctz(bits), jLast = jb + 31 - __builtin_clz(bits);
+        depthTestSpan<Real, Int>(fam.start[size_t(jFirst)],
+                                 fam.start[size_t(jLast)] + Int(fam.last[size_t(jLast)]), jb, l, h,
+                                 depthPlane.a * p + depthPlane.c, depthPlane.b,
+                                 side.a * p + side.c, side.b, id[0], id[1], along,
+                                 lineOf_.data(), depth, ids);
+        continue;
+      }
       const V first = load<V>(fam.first.data() + jb);
       const V inv = load<V>(fam.invStep.data() + jb);
       const V last = load<V>(fam.last.data() + jb);

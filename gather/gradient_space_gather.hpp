@@ -64,6 +64,11 @@ class GradientSpaceGather final : public Gather {
     int lines = 0;
     bool alongWithinPosition = false;  // every sample has |along| <= |position| (the dome)
     bool anyUneven = false;
+    bool oneLinePerBin = false;  // then lineAtOrAbove needs one comparison, no loop
+    // Lines of at most kShortLine samples: a block of lines is depth-tested
+    // as one span of samples, each compared with its own line's interval,
+    // instead of one run per line (whose fixed cost dominates short runs).
+    bool shortLines = false;
     int lineAtOrAbove(Real p) const;  // first line with position >= p
   };
   // A set without order: the samples sorted into a size x size grid over
@@ -90,7 +95,8 @@ class GradientSpaceGather final : public Gather {
   std::vector<Polygon> polygons_;
   std::vector<Real> vx_, vy_, vz_;  // distinct vertex positions (padded to whole blocks)
   Family families_[2];
-  std::vector<Real> along_;  // per sample: its coordinate along its line (v or u), padded
+  std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
+  std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
   BinGrid bins_;             // sets without order only
   bool ordered_ = true;
   Real wide_ = 0;  // W' = W (1 + 1e-5)
