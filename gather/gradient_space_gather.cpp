@@ -39,6 +39,9 @@ constexpr int kBlock = 8;
 // The longest line for which a family is sampled span by span (Family::
 // shortLines): measured at the crossover, gather_bench Scheme/*.
 constexpr uint32_t kShortLine = 16;
+// Unevenly spaced lines (Sillion & Puech) find their runs by binary search,
+// so spans pay off on much longer lines.
+constexpr uint32_t kShortUnevenLine = 64;
 
 // kBlock lanes of Real and of a same-width integer (GCC/Clang vector extensions).
 template <typename Real>
@@ -335,7 +338,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
         }
         longest = std::max(longest, line.count);
       }
-      fam.shortLines = longest <= kShortLine;
+      fam.shortLines = longest <= (fam.anyUneven ? kShortUnevenLine : kShortLine);
       // Bins for the position -> line lookup, refined until no bin holds two
       // lines (the dome's lines are even in s: 4 bins a line suffice).
       for (int bins = std::max(16, 4 * fam.lines);; bins *= 2) {
@@ -508,9 +511,10 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
   int j1 = fam.lineAtOrAbove(highA);
   j1 += j1 < lines && pos[j1] <= highA;
   // Of those, the dome's lines hold samples only where |b| <= |a|: skip the
-  // lines nearer to a = 0 than the polygon is to b = 0.
+  // lines nearer to a = 0 than the polygon is to b = 0 (not worth its cost
+  // on short lines, whose spans skip them anyway).
   int ranges[2][2] = {{j0, j1}, {j1, j1}};
-  if (fam.alongWithinPosition) {
+  if (fam.alongWithinPosition && !fam.shortLines) {
     const Real gap = (bmin > Real(0)   ? bmin
                       : bmax < Real(0) ? -bmax
                                        : Real(0)) *
