@@ -503,6 +503,17 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   const auto [amin, amax, bmin, bmax] = extent(a, b, nv);
+  if (fam.alongWithinPosition) {
+    // The dome's samples have |b| <= |a|: none lies in a polygon inside the
+    // (convex) wedge b > |a| or b < -|a|, beyond the edge slack.
+    const Real margin = Real(4) * kEdgeSlack<Real> * (Real(1) + std::max(-bmin, bmax));
+    bool above = true, below = true;
+    for (int k = 0; k < nv; ++k) {
+      above &= b[k] - std::abs(a[k]) > margin;
+      below &= -b[k] - std::abs(a[k]) > margin;
+    }
+    if (above || below) return;
+  }
   // Lines within the polygon's a-range (and a hair beyond it).
   const Real lowA = amin - slack(amin);
   const Real highA = amax + slack(amax);
