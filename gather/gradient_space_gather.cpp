@@ -150,16 +150,15 @@ struct GradientSpaceGather<Real>::Edges {
       to[k] = eb + slack(eb);
       min[k] = std::min(b0, b1);
       max[k] = std::max(b0, b1);
+      // (Selects, not branches: polygons come in any order of edge kinds.)
       const Real da = a1 - a0;
-      if (da == Real(0)) {
-        beta[k] = Real(0);
-        alphaLo[k] = min[k];
-        alphaHi[k] = max[k];
-        anyAlong = true;
-      } else {
-        beta[k] = (b1 - b0) / da;
-        alphaLo[k] = alphaHi[k] = b0 - beta[k] * a0;
-      }
+      const bool along = da == Real(0);
+      const Real slope = (b1 - b0) / (along ? Real(1) : da);
+      beta[k] = along ? Real(0) : slope;
+      const Real alpha = b0 - beta[k] * a0;
+      alphaLo[k] = along ? min[k] : alpha;
+      alphaHi[k] = along ? max[k] : alpha;
+      anyAlong |= along;
     }
   }
 
