@@ -141,25 +141,32 @@ struct GradientSpaceGather<Real>::Edges {
   int count = 0;
   bool anyAlong = false;  // an edge along a line (da = 0)
 
+  // a and b hold kMaxClippedPolygonVertices = kBlock entries (the ones past
+  // nv initialised, unused): all edges are set up at once, one per lane.
   Edges(const Real* a, const Real* b, int nv) : count(nv) {
-    for (int k = 0; k < nv; ++k) {
-      const int k1 = k + 1 == nv ? 0 : k + 1;
-      const Real a0 = a[k], b0 = b[k], a1 = a[k1], b1 = b[k1];
-      const Real ea = std::min(a0, a1), eb = std::max(a0, a1);
-      from[k] = ea - slack(ea);
-      to[k] = eb + slack(eb);
-      min[k] = std::min(b0, b1);
-      max[k] = std::max(b0, b1);
-      // (Selects, not branches: polygons come in any order of edge kinds.)
-      const Real da = a1 - a0;
-      const bool along = da == Real(0);
-      const Real slope = (b1 - b0) / (along ? Real(1) : da);
-      beta[k] = along ? Real(0) : slope;
-      const Real alpha = b0 - beta[k] * a0;
-      alphaLo[k] = along ? min[k] : alpha;
-      alphaHi[k] = along ? max[k] : alpha;
-      anyAlong |= along;
-    }
+    static_assert(kMaxClippedPolygonVertices == kBlock);
+    const I lane = __builtin_convertvector(Lanes<Real>::lanes(), I);
+    const I next = lane + 1 == nv ? lane - lane : lane + 1;
+    const V a0 = load<V>(a), b0 = load<V>(b);
+    const V a1 = __builtin_shuffle(a0, next), b1 = __builtin_shuffle(b0, next);
+    const V ea = a0 < a1 ? a0 : a1, eb = a0 < a1 ? a1 : a0;
+    const V fa = b0 < b1 ? b0 : b1, fb = b0 < b1 ? b1 : b0;
+    store(from, ea - kEdgeSlack<Real> * (Real(1) + (ea < Real(0) ? -ea : ea)));
+    store(to, eb + kEdgeSlack<Real> * (Real(1) + (eb < Real(0) ? -eb : eb)));
+    store(min, fa);
+    store(max, fb);
+    const V da = a1 - a0;
+    const I along = da == Real(0);
+    const V beta_ = along ? a0 * Real(0) : (b1 - b0) / (along ? a0 * Real(0) + Real(1) : da);
+    const V alpha = b0 - beta_ * a0;
+    store(beta, beta_);
+    store(alphaLo, along ? fa : alpha);
+    store(alphaHi, along ? fb : alpha);
+    anyAlong = laneBits(along & (lane < nv)) != 0u;
+    // interval() broadcasts each edge's values from memory (one instruction
+    // each); without this the compiler keeps them in registers and extracts
+    // every lane with two shuffles.
+    asm volatile("" ::: "memory");
   }
 
   // [lo - slack, hi + slack] at a = p; ok: not empty.
@@ -250,7 +257,7 @@ inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
 
 // The bounding rectangle of a projected polygon: min and max of a, then of b.
 template <typename Real>
-std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
+inline std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
   std::array<Real, 4> e = {a[0], a[0], b[0], b[0]};
   for (int k = 1; k < nv; ++k) {
     e[0] = std::min(e[0], a[k]);
@@ -280,7 +287,7 @@ Int firstPast(const Real* x, Int count, Real key) {
 }  // namespace
 
 template <typename Real>
-int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
+inline int GradientSpaceGather<Real>::Family::lineAtOrAbove(Real p) const {
   // binFirst[b] is the first line whose own bin is >= b, with bins computed
   // by this same expression, so the lines before it lie below p (up to
   // rounding at a bin's edge, which the callers' slack absorbs).
@@ -496,33 +503,47 @@ std::string_view GradientSpaceGather<Real>::name() const {
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
 template <typename Real>
-void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, const Real* b, int nv,
-                                          const Affine& depthPlane, const Affine& side,
-                                          const uint32_t* id, Real* depth, uint32_t* ids) const {
-  const Real* pos = fam.position.data();
-  const int lines = fam.lines;
-  const auto [amin, amax, bmin, bmax] = extent(a, b, nv);
-  if (fam.alongWithinPosition) {
+inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const Real* b, int nv,
+                                                            const std::array<Real, 4>& box,
+                                                            int& j0, int& j1) const {
+  const auto [amin, amax, bmin, bmax] = box;
+  if (lines == 0) return false;
+  if (alongWithinPosition) {
     // The dome's samples have |b| <= |a|: none lies in a polygon inside the
     // (convex) wedge b > |a| or b < -|a|, beyond the edge slack.
+    using V = typename Lanes<Real>::V;
+    using I = typename Lanes<Real>::I;
     const Real margin = Real(4) * kEdgeSlack<Real> * (Real(1) + std::max(-bmin, bmax));
-    bool above = true, below = true;
-    for (int k = 0; k < nv; ++k) {
-      above &= b[k] - std::abs(a[k]) > margin;
-      below &= -b[k] - std::abs(a[k]) > margin;
-    }
-    if (above || below) return;
+    const V av = load<V>(a), bv = load<V>(b);  // kMaxClippedPolygonVertices = kBlock entries
+    const V absA = av < Real(0) ? -av : av;
+    const I used = __builtin_convertvector(Lanes<Real>::lanes(), I) < nv;
+    const unsigned mask = laneBits(used);
+    if (laneBits(used & (bv - absA > margin)) == mask ||
+        laneBits(used & (-bv - absA > margin)) == mask)
+      return false;
   }
   // Lines within the polygon's a-range (and a hair beyond it).
   const Real lowA = amin - slack(amin);
   const Real highA = amax + slack(amax);
-  const int j0 = fam.lineAtOrAbove(lowA);
-  if (j0 >= lines || pos[j0] > highA) return;  // no line crosses the polygon
-  int j1 = fam.lineAtOrAbove(highA);
-  j1 += j1 < lines && pos[j1] <= highA;
-  // Of those, the dome's lines hold samples only where |b| <= |a|: skip the
-  // lines nearer to a = 0 than the polygon is to b = 0 (not worth its cost
-  // on short lines, whose spans skip them anyway).
+  j0 = lineAtOrAbove(lowA);
+  j1 = lineAtOrAbove(highA);
+  j1 += position[size_t(j1)] <= highA;  // (padded with +max past the last line)
+  return j0 < j1;
+}
+
+// Samples the projected convex polygon (a_k, b_k) on the lines of one family:
+// a is the coordinate across the lines (u for vertical lines), b along them.
+template <typename Real>
+void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, const Real* b, int nv,
+                                          const std::array<Real, 4>& box, int j0, int j1,
+                                          const Affine& depthPlane, const Affine& side,
+                                          const uint32_t* id, Real* depth, uint32_t* ids) const {
+  const Real* pos = fam.position.data();
+  const int lines = fam.lines;
+  const auto [amin, amax, bmin, bmax] = box;
+  // Of the lines crossed, the dome's hold samples only where |b| <= |a|:
+  // skip the lines nearer to a = 0 than the polygon is to b = 0 (not worth
+  // its cost on short lines, whose spans skip them anyway).
   int ranges[2][2] = {{j0, j1}, {j1, j1}};
   if (fam.alongWithinPosition && !fam.shortLines) {
     const Real gap = (bmin > Real(0)   ? bmin
@@ -725,7 +746,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
       if (nv < 3) continue;
       poly3 = clipped;
     }
-    Real u[kMaxClippedPolygonVertices], v[kMaxClippedPolygonVertices];
+    Real u[kMaxClippedPolygonVertices] = {}, v[kMaxClippedPolygonVertices] = {};
     for (int k = 0; k < nv; ++k) {
       // After the clip z > 0 up to rounding; never divide by z <= 0.
       const Real z = poly3[k].z > std::numeric_limits<Real>::min()
@@ -736,10 +757,14 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
       v[k] = clampTo(poly3[k].y * invZ, wide);
     }
     if (ordered_) {
-      rasterize(families_[0], u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id,
-                depth, ids);
-      rasterize(families_[1], v, u, nv, Affine{aV, aU, aC}, Affine{diag.y, diag.x, diag.z}, poly.id,
-                depth, ids);
+      const std::array<Real, 4> box = extent(u, v, nv), boxVU = {box[2], box[3], box[0], box[1]};
+      int j0, j1;
+      if (families_[0].linesCrossed(u, v, nv, box, j0, j1))
+        rasterize(families_[0], u, v, nv, box, j0, j1, Affine{aU, aV, aC},
+                  Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
+      if (families_[1].linesCrossed(v, u, nv, boxVU, j0, j1))
+        rasterize(families_[1], v, u, nv, boxVU, j0, j1, Affine{aV, aU, aC},
+                  Affine{diag.y, diag.x, diag.z}, poly.id, depth, ids);
     } else {
       rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth,
                     ids);

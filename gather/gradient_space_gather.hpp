@@ -15,6 +15,7 @@
 // Templated on the scalar type so a double run can check the float one.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <type_traits>
@@ -70,6 +71,10 @@ class GradientSpaceGather final : public Gather {
     // instead of one run per line (whose fixed cost dominates short runs).
     bool shortLines = false;
     int lineAtOrAbove(Real p) const;  // first line with position >= p
+    // The lines [j0, j1) that may hold samples of the polygon with this
+    // bounding box (min and max of a, then of b); false if there are none.
+    bool linesCrossed(const Real* a, const Real* b, int nv, const std::array<Real, 4>& box,
+                      int& j0, int& j1) const;
   };
   // A set without order: the samples sorted into a size x size grid over
   // s = p / (warp + |p|) in u and v, row by row (rows: v), and within a row
@@ -87,7 +92,9 @@ class GradientSpaceGather final : public Gather {
     Real a, b, c;
   };
 
-  void rasterize(const Family& fam, const Real* a, const Real* b, int nv, const Affine& depthPlane,
+  // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
+  void rasterize(const Family& fam, const Real* a, const Real* b, int nv,
+                 const std::array<Real, 4>& box, int j0, int j1, const Affine& depthPlane,
                  const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
   void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
                      const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
