@@ -577,7 +577,7 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       V l, h;
       I nonEmpty;
       edges.interval(p, l, h, nonEmpty);
-      if (fam.shortLines) {
+      if (fam.shortLines && fam.anyUneven) {  // every sample of the lines crossed
         const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & nonEmpty);
         if (bits == 0u) continue;
         const int jFirst = jb + __builtin_ctz(bits), jLast = jb + 31 - __builtin_clz(bits);
@@ -603,6 +603,15 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       const I start = load<I>(fam.start.data() + jb);
       const I s0 = ok ? start + i0 : start - start + 1;
       const I s1 = ok ? start + i1 : start - start;
+      if (fam.shortLines) {  // evenly spaced: from the first line's run to the last's
+        const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & (s0 <= s1));
+        if (bits == 0u) continue;
+        depthTestSpan<Real, Int>(s0[__builtin_ctz(bits)], s1[31 - __builtin_clz(bits)], jb, l, h,
+                                 depthPlane.a * p + depthPlane.c, depthPlane.b,
+                                 side.a * p + side.c, side.b, id[0], id[1], along,
+                                 lineOf_.data(), depth, ids);
+        continue;
+      }
       // Only the lines with samples to test (uneven lines: every non-empty
       // one, for the binary search below), as a bit mask.
       const I live = (lanes < Real(range[1] - jb)) & (fam.anyUneven ? nonEmpty : (s0 <= s1));
