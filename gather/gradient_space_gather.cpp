@@ -141,14 +141,30 @@ struct GradientSpaceGather<Real>::Edges {
   int count = 0;
   bool anyAlong = false;  // an edge along a line (da = 0)
 
-  // a and b hold kMaxClippedPolygonVertices = kBlock entries (the ones past
-  // nv initialised, unused): all edges are set up at once, one per lane.
-  Edges(const Real* a, const Real* b, int nv) : count(nv) {
+  Edges() = default;
+  Edges(const Real* a, const Real* b, int nv) { build(a, b, nv, this, nullptr); }
+
+  // The edges in (a, b) into ab and those in (b, a) into ba (either may be
+  // null), all at once, one per lane: a and b hold kMaxClippedPolygonVertices
+  // = kBlock entries (the ones past nv initialised, unused).
+  static void build(const Real* a, const Real* b, int nv, Edges* ab, Edges* ba) {
     static_assert(kMaxClippedPolygonVertices == kBlock);
     const I lane = __builtin_convertvector(Lanes<Real>::lanes(), I);
     const I next = lane + 1 == nv ? lane - lane : lane + 1;
     const V a0 = load<V>(a), b0 = load<V>(b);
     const V a1 = __builtin_shuffle(a0, next), b1 = __builtin_shuffle(b0, next);
+    const I used = lane < nv;
+    if (ab) ab->set(a0, b0, a1, b1, used, nv);
+    if (ba) ba->set(b0, a0, b1, a1, used, nv);
+    // interval() broadcasts each edge's values from memory (one instruction
+    // each); without this the compiler keeps them in registers and extracts
+    // every lane with two shuffles.
+    asm volatile("" ::: "memory");
+  }
+
+  // Edge k from (a0[k], b0[k]) to (a1[k], b1[k]).
+  void set(const V& a0, const V& b0, const V& a1, const V& b1, const I& used, int nv) {
+    count = nv;
     const V ea = a0 < a1 ? a0 : a1, eb = a0 < a1 ? a1 : a0;
     const V fa = b0 < b1 ? b0 : b1, fb = b0 < b1 ? b1 : b0;
     store(from, ea - kEdgeSlack<Real> * (Real(1) + (ea < Real(0) ? -ea : ea)));
@@ -157,16 +173,12 @@ struct GradientSpaceGather<Real>::Edges {
     store(max, fb);
     const V da = a1 - a0;
     const I along = da == Real(0);
-    const V beta_ = along ? a0 * Real(0) : (b1 - b0) / (along ? a0 * Real(0) + Real(1) : da);
-    const V alpha = b0 - beta_ * a0;
-    store(beta, beta_);
+    const V slope = along ? a0 * Real(0) : (b1 - b0) / (along ? a0 * Real(0) + Real(1) : da);
+    const V alpha = b0 - slope * a0;
+    store(beta, slope);
     store(alphaLo, along ? fa : alpha);
     store(alphaHi, along ? fb : alpha);
-    anyAlong = laneBits(along & (lane < nv)) != 0u;
-    // interval() broadcasts each edge's values from memory (one instruction
-    // each); without this the compiler keeps them in registers and extracts
-    // every lane with two shuffles.
-    asm volatile("" ::: "memory");
+    anyAlong = laneBits(along & used) != 0u;
   }
 
   // [lo - slack, hi + slack] at a = p; ok: not empty.
@@ -534,7 +546,7 @@ inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
 template <typename Real>
-void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, const Real* b, int nv,
+void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
                                           const std::array<Real, 4>& box, int j0, int j1,
                                           const Affine& depthPlane, const Affine& side,
                                           const uint32_t* id, Real* depth, uint32_t* ids) const {
@@ -560,8 +572,6 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Real* a, cons
       if (ranges[0][0] >= ranges[0][1] && ranges[1][0] >= ranges[1][1]) return;
     }
   }
-
-  const Edges edges(a, b, nv);
 
   // Lines in blocks of kBlock: each line's interval [lo, hi] and then its
   // contiguous index range, computed across the block's lines at once (GCC/
@@ -767,12 +777,17 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     }
     if (ordered_) {
       const std::array<Real, 4> box = extent(u, v, nv), boxVU = {box[2], box[3], box[0], box[1]};
-      int j0, j1;
-      if (families_[0].linesCrossed(u, v, nv, box, j0, j1))
-        rasterize(families_[0], u, v, nv, box, j0, j1, Affine{aU, aV, aC},
+      int j[2][2];
+      const bool cross0 = families_[0].linesCrossed(u, v, nv, box, j[0][0], j[0][1]);
+      const bool cross1 = families_[1].linesCrossed(v, u, nv, boxVU, j[1][0], j[1][1]);
+      if (!cross0 && !cross1) continue;
+      Edges uv, vu;  // both families' edges in one pass
+      Edges::build(u, v, nv, cross0 ? &uv : nullptr, cross1 ? &vu : nullptr);
+      if (cross0)
+        rasterize(families_[0], uv, box, j[0][0], j[0][1], Affine{aU, aV, aC},
                   Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
-      if (families_[1].linesCrossed(v, u, nv, boxVU, j0, j1))
-        rasterize(families_[1], v, u, nv, boxVU, j0, j1, Affine{aV, aU, aC},
+      if (cross1)
+        rasterize(families_[1], vu, boxVU, j[1][0], j[1][1], Affine{aV, aU, aC},
                   Affine{diag.y, diag.x, diag.z}, poly.id, depth, ids);
     } else {
       rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth,

@@ -93,8 +93,8 @@ class GradientSpaceGather final : public Gather {
   };
 
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
-  void rasterize(const Family& fam, const Real* a, const Real* b, int nv,
-                 const std::array<Real, 4>& box, int j0, int j1, const Affine& depthPlane,
+  void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
+                 int j1, const Affine& depthPlane,
                  const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
   void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
                      const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
