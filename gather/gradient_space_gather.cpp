@@ -98,22 +98,6 @@ unsigned laneBits(const I& m) {
   }
 }
 
-// p[q] = value[q] where mask[q]; the other lanes are not written, so a
-// later load of them does not wait for this store (AVX2's masked stores).
-template <typename V, typename M>
-inline void storeMasked(void* p, const M& mask, const V& value) {
-#if defined(__AVX2__)
-  if constexpr (sizeof(V) == 32 && sizeof(value[0]) == 4) {
-    __m256i m, x;
-    std::memcpy(&m, &mask, sizeof m);
-    std::memcpy(&x, &value, sizeof x);
-    _mm256_maskstore_epi32(static_cast<int*>(p), m, x);
-    return;
-  }
-#endif
-  store(p, mask ? value : load<V>(p));
-}
-
 template <typename Real>
 Real clampTo(Real x, Real bound) {  // also maps NaN to -bound
   return x > -bound ? (x < bound ? x : bound) : -bound;
@@ -262,8 +246,9 @@ inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
     const I nearer = (al >= __builtin_shuffle(l, lane)) & (al <= __builtin_shuffle(h, lane)) &
                      (w > d) & (lanes <= iEnd - i);
     const I32 sideA = mask32((__builtin_shuffle(sBase, lane) + sB * al) >= Real(0));
-    storeMasked(depth + i, nearer, w);
-    storeMasked(ids + i, mask32(nearer), sideA ? a : b);
+    // (Blends and whole stores: AVX2's masked stores measured slower here.)
+    store(depth + i, nearer ? w : d);
+    store(ids + i, mask32(nearer) ? (sideA ? a : b) : load<U32>(ids + i));
   }
 }
 
