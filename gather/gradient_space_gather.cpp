@@ -351,12 +351,11 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
         fam.oneLinePerBin = true;
         for (int j = fam.lines - 1; j >= 0; --j) {
           const Real p = fam.position[size_t(j)];
-          const int bin = std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins),
-                                     0, bins - 1);
+          const int bin =
+              std::clamp(int((p / (fam.warp + std::abs(p)) + Real(1)) * fam.halfBins), 0, bins - 1);
           fam.oneLinePerBin &= bin != previous;
           previous = bin;
-          for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b)
-            fam.binFirst[size_t(b)] = j;
+          for (int b = bin; b >= 0 && fam.binFirst[size_t(b)] > j; --b) fam.binFirst[size_t(b)] = j;
         }
         if (fam.oneLinePerBin || bins >= (1 << 16)) break;
       }
@@ -499,10 +498,11 @@ std::string_view GradientSpaceGather<Real>::name() const {
 
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
+// (Both always inlined into gather(): measured a few percent faster at 145
+// samples, where every polygon's fixed cost counts.)
 template <typename Real>
-inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const Real* b, int nv,
-                                                            const std::array<Real, 4>& box,
-                                                            int& j0, int& j1) const {
+__attribute__((always_inline)) inline bool GradientSpaceGather<Real>::Family::linesCrossed(
+    const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0, int& j1) const {
   const auto [amin, amax, bmin, bmax] = box;
   if (lines == 0) return false;
   if (alongWithinPosition) {
@@ -531,10 +531,10 @@ inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
 template <typename Real>
-void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
-                                          const std::array<Real, 4>& box, int j0, int j1,
-                                          const Affine& depthPlane, const Affine& side,
-                                          const uint32_t* id, Real* depth, uint32_t* ids) const {
+__attribute__((always_inline)) inline void GradientSpaceGather<Real>::rasterize(
+    const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0, int j1,
+    const Affine& depthPlane, const Affine& side, const uint32_t* id, Real* depth,
+    uint32_t* ids) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   const auto [amin, amax, bmin, bmax] = box;
@@ -578,9 +578,8 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
         const int jFirst = jb + __builtin_ctz(bits), jLast = jb + 31 - __builtin_clz(bits);
         depthTestSpan<Real, Int>(fam.start[size_t(jFirst)],
                                  fam.start[size_t(jLast)] + Int(fam.last[size_t(jLast)]), jb, l, h,
-                                 depthPlane.a * p + depthPlane.c, depthPlane.b,
-                                 side.a * p + side.c, side.b, id[0], id[1], along,
-                                 lineOf_.data(), depth, ids);
+                                 depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
+                                 side.b, id[0], id[1], along, lineOf_.data(), depth, ids);
         continue;
       }
       const V first = load<V>(fam.first.data() + jb);
@@ -602,9 +601,8 @@ void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
         const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & (s0 <= s1));
         if (bits == 0u) continue;
         depthTestSpan<Real, Int>(s0[__builtin_ctz(bits)], s1[31 - __builtin_clz(bits)], jb, l, h,
-                                 depthPlane.a * p + depthPlane.c, depthPlane.b,
-                                 side.a * p + side.c, side.b, id[0], id[1], along,
-                                 lineOf_.data(), depth, ids);
+                                 depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
+                                 side.b, id[0], id[1], along, lineOf_.data(), depth, ids);
         continue;
       }
       // Only the lines with samples to test (uneven lines: every non-empty

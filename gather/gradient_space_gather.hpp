@@ -73,8 +73,8 @@ class GradientSpaceGather final : public Gather {
     int lineAtOrAbove(Real p) const;  // first line with position >= p
     // The lines [j0, j1) that may hold samples of the polygon with this
     // bounding box (min and max of a, then of b); false if there are none.
-    bool linesCrossed(const Real* a, const Real* b, int nv, const std::array<Real, 4>& box,
-                      int& j0, int& j1) const;
+    bool linesCrossed(const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0,
+                      int& j1) const;
   };
   // A set without order: the samples sorted into a size x size grid over
   // s = p / (warp + |p|) in u and v, row by row (rows: v), and within a row
@@ -94,8 +94,8 @@ class GradientSpaceGather final : public Gather {
 
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
   void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
-                 int j1, const Affine& depthPlane,
-                 const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
+                 int j1, const Affine& depthPlane, const Affine& side, const uint32_t* id,
+                 Real* depth, uint32_t* ids) const;
   void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
                      const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
 
@@ -104,7 +104,7 @@ class GradientSpaceGather final : public Gather {
   Family families_[2];
   std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
   std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
-  BinGrid bins_;             // sets without order only
+  BinGrid bins_;                 // sets without order only
   bool ordered_ = true;
   Real wide_ = 0;  // W' = W (1 + 1e-5)
 };
