@@ -62,6 +62,7 @@ class CornellGather : public ::testing::Test {
                                        2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
     return frames;
   }
+  static void expectUnevenCopySeesTheSame(const std::shared_ptr<const SampleSet>& even);
   static Scene* scene_;
   static EmbreeScene* embree_;
 };
@@ -69,7 +70,9 @@ Scene* CornellGather::scene_ = nullptr;
 EmbreeScene* CornellGather::embree_ = nullptr;
 
 TEST_F(CornellGather, ProjectionAgreesWithRaysAtRandomPoints) {
-  for (const char* spec : {"geodesic:145", "geodesic:685", "geodesic:2113"}) {
+  // (geodesic:145 defaults to the bin grid; order=lines takes short lines' spans.)
+  for (const char* spec : {"geodesic:145", "geodesic:145,order=lines", "geodesic:365,order=lines",
+                           "geodesic:685", "geodesic:2113"}) {
     const Tally t = run(spec, randomFrames(400, 7));
     EXPECT_GE(t.fraction(), 0.9999)
         << spec << ": " << t.total - t.same << " of " << t.total << " differ";
@@ -109,7 +112,7 @@ TEST_F(CornellGather, ExtremeCasesAgree) {
       {"wall point within eps of the ceiling", Vec3(0, 548.8f - 0.5f * eps, 200), Vec3(1, 0, 0)},
   };
   for (const Case& c : cases)
-    for (const char* spec : {"geodesic:145", "geodesic:2113"}) {
+    for (const char* spec : {"geodesic:145", "geodesic:145,order=lines", "geodesic:2113"}) {
       const Tally t = run(spec, spun(c.x, c.n, 64));
       EXPECT_GE(t.fraction(), 0.9999)
           << c.what << " " << spec << ": " << t.total - t.same << " of " << t.total;
@@ -143,9 +146,17 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
 }
 
 TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
-  // The same dome with every line marked uneven (binary search instead of
-  // index arithmetic) must see exactly the same.
-  const auto even = sampleSetFromSpec("geodesic:685");
+  // The same dome with every line marked uneven must see exactly the same:
+  // at 685 (lines of up to 19 samples) one run per line by index arithmetic
+  // against spans of whole lines; at 145 (short lines) spans from the first
+  // run to the last against spans of whole lines.
+  for (const char* spec : {"geodesic:685", "geodesic:145,order=lines"}) {
+    SCOPED_TRACE(spec);
+    expectUnevenCopySeesTheSame(sampleSetFromSpec(spec));
+  }
+}
+
+void CornellGather::expectUnevenCopySeesTheSame(const std::shared_ptr<const SampleSet>& even) {
   SampleSet::Desc desc;
   desc.name = "uneven copy";
   desc.positions = even->positions();
