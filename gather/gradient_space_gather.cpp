@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
+#include <span>
 #include <tuple>
 
 #include "engine/error.hpp"
@@ -308,6 +310,39 @@ size_t GradientSpaceGather<Real>::quadCount() const {
                               [](const Polygon& p) { return p.count == 4; }));
 }
 
+namespace {
+
+// A set with two line families (the dome) as one family of vertical lines
+// through all of its samples, if that costs few more lines (the dome at 145:
+// 37 lines instead of 17 + 14; every line's samples sorted by v). Rasterised
+// once per polygon instead of once per family, which is what small sets pay
+// for. order: the gather's sample order -> the set's index.
+std::optional<LineFamily> oneVerticalFamily(const SampleSet& set, std::vector<uint32_t>& order) {
+  const LineFamily &vertical = set.lines(LineAxis::Vertical),
+                   &horizontal = set.lines(LineAxis::Horizontal);
+  if (horizontal.lines.empty()) return std::nullopt;
+  const std::span<const Vec2> p = set.positions();
+  std::vector<uint32_t> sorted(p.size());
+  for (uint32_t i = 0; i < sorted.size(); ++i) sorted[i] = i;
+  std::sort(sorted.begin(), sorted.end(), [&](uint32_t a, uint32_t b) {
+    return p[a].x != p[b].x ? p[a].x < p[b].x : p[a].y < p[b].y;
+  });
+  LineFamily one;
+  one.warpScale = vertical.warpScale;
+  for (uint32_t k = 0; k < sorted.size(); ++k) {
+    const Vec2 q = p[sorted[k]];
+    if (one.lines.empty() || one.lines.back().position != q.x)
+      one.lines.push_back(SampleLine{q.x, q.y, 0.0f, k, 0});
+    ++one.lines.back().count;
+  }
+  const size_t twoFamilies = vertical.lines.size() + horizontal.lines.size();
+  if (4 * one.lines.size() > 5 * twoFamilies) return std::nullopt;
+  order = std::move(sorted);
+  return one;
+}
+
+}  // namespace
+
 template <typename Real>
 GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
                                                std::shared_ptr<const SampleSet> samplesIn)
@@ -319,8 +354,16 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
   if (ordered_) {
     along_.assign(set.size() + kBlock, Real(0));
     lineOf_.assign(set.size() + kBlock, 0);
+    std::array<LineFamily, 2> families = {set.lines(LineAxis::Vertical),
+                                          set.lines(LineAxis::Horizontal)};
+    if (std::optional<LineFamily> one = oneVerticalFamily(set, order_)) {
+      families[0] = std::move(*one);
+      families[1] = LineFamily{};
+    }
+    // Sample k of the gather's own order (the set's unless regrouped).
+    auto position = [&](size_t k) { return set.positions()[order_.empty() ? k : order_[k]]; };
     for (int axis = 0; axis < 2; ++axis) {
-      const LineFamily& src = set.lines(LineAxis(axis));
+      const LineFamily& src = families[size_t(axis)];
       Family& fam = families_[axis];
       fam.lines = int(src.lines.size());
       fam.warp = Real(src.warpScale);
@@ -335,7 +378,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
         fam.last.push_back(Real(line.count - 1));
         fam.start.push_back(Int(line.firstIndex));
         for (uint32_t k = 0; k < line.count; ++k) {
-          const Vec2 uv = set.positions()[line.firstIndex + k];
+          const Vec2 uv = position(line.firstIndex + k);
           along_[line.firstIndex + k] = Real(axis == 0 ? uv.y : uv.x);
           lineOf_[line.firstIndex + k] = int32_t(&line - src.lines.data());
         }
@@ -391,13 +434,13 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     for (size_t b = 1; b < g.start.size(); ++b) g.start[b] += g.start[b - 1];
     g.u.assign(n + kBlock, Real(0));
     g.v.assign(n + kBlock, Real(0));
-    g.index.assign(n, 0);
+    order_.assign(n, 0);
     std::vector<int32_t> fill(g.start.begin(), g.start.end() - 1);
     for (size_t i = 0; i < n; ++i) {
       const size_t j = size_t(fill[size_t(binOfSample[i])]++);
       g.u[j] = Real(set.positions()[i].x);
       g.v[j] = Real(set.positions()[i].y);
-      g.index[j] = uint32_t(i);
+      order_[j] = uint32_t(i);
     }
   }
 
@@ -672,9 +715,11 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   const size_t n = samples().size();
   const size_t nPad = n + kBlock;  // every array is read and written kBlock at a time
   const size_t nVerts = vx_.size();
-  // A set without order is rasterised in its bin grid's order, into ids
-  // kept in the scratch too, then put in the set's order.
-  const size_t idSlots = ordered_ ? 0 : (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real);
+  // A set without order (or with its lines regrouped) is rasterised in the
+  // gather's own order, into ids kept in the scratch too, then put in the
+  // set's order.
+  const bool permuted = !order_.empty();
+  const size_t idSlots = permuted ? (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real) : 0;
   std::vector<Real>& scratch = ctx.depthScratch<Real>();
   scratch.resize(nPad + 3 * nVerts + idSlots);
   ctx.hits.triangle.resize(nPad);
@@ -684,7 +729,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   Real* ly = lx + nVerts;
   Real* lz = ly + nVerts;
   // (Only ever accessed through memcpy.)
-  uint32_t* ids = ordered_ ? ctx.hits.triangle.data() : reinterpret_cast<uint32_t*>(lz + nVerts);
+  uint32_t* ids = permuted ? reinterpret_cast<uint32_t*>(lz + nVerts) : ctx.hits.triangle.data();
   {
     using V = typename Lanes<Real>::V;
     for (size_t i = 0; i < n; i += kBlock) store(depth + i, V{});  // up to n + kBlock - 1 < nPad
@@ -779,7 +824,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   }
 
   float* height = ctx.hits.height.data();
-  if (ordered_) {
+  if (!permuted) {
     using V = typename Lanes<Real>::V;
     for (size_t i = 0; i < n; i += kBlock) {
       const V w = load<V>(depth + i);
@@ -789,10 +834,10 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
       store(ids + i, seen ? load<U32>(ids + i) : U32{} + kNoTriangle);
     }
   } else {
-    // From the grid's order to the set's.
+    // From the gather's order (the bin grid's, or regrouped lines') to the set's.
     uint32_t* out = ctx.hits.triangle.data();
     for (size_t j = 0; j < n; ++j) {
-      const size_t i = bins_.index[j];
+      const size_t i = order_[j];
       const Real w = depth[j];
       const bool seen = w > Real(0);
       uint32_t id;

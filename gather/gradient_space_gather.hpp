@@ -82,9 +82,8 @@ class GradientSpaceGather final : public Gather {
   struct BinGrid {
     int size = 0;
     Real warp = 1, halfBins = 1;
-    std::vector<int32_t> start;   // size * size + 1: first internal index of each bin
-    std::vector<Real> u, v;       // per internal index (padded)
-    std::vector<uint32_t> index;  // internal index -> the set's index
+    std::vector<int32_t> start;  // size * size + 1: first internal index of each bin
+    std::vector<Real> u, v;      // per internal index (padded)
     int binOf(Real p) const;
   };
   struct Edges;    // a projected polygon's edges, in one family's coordinates
@@ -105,6 +104,9 @@ class GradientSpaceGather final : public Gather {
   std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
   std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
   BinGrid bins_;                 // sets without order only
+  // The gather's sample order -> the set's index; empty if they are the same
+  // (line-ordered sets, unless their lines are regrouped into one family).
+  std::vector<uint32_t> order_;
   bool ordered_ = true;
   Real wide_ = 0;  // W' = W (1 + 1e-5)
 };
