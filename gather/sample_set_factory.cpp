@@ -184,8 +184,8 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
 
 std::string sampleSetSpecHelp() {
   return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=auto|lines|bins (auto: "
-         "bins up to 365 samples); sillion-puech:<count> (the nearest "
+         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=lines|bins; "
+         "sillion-puech:<count> (the nearest "
          "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option "
          ",weights=exact|plain; random:<count> and "
          "poisson:<count>, option ,seed=<seed>";
@@ -201,17 +201,15 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   ParsedSpec parsed;
   if (kind == "geodesic") {
     // order=bins drops the line structure: the same samples and weights,
-    // sampled through the projection's 2D bin grid. Measured on the Cornell
-    // box (gspm compare, one thread): bins 2.8 us vs lines 4.6 us at 145,
-    // even at 365, lines ahead from 685 (6.1 vs 8.0) to 2113 (7.5 vs 12.6).
-    // So the default, order=auto, is bins up to 365 samples, lines above.
+    // sampled through the projection's 2D bin grid, to measure what the
+    // lines buy. Lines are the default: on the Cornell box (gather_bench,
+    // interleaved) 3.5 us against the grid's 3.7 at 145, 4.4 against 5.4 at
+    // 365, and further ahead above.
     const SpecArgs a = parseArgs(spec, args, {"n", "a", "weights", "order"});
-    const std::string order = a.options.count("order") ? a.options.at("order") : "auto";
-    if (order != "lines" && order != "bins" && order != "auto")
-      bad(spec, "order must be auto, lines or bins");
+    const std::string order = a.options.count("order") ? a.options.at("order") : "lines";
+    if (order != "lines" && order != "bins") bad(spec, "order must be lines or bins");
     const GeodesicDomeParams params = parseGeodesic(spec, a);
-    const bool bins =
-        order == "bins" || (order == "auto" && geodesicDomeCount(params.frequency) <= 365);
+    const bool bins = order == "bins";
     const std::string name = geodesicDomeName(params) + (bins ? ",order=bins" : "");
     parsed = {
         name, [params, bins, name] {

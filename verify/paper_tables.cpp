@@ -31,11 +31,8 @@ struct Scheme {
     const std::string n = std::to_string(count);
     if (scheme == "random" || scheme == "poisson")
       return scheme + ":" + n + ",seed=" + std::to_string(seed);
-    // The dome by lines, the paper's ordered sampling (the default order=auto
-    // would take the bin grid at 145 and 365).
-    const std::string order = scheme == "geodesic" ? ",order=lines" : "";
-    if (weights == "plain") return scheme + ":" + n + ",weights=plain" + order;
-    return scheme + ":" + n + order;
+    if (weights == "plain") return scheme + ":" + n + ",weights=plain";
+    return scheme + ":" + n;
   }
 };
 

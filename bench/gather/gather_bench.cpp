@@ -76,11 +76,11 @@ void BM_RaysWithRadiance(benchmark::State& s) {
 
 // The projection gather over the paper's ordered and unordered sets
 // (Table 2's schemes), for profiling one against another.
-void BM_ProjectionScheme(benchmark::State& state, const char* scheme) {
+void BM_ProjectionScheme(benchmark::State& state, const char* scheme, const char* options) {
   enableFlushToZero();
   Fixture& f = Fixture::get();
-  const auto set = sampleSetFromSpec(std::string(scheme) + ":" + std::to_string(state.range(0)) +
-                                     (std::string(scheme) == "geodesic" ? ",order=lines" : ""));
+  const auto set =
+      sampleSetFromSpec(std::string(scheme) + ":" + std::to_string(state.range(0)) + options);
   const auto gather = makeGather("projection", *f.embree, set);
   GatherContext ctx;
   size_t i = 0;
@@ -100,9 +100,10 @@ BENCHMARK(BM_Projection)->Apply(counts);
 BENCHMARK(BM_Rays)->Apply(counts);
 BENCHMARK(BM_ProjectionWithRadiance)->Apply(counts);
 BENCHMARK(BM_RaysWithRadiance)->Apply(counts);
-BENCHMARK_CAPTURE(BM_ProjectionScheme, geodesic_lines, "geodesic")->Apply(counts);
-BENCHMARK_CAPTURE(BM_ProjectionScheme, sillion_puech, "sillion-puech")->Apply(counts);
-BENCHMARK_CAPTURE(BM_ProjectionScheme, poisson, "poisson")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, geodesic_lines, "geodesic", "")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, geodesic_bins, "geodesic", ",order=bins")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, sillion_puech, "sillion-puech", "")->Apply(counts);
+BENCHMARK_CAPTURE(BM_ProjectionScheme, poisson, "poisson", "")->Apply(counts);
 
 }  // namespace
 }  // namespace gspm
