@@ -64,6 +64,10 @@ Command addTablesCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", args->tables.seed,
                   "seed of the rotations, the points and the random sets (default 1)");
+  cmd->add_option("--dome-shape", args->tables.domeShape,
+                  "the geodesic dome's shape a (DESIGN.md 3.1; default 0.70710678, the "
+                  "octahedron): to measure how the dome's rows depend on it")
+      ->check(CLI::Range(0.01, 100.0));
   cmd->add_option(
       "--images", args->tables.imagesDir,
       "write Table 1's intensity images (PNG, one per scheme and count, and a montage) here");

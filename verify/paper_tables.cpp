@@ -27,12 +27,17 @@ namespace {
 
 struct Scheme {
   std::string scheme, weights;
-  std::string spec(int count, uint64_t seed) const {
+  std::string spec(int count, const PaperTablesOptions& opt) const {
     const std::string n = std::to_string(count);
     if (scheme == "random" || scheme == "poisson")
-      return scheme + ":" + n + ",seed=" + std::to_string(seed);
-    if (weights == "plain") return scheme + ":" + n + ",weights=plain";
-    return scheme + ":" + n;
+      return scheme + ":" + n + ",seed=" + std::to_string(opt.seed);
+    std::string options = weights == "plain" ? ",weights=plain" : "";
+    if (scheme == "geodesic" && opt.domeShape > 0.0) {
+      char a[32];
+      std::snprintf(a, sizeof a, ",a=%.9g", opt.domeShape);
+      options += a;
+    }
+    return scheme + ":" + n + options;
   }
 };
 
@@ -125,7 +130,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       row.scheme = sc.scheme;
       row.weights = sc.weights;
       row.samples = count;
-      const auto set = sampleSetFromSpec(sc.spec(count, opt.seed));
+      const auto set = sampleSetFromSpec(sc.spec(count, opt));
       row.set = set->name();
       row.actualSamples = int(set->size());
       const auto gather = gatherFor(opt.table1Gather, embree, set);
@@ -210,7 +215,7 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
   };
   for (const Scheme& sc : schemes)
     for (int count : opt.table2Counts) {
-      const auto set = sampleSetFromSpec(sc.spec(count, opt.seed));
+      const auto set = sampleSetFromSpec(sc.spec(count, opt));
       std::string refused;
       const auto projection = gatherFor("projection", embree, set, &refused);
       const auto rays = makeGather("rays", embree, set);

@@ -32,6 +32,7 @@ struct PaperTablesOptions {
   size_t table2Points = 4000;  // Table 2: random Cornell-box surface points
   int table2Repeats = 5;       // timed passes; the fastest counts
   uint64_t seed = 1;           // rotations, points and the random sets' seed
+  double domeShape = 0.0;      // the dome's shape a (DESIGN 3.1); 0: the default
   std::string imagesDir;  // if set: Table 1's intensity images as PNG, grey = I / 2 (and a montage)
 };
 

@@ -104,6 +104,28 @@ TEST(PaperTables, Table1RowsCompleteAndTheGathersAgree) {
   }
 }
 
+TEST(PaperTables, DomeShapeReachesTheDomeRowsOnly) {
+  PaperTablesOptions o;
+  o.scenesDir = kScenes;
+  o.table2 = false;
+  o.table1Counts = {145};
+  o.resolution = 12;
+  const PaperTablesReport base = runPaperTables(o);
+  o.domeShape = 0.85;
+  const PaperTablesReport shaped = runPaperTables(o);
+  ASSERT_EQ(base.rows.size(), shaped.rows.size());
+  for (size_t i = 0; i < base.rows.size(); ++i) {
+    const PaperTableRow &b = base.rows[i], &s = shaped.rows[i];
+    if (b.scheme == "geodesic") {
+      EXPECT_NE(s.set.find("a=0.85"), std::string::npos) << s.set;
+      EXPECT_NE(s.rmseAnalytic, b.rmseAnalytic) << s.set;
+    } else {
+      EXPECT_EQ(s.set, b.set);
+      EXPECT_EQ(s.rmseAnalytic, b.rmseAnalytic) << s.set;
+    }
+  }
+}
+
 TEST(PaperTables, Table2AndTheJsonRows) {
   PaperTablesOptions o;
   o.scenesDir = kScenes;
