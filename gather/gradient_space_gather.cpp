@@ -523,6 +523,11 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     }
     polygons_.push_back(poly);
   }
+  // The set's index -> the gather's, padded with a valid index.
+  if (!order_.empty()) {
+    inverse_.assign(order_.size() + kBlock, 0);
+    for (size_t j = 0; j < order_.size(); ++j) inverse_[order_[j]] = int32_t(j);
+  }
   const size_t padded = (verts.size() + kBlock - 1) / kBlock * kBlock;
   vx_.assign(padded, Real(0));
   vy_.assign(padded, Real(0));
@@ -834,8 +839,28 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
       store(ids + i, seen ? load<U32>(ids + i) : U32{} + kNoTriangle);
     }
   } else {
-    // From the gather's order (the bin grid's, or regrouped lines') to the set's.
+    // From the gather's order (the bin grid's, or regrouped lines') to the
+    // set's: eight samples at a time through the inverse order (AVX2 gathers).
     uint32_t* out = ctx.hits.triangle.data();
+#if defined(__AVX2__)
+    if constexpr (sizeof(Real) == sizeof(float)) {
+      for (size_t i = 0; i < n; i += kBlock) {
+        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(inverse_.data() + i));
+        const __m256 wv = _mm256_i32gather_ps(reinterpret_cast<const float*>(depth), j, 4);
+        const __m256i idv = _mm256_i32gather_epi32(reinterpret_cast<const int*>(ids), j, 4);
+        F32 w;
+        U32 id;
+        std::memcpy(&w, &wv, sizeof w);
+        std::memcpy(&id, &idv, sizeof id);
+        const I32 seen = w > 0.0f;
+        store(height + i, seen ? 1.0f / w : F32{} + kInfinity);
+        store(out + i, seen ? id : U32{} + kNoTriangle);
+      }
+      ctx.hits.triangle.resize(n);
+      ctx.hits.height.resize(n);
+      return;
+    }
+#endif
     for (size_t j = 0; j < n; ++j) {
       const size_t i = order_[j];
       const Real w = depth[j];

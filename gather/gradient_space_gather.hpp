@@ -107,6 +107,7 @@ class GradientSpaceGather final : public Gather {
   // The gather's sample order -> the set's index; empty if they are the same
   // (line-ordered sets, unless their lines are regrouped into one family).
   std::vector<uint32_t> order_;
+  std::vector<int32_t> inverse_;  // the set's index -> the gather's (padded)
   bool ordered_ = true;
   Real wide_ = 0;  // W' = W (1 + 1e-5)
 };
