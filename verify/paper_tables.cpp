@@ -213,37 +213,49 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
     for (const GatherFrame& f : frames) g.gather(f, ctx);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  // Every (scheme, count) is set up first and the timed passes then go
+  // round all of them, projection and rays each time, so that every entry
+  // sees the same stretches of the (shared, swinging) machine.
+  struct Entry {
+    const Scheme* scheme;
+    int count;
+    std::shared_ptr<const SampleSet> set;
+    std::unique_ptr<Gather> projection, rays;
+    std::string refused;
+    double best[2] = {INFINITY, INFINITY};
+  };
+  std::vector<Entry> entries;
   for (const Scheme& sc : schemes)
     for (int count : opt.table2Counts) {
-      const auto set = sampleSetFromSpec(sc.spec(count, opt));
-      std::string refused;
-      const auto projection = gatherFor("projection", embree, set, &refused);
-      const auto rays = makeGather("rays", embree, set);
-      // Warm up, then alternate the two so that both see the same machine.
-      double best[2] = {INFINITY, INFINITY};
-      if (projection) timeOnce(*projection);
-      timeOnce(*rays);
-      for (int r = 0; r < std::max(1, opt.table2Repeats); ++r) {
-        if (projection) best[0] = std::min(best[0], timeOnce(*projection));
-        best[1] = std::min(best[1], timeOnce(*rays));
-      }
-      for (int k = 0; k < 2; ++k) {
-        PaperTableRow row;
-        row.table = 2;
-        row.scheme = sc.scheme;
-        row.weights = sc.weights;
-        row.samples = count;
-        row.actualSamples = int(set->size());
-        row.set = set->name();
-        row.gather = k == 0 ? "projection" : "rays";
-        if (k == 0 && !projection)
-          row.missing =
-              "the projection gather refuses unordered sets (its bin-grid path is not in yet): " +
-              refused;
-        else
-          row.msPerPoint = 1e3 * best[k] / double(frames.size());
-        report.rows.push_back(row);
-      }
+      Entry e{&sc, count, sampleSetFromSpec(sc.spec(count, opt)), nullptr, nullptr, {}};
+      e.projection = gatherFor("projection", embree, e.set, &e.refused);
+      e.rays = makeGather("rays", embree, e.set);
+      if (e.projection) timeOnce(*e.projection);  // warm up
+      timeOnce(*e.rays);
+      entries.push_back(std::move(e));
+    }
+  for (int r = 0; r < std::max(1, opt.table2Repeats); ++r)
+    for (Entry& e : entries) {
+      if (e.projection) e.best[0] = std::min(e.best[0], timeOnce(*e.projection));
+      e.best[1] = std::min(e.best[1], timeOnce(*e.rays));
+    }
+  for (const Entry& e : entries)
+    for (int k = 0; k < 2; ++k) {
+      PaperTableRow row;
+      row.table = 2;
+      row.scheme = e.scheme->scheme;
+      row.weights = e.scheme->weights;
+      row.samples = e.count;
+      row.actualSamples = int(e.set->size());
+      row.set = e.set->name();
+      row.gather = k == 0 ? "projection" : "rays";
+      if (k == 0 && !e.projection)
+        row.missing =
+            "the projection gather refuses unordered sets (its bin-grid path is not in yet): " +
+            e.refused;
+      else
+        row.msPerPoint = 1e3 * e.best[k] / double(frames.size());
+      report.rows.push_back(row);
     }
 }
 
