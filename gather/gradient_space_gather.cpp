@@ -350,18 +350,20 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
   const SampleSet& set = samples();
   wide_ = widenedWindow(Real(set.window()));
   ordered_ = set.lineOrdered();
+  // The gather's sample order -> the set's index; empty if they are the same.
+  std::vector<uint32_t> order;
 
   if (ordered_) {
     along_.assign(set.size() + kBlock, Real(0));
     lineOf_.assign(set.size() + kBlock, 0);
     std::array<LineFamily, 2> families = {set.lines(LineAxis::Vertical),
                                           set.lines(LineAxis::Horizontal)};
-    if (std::optional<LineFamily> one = oneVerticalFamily(set, order_)) {
+    if (std::optional<LineFamily> one = oneVerticalFamily(set, order)) {
       families[0] = std::move(*one);
       families[1] = LineFamily{};
     }
     // Sample k of the gather's own order (the set's unless regrouped).
-    auto position = [&](size_t k) { return set.positions()[order_.empty() ? k : order_[k]]; };
+    auto position = [&](size_t k) { return set.positions()[order.empty() ? k : order[k]]; };
     for (int axis = 0; axis < 2; ++axis) {
       const LineFamily& src = families[size_t(axis)];
       Family& fam = families_[axis];
@@ -434,13 +436,13 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     for (size_t b = 1; b < g.start.size(); ++b) g.start[b] += g.start[b - 1];
     g.u.assign(n + kBlock, Real(0));
     g.v.assign(n + kBlock, Real(0));
-    order_.assign(n, 0);
+    order.assign(n, 0);
     std::vector<int32_t> fill(g.start.begin(), g.start.end() - 1);
     for (size_t i = 0; i < n; ++i) {
       const size_t j = size_t(fill[size_t(binOfSample[i])]++);
       g.u[j] = Real(set.positions()[i].x);
       g.v[j] = Real(set.positions()[i].y);
-      order_[j] = uint32_t(i);
+      order[j] = uint32_t(i);
     }
   }
 
@@ -524,9 +526,9 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     polygons_.push_back(poly);
   }
   // The set's index -> the gather's, padded with a valid index.
-  if (!order_.empty()) {
-    inverse_.assign(order_.size() + kBlock, 0);
-    for (size_t j = 0; j < order_.size(); ++j) inverse_[order_[j]] = int32_t(j);
+  if (!order.empty()) {
+    inverse_.assign(order.size() + kBlock, 0);
+    for (size_t j = 0; j < order.size(); ++j) inverse_[order[j]] = int32_t(j);
   }
   const size_t padded = (verts.size() + kBlock - 1) / kBlock * kBlock;
   vx_.assign(padded, Real(0));
@@ -544,10 +546,8 @@ std::string_view GradientSpaceGather<Real>::name() const {
   return sizeof(Real) == sizeof(float) ? "projection" : "projection-double";
 }
 
-// Samples the projected convex polygon (a_k, b_k) on the lines of one family:
-// a is the coordinate across the lines (u for vertical lines), b along them.
-// (Both always inlined into gather(): measured a few percent faster at 145
-// samples, where every polygon's fixed cost counts.)
+// (linesCrossed and rasterize are always inlined into gather(): measured a
+// few percent faster at 145 samples, where every polygon's fixed cost counts.)
 template <typename Real>
 __attribute__((always_inline)) inline bool GradientSpaceGather<Real>::Family::linesCrossed(
     const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0, int& j1) const {
@@ -723,7 +723,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   // A set without order (or with its lines regrouped) is rasterised in the
   // gather's own order, into ids kept in the scratch too, then put in the
   // set's order.
-  const bool permuted = !order_.empty();
+  const bool permuted = !inverse_.empty();
   const size_t idSlots = permuted ? (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real) : 0;
   std::vector<Real>& scratch = ctx.depthScratch<Real>();
   scratch.resize(nPad + 3 * nVerts + idSlots);
@@ -840,11 +840,13 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     }
   } else {
     // From the gather's order (the bin grid's, or regrouped lines') to the
-    // set's: eight samples at a time through the inverse order (AVX2 gathers).
+    // set's, through the inverse order: sample i of the set is j = inverse_[i]
+    // here (eight at a time with AVX2 gathers).
     uint32_t* out = ctx.hits.triangle.data();
+    size_t i = 0;
 #if defined(__AVX2__)
     if constexpr (sizeof(Real) == sizeof(float)) {
-      for (size_t i = 0; i < n; i += kBlock) {
+      for (; i < n; i += kBlock) {
         const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(inverse_.data() + i));
         const __m256 wv = _mm256_i32gather_ps(reinterpret_cast<const float*>(depth), j, 4);
         const __m256i idv = _mm256_i32gather_epi32(reinterpret_cast<const int*>(ids), j, 4);
@@ -856,13 +858,10 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
         store(height + i, seen ? 1.0f / w : F32{} + kInfinity);
         store(out + i, seen ? id : U32{} + kNoTriangle);
       }
-      ctx.hits.triangle.resize(n);
-      ctx.hits.height.resize(n);
-      return;
     }
 #endif
-    for (size_t j = 0; j < n; ++j) {
-      const size_t i = order_[j];
+    for (; i < n; ++i) {
+      const size_t j = size_t(inverse_[i]);
       const Real w = depth[j];
       const bool seen = w > Real(0);
       uint32_t id;

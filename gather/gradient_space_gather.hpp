@@ -66,9 +66,10 @@ class GradientSpaceGather final : public Gather {
     bool alongWithinPosition = false;  // every sample has |along| <= |position| (the dome)
     bool anyUneven = false;
     bool oneLinePerBin = false;  // then lineAtOrAbove needs one comparison, no loop
-    // Lines of at most kShortLine samples: a block of lines is depth-tested
-    // as one span of samples, each compared with its own line's interval,
-    // instead of one run per line (whose fixed cost dominates short runs).
+    // Lines of at most kShortLine samples (kShortUnevenLine if any line is
+    // uneven): a block of lines is depth-tested as one span of samples, each
+    // compared with its own line's interval, instead of one run per line
+    // (whose fixed cost dominates short runs).
     bool shortLines = false;
     int lineAtOrAbove(Real p) const;  // first line with position >= p
     // The lines [j0, j1) that may hold samples of the polygon with this
@@ -104,10 +105,9 @@ class GradientSpaceGather final : public Gather {
   std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
   std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
   BinGrid bins_;                 // sets without order only
-  // The gather's sample order -> the set's index; empty if they are the same
-  // (line-ordered sets, unless their lines are regrouped into one family).
-  std::vector<uint32_t> order_;
-  std::vector<int32_t> inverse_;  // the set's index -> the gather's (padded)
+  // The set's index -> the gather's own sample order (padded); empty if they
+  // are the same (line-ordered sets, unless regrouped into one family).
+  std::vector<int32_t> inverse_;
   bool ordered_ = true;
   Real wide_ = 0;  // W' = W (1 + 1e-5)
 };

@@ -41,10 +41,12 @@ struct Fixture {
 
 const int kCounts[] = {145, 365, 685, 1301, 2113};
 
-void runGather(benchmark::State& state, const char* method, bool withRadiance) {
+// One gather per iteration over the set "<scheme>:<count><options>".
+void runGather(benchmark::State& state, const char* method, bool withRadiance,
+               const std::string& scheme = "geodesic", const std::string& options = "") {
   enableFlushToZero();
   Fixture& f = Fixture::get();
-  const auto set = sampleSetFromSpec("geodesic:" + std::to_string(state.range(0)));
+  const auto set = sampleSetFromSpec(scheme + ":" + std::to_string(state.range(0)) + options);
   const auto gather = makeGather(method, *f.embree, set);
   GatherContext ctx;
   Rng rng(0, RngDomain::Test, 0);
@@ -77,18 +79,7 @@ void BM_RaysWithRadiance(benchmark::State& s) {
 // The projection gather over the paper's ordered and unordered sets
 // (Table 2's schemes), for profiling one against another.
 void BM_ProjectionScheme(benchmark::State& state, const char* scheme, const char* options) {
-  enableFlushToZero();
-  Fixture& f = Fixture::get();
-  const auto set =
-      sampleSetFromSpec(std::string(scheme) + ":" + std::to_string(state.range(0)) + options);
-  const auto gather = makeGather("projection", *f.embree, set);
-  GatherContext ctx;
-  size_t i = 0;
-  for (auto _ : state) {
-    gather->gather(f.frames[i++ & 1023], ctx);
-    benchmark::DoNotOptimize(ctx.hits.triangle.data());
-  }
-  state.counters["samples"] = double(set->size());
+  runGather(state, "projection", false, scheme, options);
 }
 
 void counts(benchmark::internal::Benchmark* b) {
