@@ -39,11 +39,10 @@ constexpr double kCoplanarTolerance = 1e-6;
 constexpr int kBlock = 8;
 
 // The longest line for which a family is sampled span by span (Family::
-// shortLines): measured at the crossover, gather_bench Scheme/*.
-constexpr uint32_t kShortLine = 16;
-// Unevenly spaced lines (Sillion & Puech) find their runs by binary search,
-// so spans pay off on much longer lines.
-constexpr uint32_t kShortUnevenLine = 64;
+// shortLines): up to it, testing every sample of the lines crossed beats
+// finding each line's run (gather_bench Scheme/*: the dome's lines, at most
+// 33 samples at 2113, and Sillion & Puech's up to 46 all gain).
+constexpr uint32_t kShortLine = 64;
 
 // kBlock lanes of Real and of a same-width integer (GCC/Clang vector extensions).
 template <typename Real>
@@ -386,7 +385,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
         }
         longest = std::max(longest, line.count);
       }
-      fam.shortLines = longest <= (fam.anyUneven ? kShortUnevenLine : kShortLine);
+      fam.shortLines = longest <= kShortLine;
       // Bins for the position -> line lookup, refined until no bin holds two
       // lines (the dome's lines are even in s: 4 bins a line suffice).
       for (int bins = std::max(16, 4 * fam.lines);; bins *= 2) {
@@ -606,10 +605,11 @@ __attribute__((always_inline)) inline void GradientSpaceGather<Real>::rasterize(
     }
   }
 
-  // Lines in blocks of kBlock: each line's interval [lo, hi] and then its
-  // contiguous index range, computed across the block's lines at once (GCC/
-  // Clang vector extensions: one AVX register or two SSE ones for float);
-  // then the depth tests of each line's run, kBlock samples at a time.
+  // Lines in blocks of kBlock: each line's interval [lo, hi], computed
+  // across the block's lines at once (GCC/Clang vector extensions: one AVX
+  // register or two SSE ones for float); then either one span over the
+  // block's samples (short lines) or each line's contiguous index range and
+  // the depth tests of its run, kBlock samples at a time.
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const Real* along = along_.data();
@@ -620,11 +620,15 @@ __attribute__((always_inline)) inline void GradientSpaceGather<Real>::rasterize(
       V l, h;
       I nonEmpty;
       edges.interval(p, l, h, nonEmpty);
-      if (fam.shortLines && fam.anyUneven) {  // every sample of the lines crossed
-        const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & nonEmpty);
-        if (bits == 0u) continue;
-        const int jFirst = jb + __builtin_ctz(bits), jLast = jb + 31 - __builtin_clz(bits);
-        depthTestSpan<Real, Int>(fam.start[size_t(jFirst)],
+      if (fam.shortLines) {
+        // Every sample of the block's lines, each tested against its line's
+        // interval. The span comes from the tables alone, not from the
+        // intervals (which are not empty on the lines crossed, up to the
+        // slack): so the loop's bounds are known early and the CPU runs
+        // ahead while the intervals are computed (measured 15% faster at 145
+        // samples than trimming the span to the lines or runs found).
+        const int jLast = std::min(jb + kBlock, range[1]) - 1;
+        depthTestSpan<Real, Int>(fam.start[size_t(jb)],
                                  fam.start[size_t(jLast)] + Int(fam.last[size_t(jLast)]), jb, l, h,
                                  depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
                                  side.b, id[0], id[1], along, lineOf_.data(), depth, ids);
@@ -645,14 +649,6 @@ __attribute__((always_inline)) inline void GradientSpaceGather<Real>::rasterize(
       const I start = load<I>(fam.start.data() + jb);
       const I s0 = ok ? start + i0 : start - start + 1;
       const I s1 = ok ? start + i1 : start - start;
-      if (fam.shortLines) {  // evenly spaced: from the first line's run to the last's
-        const unsigned bits = laneBits((lanes < Real(range[1] - jb)) & (s0 <= s1));
-        if (bits == 0u) continue;
-        depthTestSpan<Real, Int>(s0[__builtin_ctz(bits)], s1[31 - __builtin_clz(bits)], jb, l, h,
-                                 depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
-                                 side.b, id[0], id[1], along, lineOf_.data(), depth, ids);
-        continue;
-      }
       // Only the lines with samples to test (uneven lines: every non-empty
       // one, for the binary search below), as a bit mask.
       const I live = (lanes < Real(range[1] - jb)) & (fam.anyUneven ? nonEmpty : (s0 <= s1));

@@ -66,10 +66,10 @@ class GradientSpaceGather final : public Gather {
     bool alongWithinPosition = false;  // every sample has |along| <= |position| (the dome)
     bool anyUneven = false;
     bool oneLinePerBin = false;  // then lineAtOrAbove needs one comparison, no loop
-    // Lines of at most kShortLine samples (kShortUnevenLine if any line is
-    // uneven): a block of lines is depth-tested as one span of samples, each
-    // compared with its own line's interval, instead of one run per line
-    // (whose fixed cost dominates short runs).
+    // Lines of at most kShortLine samples: a block of lines is depth-tested
+    // as one span of all their samples, each compared with its own line's
+    // interval, instead of one run per line (whose fixed cost dominates
+    // short runs).
     bool shortLines = false;
     int lineAtOrAbove(Real p) const;  // first line with position >= p
     // The lines [j0, j1) that may hold samples of the polygon with this

@@ -70,10 +70,11 @@ Scene* CornellGather::scene_ = nullptr;
 EmbreeScene* CornellGather::embree_ = nullptr;
 
 TEST_F(CornellGather, ProjectionAgreesWithRaysAtRandomPoints) {
-  // (145: one regrouped family of short lines; 365: two families of short
-  // lines; above: one run per line; order=bins: the 2D bin grid.)
+  // (145: one regrouped family of short lines; 365 to 2113: two families of
+  // short lines; 8321, lines of up to 65 samples: one run per line;
+  // order=bins: the 2D bin grid.)
   for (const char* spec : {"geodesic:145", "geodesic:365", "geodesic:685", "geodesic:2113",
-                           "geodesic:145,order=bins"}) {
+                           "geodesic:8321", "geodesic:145,order=bins"}) {
     const Tally t = run(spec, randomFrames(400, 7));
     EXPECT_GE(t.fraction(), 0.9999)
         << spec << ": " << t.total - t.same << " of " << t.total << " differ";
@@ -113,7 +114,8 @@ TEST_F(CornellGather, ExtremeCasesAgree) {
       {"wall point within eps of the ceiling", Vec3(0, 548.8f - 0.5f * eps, 200), Vec3(1, 0, 0)},
   };
   for (const Case& c : cases)
-    for (const char* spec : {"geodesic:145", "geodesic:145,order=bins", "geodesic:2113"}) {
+    for (const char* spec :
+         {"geodesic:145", "geodesic:145,order=bins", "geodesic:2113", "geodesic:8321"}) {
       const Tally t = run(spec, spun(c.x, c.n, 64));
       EXPECT_GE(t.fraction(), 0.9999)
           << c.what << " " << spec << ": " << t.total - t.same << " of " << t.total;
@@ -148,13 +150,9 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
 
 TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   // The same dome with every line marked uneven must see exactly the same:
-  // at 685 (lines of up to 19 samples) one run per line by index arithmetic
-  // against spans of whole lines; at 365 (short lines) spans from the first
-  // run to the last against spans of whole lines.
-  for (const char* spec : {"geodesic:685", "geodesic:365"}) {
-    SCOPED_TRACE(spec);
-    expectUnevenCopySeesTheSame(sampleSetFromSpec(spec));
-  }
+  // at 8321 (lines of up to 65 samples, too long for spans) each line's run
+  // by index arithmetic against the run found by binary search.
+  expectUnevenCopySeesTheSame(sampleSetFromSpec("geodesic:8321"));
 }
 
 void CornellGather::expectUnevenCopySeesTheSame(const std::shared_ptr<const SampleSet>& even) {
