@@ -545,11 +545,10 @@ std::string_view GradientSpaceGather<Real>::name() const {
   return sizeof(Real) == sizeof(float) ? "projection" : "projection-double";
 }
 
-// (linesCrossed and rasterize are always inlined into gather(): measured a
-// few percent faster at 145 samples, where every polygon's fixed cost counts.)
 template <typename Real>
-__attribute__((always_inline)) inline bool GradientSpaceGather<Real>::Family::linesCrossed(
-    const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0, int& j1) const {
+inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const Real* b, int nv,
+                                                            const std::array<Real, 4>& box, int& j0,
+                                                            int& j1) const {
   const auto [amin, amax, bmin, bmax] = box;
   if (lines == 0) return false;
   if (alongWithinPosition) {
@@ -578,10 +577,11 @@ __attribute__((always_inline)) inline bool GradientSpaceGather<Real>::Family::li
 // Samples the projected convex polygon (a_k, b_k) on the lines of one family:
 // a is the coordinate across the lines (u for vertical lines), b along them.
 template <typename Real>
-__attribute__((always_inline)) inline void GradientSpaceGather<Real>::rasterize(
-    const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0, int j1,
-    const Affine& depthPlane, const Affine& side, const uint32_t* id, Real* depth,
-    uint32_t* ids) const {
+inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
+                                                 const std::array<Real, 4>& box, int j0, int j1,
+                                                 const Affine& depthPlane, const Affine& side,
+                                                 const uint32_t* id, Real* depth,
+                                                 uint32_t* ids) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   const auto [amin, amax, bmin, bmax] = box;
