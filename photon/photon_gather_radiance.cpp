@@ -114,6 +114,20 @@ __m128 runRadiance(const View& l, uint32_t tri, uint32_t partner, const uint32_t
   return _mm_mul_ps(l.albedoOverPi, run.total());
 }
 
+// The first sample from `a` on that is not a miss, eight at a time: the
+// misses (a third of the samples at 2113 in the Cornell box, in runs) then
+// cost one unpredictable branch a run instead of one each.
+size_t pastMisses(const uint32_t* hit, size_t a, size_t n) {
+  const __m256i none = _mm256_set1_epi32(static_cast<int>(kNoTriangle));
+  for (; a + 8 <= n; a += 8) {
+    const __m256i ids = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(hit + a));
+    const int miss = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ids, none)));
+    if (miss != 0xFF) return a + static_cast<size_t>(__builtin_ctz(~static_cast<unsigned>(miss)));
+  }
+  while (a < n && hit[a] == kNoTriangle) ++a;
+  return a;
+}
+
 Color toColor(__m128 c) {
   alignas(16) float lanes[4];
   _mm_store_ps(lanes, c);
@@ -132,6 +146,10 @@ Color runRadiance(const View& g, uint32_t tri, uint32_t partner, const uint32_t*
   for (end = a; end < n && (hit[end] == tri || hit[end] == partner); ++end)
     if (g.res != 0) run += w[end] * RadianceLookup::irradiance(g, uv[end].x, uv[end].y, h[end]);
   return g.albedoOverPi * run;
+}
+size_t pastMisses(const uint32_t* hit, size_t a, size_t n) {
+  while (a < n && hit[a] == kNoTriangle) ++a;
+  return a;
 }
 Color toColor(const Color& c) {
   return c;
@@ -179,7 +197,7 @@ Color PhotonMapRadiance::irradiance(const GatherFrame& frame, const SampleSet& s
   for (size_t a = 0; a < n;) {
     const uint32_t tri = hitTriangle[a];
     if (tri == kNoTriangle) {
-      ++a;
+      a = pastMisses(hitTriangle, a, n);
       continue;
     }
     // One view per chart: both halves of a parallelogram are stamped under the first.
