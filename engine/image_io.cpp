@@ -12,8 +12,13 @@ std::string temporaryPathFor(const std::string& path) {
   // Same directory (rename must not cross file systems), same extension (OIIO
   // picks the format by it), hidden, and unique per process.
   const std::filesystem::path p(path);
-  const std::string name =
-      "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
+  // (Appended piece by piece: GCC 12 warns falsely, -Wrestrict, on a chain
+  // of operator+ that starts from a literal.)
+  std::string name = ".";
+  name += p.stem().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += p.extension().string();
   return (p.parent_path() / name).string();
 }
 
