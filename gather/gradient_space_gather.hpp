@@ -39,6 +39,9 @@ class GradientSpaceGather final : public Gather {
   // Polygons projected per gather point, and how many of them are merged quads.
   size_t polygonCount() const { return polygons_.size(); }
   size_t quadCount() const;
+  // Lines of the vertical (0) and horizontal (1) family as rasterised: the
+  // set's own, or one regrouped vertical family (and none horizontal).
+  int lineCount(int family) const { return families_[family].lines; }
 
  private:
   using V3 = glm::vec<3, Real>;

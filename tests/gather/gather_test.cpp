@@ -148,6 +148,17 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
   EXPECT_LE(rayMisses, 2u);  // Embree is not watertight on shared edges
 }
 
+TEST_F(CornellGather, DomeIsRegroupedOnlyWhereItAddsFewLines) {
+  // At 145 (n = 9) the two families' 17 + 14 lines become 37 vertical ones
+  // (at most a quarter more); at 365 (n = 14) 27 + 24 would become 71.
+  const GradientSpaceGather<float> small(*scene_, sampleSetFromSpec("geodesic:145"));
+  EXPECT_EQ(small.lineCount(0), 37);
+  EXPECT_EQ(small.lineCount(1), 0);
+  const GradientSpaceGather<float> larger(*scene_, sampleSetFromSpec("geodesic:365"));
+  EXPECT_EQ(larger.lineCount(0), 27);
+  EXPECT_EQ(larger.lineCount(1), 24);
+}
+
 TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   // The same dome with every line marked uneven must see exactly the same:
   // at 8321 (lines of up to 65 samples, too long for spans) each line's run
