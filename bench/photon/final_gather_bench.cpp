@@ -5,7 +5,8 @@
 // cost no more than the visibility, and that projection be >= 10x faster than rays at 2113 samples
 // with lookups: the ratios of the medians over repetitions are printed at the end. The machine is
 // shared and swings in speed: interleave the repetitions, so that every ratio compares runs from
-// the same stretch of time.
+// the same stretch of time. BM_VisibilityAndLookupApart times the two one
+// after the other in each iteration, for a ratio from the same moments.
 //   final_gather_bench --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
 //                      --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -110,6 +111,40 @@ void BM_WithLookup(benchmark::State& state, const char* method) {
   benchmark::DoNotOptimize(sum);
 }
 
+// The projection gather and the lookup after it, each timed on its own in
+// the same iterations: their ratio then compares the same stretch of the
+// machine (the difference of two benchmarks above swings with it).
+void BM_VisibilityAndLookupApart(benchmark::State& state) {
+  enableFlushToZero();
+  World& w = World::get();
+  const auto set = samples(state);
+  const auto gather = makeGather("projection", *w.embree, set);
+  const PhotonMapRadiance radiance(w.integrator->radianceLookup());
+  GatherContext ctx;
+  Rng rng(0, RngDomain::Test, 0);
+  Color sum(0.0f);
+  using Clock = std::chrono::steady_clock;
+  Clock::duration visibility{}, lookup{};
+  size_t iterations = 0;
+  for (auto _ : state) {
+    const GatherFrame& f = w.frames[iterations++ % kPoints];
+    const auto t0 = Clock::now();
+    gather->gather(f, ctx);
+    const auto t1 = Clock::now();
+    sum += radiance.irradiance(f, *set, ctx.hits, rng);
+    const auto t2 = Clock::now();
+    visibility += t1 - t0;
+    lookup += t2 - t1;
+  }
+  benchmark::DoNotOptimize(sum);
+  if (iterations == 0) return;
+  const auto us = [&](Clock::duration d) {
+    return std::chrono::duration<double, std::micro>(d).count() / double(iterations);
+  };
+  g_us[{"apart: visibility", int(state.range(0))}].push_back(us(visibility));
+  g_us[{"apart: lookup", int(state.range(0))}].push_back(us(lookup));
+}
+
 void counts(benchmark::internal::Benchmark* b) {
   for (int c : {145, 2113}) b->Arg(c);
   b->Unit(benchmark::kMicrosecond);
@@ -119,6 +154,7 @@ BENCHMARK_CAPTURE(BM_Visibility, projection, "projection")->Apply(counts);
 BENCHMARK_CAPTURE(BM_Visibility, rays, "rays")->Apply(counts);
 BENCHMARK_CAPTURE(BM_WithLookup, projection, "projection")->Apply(counts);
 BENCHMARK_CAPTURE(BM_WithLookup, rays, "rays")->Apply(counts);
+BENCHMARK(BM_VisibilityAndLookupApart)->Apply(counts);
 
 using bench::median;
 
@@ -141,6 +177,15 @@ int main(int argc, char** argv) {
         "%4d samples: projection %.2f, rays %.2f; with lookups %.2f, %.2f; lookup %.2f "
         "(lookup / projection %.2f); speedup %.1fx visibility, %.1fx with lookups\n",
         count, p, r, pl, rl, pl - p, (pl - p) / p, r / p, rl / pl);
+  }
+  for (int count : {145, 2113}) {
+    const double v = median(g_us[{"apart: visibility", count}]),
+                 l = median(g_us[{"apart: lookup", count}]);
+    if (v > 0.0 && l > 0.0)
+      std::printf(
+          "%4d samples, timed apart in the same iterations: projection %.2f, lookup %.2f "
+          "(lookup / projection %.2f)\n",
+          count, v, l, l / v);
   }
   return 0;
 }
