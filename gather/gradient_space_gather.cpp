@@ -586,8 +586,9 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
   const int lines = fam.lines;
   const auto [amin, amax, bmin, bmax] = box;
   // Of the lines crossed, the dome's hold samples only where |b| <= |a|:
-  // skip the lines nearer to a = 0 than the polygon is to b = 0 (not worth
-  // its cost on short lines, whose spans skip them anyway).
+  // skip the lines nearer to a = 0 than the polygon is to b = 0 (not on
+  // short lines: their spans are cheaper than the two extra line searches,
+  // 3-6% faster from 365 to 2113 without them).
   int ranges[2][2] = {{j0, j1}, {j1, j1}};
   if (fam.alongWithinPosition && !fam.shortLines) {
     const Real gap = (bmin > Real(0)   ? bmin
