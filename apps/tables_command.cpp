@@ -53,7 +53,7 @@ Command addTablesCommand(CLI::App& app) {
                   "Table 1: gather points per side of the frame (default 128)")
       ->check(CLI::Range(4, 4096));
   cmd->add_option("--gather", args->tables.table1Gather,
-                  "Table 1's gather: auto (projection where it takes the set, else rays), "
+                  "Table 1's gather: auto (the projection gather, which takes every set), "
                   "projection or rays")
       ->check(CLI::IsMember({"auto", "projection", "rays"}));
   cmd->add_option("--points", args->tables.table2Points,

@@ -104,9 +104,11 @@ Real clampTo(Real x, Real bound) {  // also maps NaN to -bound
   return x > -bound ? (x < bound ? x : bound) : -bound;
 }
 
-template <typename Real>
-Real slack(Real x) {
-  return kEdgeSlack<Real> * (Real(1) + std::abs(x));
+// The edge slack at x, relative to |x| and absolute near 0; x is a Real or
+// kBlock lanes of one.
+template <typename Real, typename T>
+T slack(const T& x) {
+  return kEdgeSlack<Real> * (Real(1) + (x < Real(0) ? -x : x));
 }
 
 }  // namespace
@@ -152,8 +154,8 @@ struct GradientSpaceGather<Real>::Edges {
     count = nv;
     const V ea = a0 < a1 ? a0 : a1, eb = a0 < a1 ? a1 : a0;
     const V fa = b0 < b1 ? b0 : b1, fb = b0 < b1 ? b1 : b0;
-    store(from, ea - kEdgeSlack<Real> * (Real(1) + (ea < Real(0) ? -ea : ea)));
-    store(to, eb + kEdgeSlack<Real> * (Real(1) + (eb < Real(0) ? -eb : eb)));
+    store(from, ea - slack<Real>(ea));
+    store(to, eb + slack<Real>(eb));
     store(min, fa);
     store(max, fb);
     const V da = a1 - a0;
@@ -194,9 +196,8 @@ struct GradientSpaceGather<Real>::Edges {
       }
     }
     ok = lo <= hi;
-    const V absLo = lo < Real(0) ? -lo : lo, absHi = hi < Real(0) ? -hi : hi;
-    l = lo - kEdgeSlack<Real> * (Real(1) + absLo);
-    h = hi + kEdgeSlack<Real> * (Real(1) + absHi);
+    l = lo - slack<Real>(lo);
+    h = hi + slack<Real>(hi);
   }
 };
 
@@ -566,8 +567,8 @@ inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const
       return false;
   }
   // Lines within the polygon's a-range (and a hair beyond it).
-  const Real lowA = amin - slack(amin);
-  const Real highA = amax + slack(amax);
+  const Real lowA = amin - slack<Real>(amin);
+  const Real highA = amax + slack<Real>(amax);
   j0 = lineAtOrAbove(lowA);
   j1 = lineAtOrAbove(highA);
   j1 += position[size_t(j1)] <= highA;  // (padded with +max past the last line)
@@ -689,8 +690,10 @@ void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int 
   const BinGrid& g = bins_;
   const auto [umin, umax, vmin, vmax] = extent(u, v, nv);
   // Twice the slack: a bin's edge is computed with rounding too.
-  const int c0 = g.binOf(umin - Real(2) * slack(umin)), c1 = g.binOf(umax + Real(2) * slack(umax));
-  const int r0 = g.binOf(vmin - Real(2) * slack(vmin)), r1 = g.binOf(vmax + Real(2) * slack(vmax));
+  const int c0 = g.binOf(umin - Real(2) * slack<Real>(umin)),
+            c1 = g.binOf(umax + Real(2) * slack<Real>(umax));
+  const int r0 = g.binOf(vmin - Real(2) * slack<Real>(vmin)),
+            r1 = g.binOf(vmax + Real(2) * slack<Real>(vmax));
   const Edges edges(u, v, nv);
   const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
   const U32 a = U32{} + id[0], b = U32{} + id[1];

@@ -202,9 +202,9 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   if (kind == "geodesic") {
     // order=bins drops the line structure: the same samples and weights,
     // sampled through the projection's 2D bin grid, to measure what the
-    // lines buy. Lines are the default: on the Cornell box (gather_bench,
-    // interleaved) 3.5 us against the grid's 3.7 at 145, 4.4 against 5.4 at
-    // 365, and further ahead above.
+    // lines buy. Lines are the default: on the Cornell box (gather_bench
+    // Scheme/*, interleaved) they take 0.86-0.88 of Poisson's time at 145
+    // against the grid's 0.96-0.99, and further ahead above.
     const SpecArgs a = parseArgs(spec, args, {"n", "a", "weights", "order"});
     const std::string order = a.options.count("order") ? a.options.at("order") : "lines";
     if (order != "lines" && order != "bins") bad(spec, "order must be lines or bins");

@@ -45,20 +45,12 @@ double channelMean(const Color& c) {
   return (double(c.r) + double(c.g) + double(c.b)) / 3.0;
 }
 
-// The projection gather where it takes the set, else the ray gather (the
-// projection refuses unordered sets until its bin-grid path is in; both see
-// the same triangles along the same directions, so E is the same).
+// Table 1's gather: rays, or the projection ("auto" too: it takes every
+// set; both see the same triangles along the same directions, so E is the
+// same).
 std::unique_ptr<Gather> gatherFor(const std::string& choice, const EmbreeScene& embree,
-                                  const std::shared_ptr<const SampleSet>& set,
-                                  std::string* refused = nullptr) {
-  if (choice == "rays") return makeGather("rays", embree, set);
-  try {
-    return makeGather("projection", embree, set);
-  } catch (const InternalError& e) {
-    if (refused) *refused = e.what();
-    if (choice == "projection") return nullptr;
-    return makeGather("rays", embree, set);
-  }
+                                  const std::shared_ptr<const SampleSet>& set) {
+  return makeGather(choice == "rays" ? "rays" : "projection", embree, set);
 }
 
 // Intensity as a PNG grey level I / 2 (so that the exact frame is mid-grey
@@ -134,11 +126,6 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       row.set = set->name();
       row.actualSamples = int(set->size());
       const auto gather = gatherFor(opt.table1Gather, embree, set);
-      if (!gather) {
-        row.missing = "the projection gather refuses this set";
-        report.rows.push_back(row);
-        continue;
-      }
       row.gather = std::string(gather->name());
       Image image(res, res);
       double sum = 0.0, sumSq = 0.0, resSum = 0.0, resSq = 0.0;
@@ -221,22 +208,21 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
     int count;
     std::shared_ptr<const SampleSet> set;
     std::unique_ptr<Gather> projection, rays;
-    std::string refused;
     double best[2] = {INFINITY, INFINITY};
   };
   std::vector<Entry> entries;
   for (const Scheme& sc : schemes)
     for (int count : opt.table2Counts) {
-      Entry e{&sc, count, sampleSetFromSpec(sc.spec(count, opt)), nullptr, nullptr, {}};
-      e.projection = gatherFor("projection", embree, e.set, &e.refused);
-      e.rays = makeGather("rays", embree, e.set);
-      if (e.projection) timeOnce(*e.projection);  // warm up
+      const auto set = sampleSetFromSpec(sc.spec(count, opt));
+      Entry e{&sc, count, set, makeGather("projection", embree, set),
+              makeGather("rays", embree, set)};
+      timeOnce(*e.projection);  // warm up
       timeOnce(*e.rays);
       entries.push_back(std::move(e));
     }
   for (int r = 0; r < std::max(1, opt.table2Repeats); ++r)
     for (Entry& e : entries) {
-      if (e.projection) e.best[0] = std::min(e.best[0], timeOnce(*e.projection));
+      e.best[0] = std::min(e.best[0], timeOnce(*e.projection));
       e.best[1] = std::min(e.best[1], timeOnce(*e.rays));
     }
   for (const Entry& e : entries)
@@ -249,12 +235,7 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
       row.actualSamples = int(e.set->size());
       row.set = e.set->name();
       row.gather = k == 0 ? "projection" : "rays";
-      if (k == 0 && !e.projection)
-        row.missing =
-            "the projection gather refuses unordered sets (its bin-grid path is not in yet): " +
-            e.refused;
-      else
-        row.msPerPoint = 1e3 * e.best[k] / double(frames.size());
+      row.msPerPoint = 1e3 * e.best[k] / double(frames.size());
       report.rows.push_back(row);
     }
 }

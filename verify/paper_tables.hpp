@@ -26,7 +26,7 @@ struct PaperTablesOptions {
   std::vector<int> table1Counts = {145, 365, 1301, 2113};
   std::vector<int> table2Counts = {145, 685, 1301, 2113};
   int resolution = 128;  // Table 1: resolution^2 pixel centres of figure6.json's camera
-  // Table 1's gather: "auto" (projection where it takes the set, else rays),
+  // Table 1's gather: "auto" (the projection, which takes every set),
   // "projection" or "rays". Both see the same triangles, so the figures agree.
   std::string table1Gather = "auto";
   size_t table2Points = 4000;  // Table 2: random Cornell-box surface points

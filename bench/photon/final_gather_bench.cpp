@@ -91,52 +91,53 @@ void BM_Visibility(benchmark::State& state, const char* method) {
   });
 }
 
-// The gather and then the photon Lo sum over its hits, as the renderer does
-// them (the hits still in cache): the lookup's cost is this minus the
-// visibility alone.
-void BM_WithLookup(benchmark::State& state, const char* method) {
-  enableFlushToZero();
-  World& w = World::get();
-  const auto set = samples(state);
-  const auto gather = makeGather(method, *w.embree, set);
-  const PhotonMapRadiance radiance(w.integrator->radianceLookup());
+// A gather at a point and then the photon Lo sum over its hits, as the
+// renderer does them (the hits still in cache).
+struct GatherThenLookup {
+  std::shared_ptr<const SampleSet> set;
+  std::unique_ptr<Gather> gather;
+  PhotonMapRadiance radiance{World::get().integrator->radianceLookup()};
   GatherContext ctx;
-  Rng rng(0, RngDomain::Test, 0);
-  Color sum(0.0f);
-  timed(state, std::string(method) + "+lookup", [&](size_t i) {
-    const GatherFrame& f = w.frames[i % kPoints];
+  Rng rng{0, RngDomain::Test, 0};
+  Color sum{0.0f};
+
+  GatherThenLookup(const benchmark::State& state, const char* method)
+      : set(samples(state)), gather(makeGather(method, *World::get().embree, set)) {
+    enableFlushToZero();
+  }
+  const GatherFrame& visibility(size_t i) {
+    const GatherFrame& f = World::get().frames[i % kPoints];
     gather->gather(f, ctx);
-    sum += radiance.irradiance(f, *set, ctx.hits, rng);
-  });
-  benchmark::DoNotOptimize(sum);
+    return f;
+  }
+  void lookup(const GatherFrame& f) { sum += radiance.irradiance(f, *set, ctx.hits, rng); }
+};
+
+// The lookup's cost is this minus the visibility alone.
+void BM_WithLookup(benchmark::State& state, const char* method) {
+  GatherThenLookup g(state, method);
+  timed(state, std::string(method) + "+lookup", [&](size_t i) { g.lookup(g.visibility(i)); });
+  benchmark::DoNotOptimize(g.sum);
 }
 
 // The projection gather and the lookup after it, each timed on its own in
 // the same iterations: their ratio then compares the same stretch of the
 // machine (the difference of two benchmarks above swings with it).
 void BM_VisibilityAndLookupApart(benchmark::State& state) {
-  enableFlushToZero();
-  World& w = World::get();
-  const auto set = samples(state);
-  const auto gather = makeGather("projection", *w.embree, set);
-  const PhotonMapRadiance radiance(w.integrator->radianceLookup());
-  GatherContext ctx;
-  Rng rng(0, RngDomain::Test, 0);
-  Color sum(0.0f);
+  GatherThenLookup g(state, "projection");
   using Clock = std::chrono::steady_clock;
   Clock::duration visibility{}, lookup{};
   size_t iterations = 0;
   for (auto _ : state) {
-    const GatherFrame& f = w.frames[iterations++ % kPoints];
     const auto t0 = Clock::now();
-    gather->gather(f, ctx);
+    const GatherFrame& f = g.visibility(iterations++);
     const auto t1 = Clock::now();
-    sum += radiance.irradiance(f, *set, ctx.hits, rng);
+    g.lookup(f);
     const auto t2 = Clock::now();
     visibility += t1 - t0;
     lookup += t2 - t1;
   }
-  benchmark::DoNotOptimize(sum);
+  benchmark::DoNotOptimize(g.sum);
   if (iterations == 0) return;
   const auto us = [&](Clock::duration d) {
     return std::chrono::duration<double, std::micro>(d).count() / double(iterations);

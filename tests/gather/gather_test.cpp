@@ -62,7 +62,6 @@ class CornellGather : public ::testing::Test {
                                        2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
     return frames;
   }
-  static void expectUnevenCopySeesTheSame(const std::shared_ptr<const SampleSet>& even);
   static Scene* scene_;
   static EmbreeScene* embree_;
 };
@@ -163,10 +162,7 @@ TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   // The same dome with every line marked uneven must see exactly the same:
   // at 8321 (lines of up to 65 samples, too long for spans) each line's run
   // by index arithmetic against the run found by binary search.
-  expectUnevenCopySeesTheSame(sampleSetFromSpec("geodesic:8321"));
-}
-
-void CornellGather::expectUnevenCopySeesTheSame(const std::shared_ptr<const SampleSet>& even) {
+  const auto even = sampleSetFromSpec("geodesic:8321");
   SampleSet::Desc desc;
   desc.name = "uneven copy";
   desc.positions = even->positions();
