@@ -9,9 +9,12 @@ cd "$(dirname "$0")"
 mode="${1:-render}"
 case "$mode" in render|test) ;; *) echo "usage: $0 render|test" >&2; exit 2;; esac
 
+# openimageio-tools: Debian's OpenImageIO CMake config checks that its programs
+# (/usr/bin/iconvert, oiiotool, ...) exist, and libopenimageio-dev does not
+# depend on it. .ci/check-packages catches the next such miss.
 packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
-          libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libgtest-dev
-          libbenchmark-dev)
+          openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+          libgtest-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
