@@ -26,12 +26,21 @@ struct GatherHits {
   std::vector<float> height;
 };
 
+// What one gather did, so a user can see why a scene is fast or slow: the
+// projection's hierarchy nodes tested, polygons projected (clipped, set up
+// and rasterised) and samples written (depth tests won). The ray gather
+// reports none of them (zeros).
+struct GatherWork {
+  uint64_t nodesVisited = 0, polygonsProjected = 0, samplesWritten = 0;
+};
+
 // Per-thread state of the gathers: the hits of the last gather plus scratch,
 // so that a gather allocates nothing after its first call on a context.
 // Never share one between threads.
 class GatherContext {
  public:
   GatherHits hits;
+  GatherWork work;  // of the last gather (reset by every gather)
 
   // Scratch of the gather implementations.
   template <typename Real>
