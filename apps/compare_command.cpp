@@ -56,6 +56,12 @@ void printComparison(const GatherComparison& c, const std::string& radianceName)
     std::printf("irradiance relative difference, %s:  mean %.3g  p99 %.3g  max %.3g\n",
                 radianceName.c_str(), c.radiance->mean, c.radiance->p99, c.radiance->max);
   std::printf("non-finite   %llu\n", static_cast<unsigned long long>(c.nonFinite));
+  const double perPoint = c.points ? 1.0 / double(c.points) : 0.0;
+  std::printf(
+      "projection work per point   nodes visited %.1f   polygons projected %.1f   "
+      "samples written %.1f  (scene: %zu triangles)\n",
+      double(c.work.nodesVisited) * perPoint, double(c.work.polygonsProjected) * perPoint,
+      double(c.work.samplesWritten) * perPoint, c.triangles);
   std::printf(
       "us per point (one thread)   projection %8.2f   rays %8.2f   speedup %6.2fx  (visibility)\n",
       c.usProjection, c.usRays, c.speedup());

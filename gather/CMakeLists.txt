@@ -7,6 +7,8 @@ add_library(gspm_gather
   gather_comparison.cpp
   geodesic_dome.cpp
   gradient_space_gather.cpp
+  polygon_hierarchy.cpp
+  polygon_soup.cpp
   hit_radiance.cpp
   lambert.cpp
   random_sets.cpp

@@ -89,6 +89,7 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
 
   GatherComparison out;
   out.scene = scene.sourcePath;
+  out.triangles = scene.triangleCount();
   out.samples = set.name();
   out.points = points.size();
 
@@ -103,6 +104,9 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
   for (size_t i = 0; i < points.size(); ++i) {
     projection->gather(frames[i], pc);
     rays->gather(frames[i], rc);
+    out.work.nodesVisited += pc.work.nodesVisited;
+    out.work.polygonsProjected += pc.work.polygonsProjected;
+    out.work.samplesWritten += pc.work.samplesWritten;
     for (size_t s = 0; s < set.size(); ++s) {
       out.samplesDiffering += pc.hits.triangle[s] != rc.hits.triangle[s];
       for (const GatherContext* c : {&pc, &rc})
@@ -156,12 +160,18 @@ nlohmann::json toJson(const GatherComparison& c) {
   j["scene"] = c.scene;
   j["samples"] = c.samples;
   j["points"] = c.points;
+  j["triangles"] = c.triangles;
   j["agreement"] = c.agreement;
   j["irradiance_rel_diff"] = diff(c.radiance ? *c.radiance : c.emission);
   j["irradiance_rel_diff_emission_only"] = diff(c.emission);
   j["radiance"] = c.radiance ? "supplied" : "emission-only";
   j["us_per_point"] = {{"projection", c.usProjection}, {"rays", c.usRays}};
   j["speedup"] = c.speedup();
+  const double perPoint = c.points ? 1.0 / double(c.points) : 0.0;
+  j["projection_work_per_point"] = {
+      {"nodes_visited", double(c.work.nodesVisited) * perPoint},
+      {"polygons_projected", double(c.work.polygonsProjected) * perPoint},
+      {"samples_written", double(c.work.samplesWritten) * perPoint}};
   j["us_per_point_with_radiance"] = {{"projection", c.usProjectionWithRadiance},
                                      {"rays", c.usRaysWithRadiance}};
   j["speedup_with_radiance"] = c.speedupWithRadiance();

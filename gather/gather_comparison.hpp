@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/embree_scene.hpp"
+#include "gather/gather.hpp"
 #include "gather/hit_radiance.hpp"
 #include "gather/sample_set.hpp"
 
@@ -41,12 +42,13 @@ struct GatherComparisonOptions {
 
 struct GatherComparison {
   std::string scene, samples;
-  size_t points = 0;
+  size_t points = 0, triangles = 0;
   uint64_t samplesCompared = 0, samplesDiffering = 0;
   double agreement = 1.0;       // fraction of samples with the same triangle (misses included)
   RelativeDifference emission;  // irradiance with emission-only radiance
   std::optional<RelativeDifference> radiance;  // with options.radiance
   uint64_t nonFinite = 0;                      // NaN or Inf in any hit height or E (must be 0)
+  GatherWork work;  // the projection's, summed over the points (the comparison pass)
   // Single-threaded, microseconds per gather point.
   double usProjection = 0.0, usRays = 0.0;                          // visibility only
   double usProjectionWithRadiance = 0.0, usRaysWithRadiance = 0.0;  // visibility + E

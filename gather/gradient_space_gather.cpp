@@ -1,7 +1,5 @@
 #include "gather/gradient_space_gather.hpp"
 
-#include <immintrin.h>
-
 #include <algorithm>
 #include <array>
 #include <climits>
@@ -13,7 +11,9 @@
 #include <tuple>
 
 #include "engine/error.hpp"
+#include "gather/sample_coverage.hpp"
 #include "gather/sample_window_clip.hpp"
+#include "gather/simd_lanes.hpp"
 
 namespace gspm {
 
@@ -31,12 +31,15 @@ constexpr Real kTinyOffset = Real(1e-30);
 template <typename Real>
 constexpr Real kEdgeSlack = Real(16) * std::numeric_limits<Real>::epsilon();
 
-// Two triangles merge into a quad only if the fourth vertex lies this close
-// to the first triangle's plane, relative to the quad's size.
-constexpr double kCoplanarTolerance = 1e-6;
-
-// Lines (or samples) processed together (one AVX register of floats).
-constexpr int kBlock = 8;
+using simd::F32;
+using simd::I32;
+using simd::kBlock;
+using simd::laneBits;
+using simd::Lanes;
+using simd::load;
+using simd::mask32;
+using simd::store;
+using simd::U32;
 
 // The longest line for which a family is sampled span by span (Family::
 // shortLines): up to it, testing every sample of the lines crossed beats
@@ -44,60 +47,9 @@ constexpr int kBlock = 8;
 // 33 samples at 2113, and Sillion & Puech's up to 46 all gain).
 constexpr uint32_t kShortLine = 64;
 
-// kBlock lanes of Real and of a same-width integer (GCC/Clang vector extensions).
-template <typename Real>
-struct Lanes;
-template <>
-struct Lanes<float> {
-  typedef float V __attribute__((vector_size(kBlock * sizeof(float))));
-  typedef int32_t I __attribute__((vector_size(kBlock * sizeof(int32_t))));
-  static V lanes() { return V{0, 1, 2, 3, 4, 5, 6, 7}; }
-};
-template <>
-struct Lanes<double> {
-  typedef double V __attribute__((vector_size(kBlock * sizeof(double))));
-  typedef int64_t I __attribute__((vector_size(kBlock * sizeof(int64_t))));
-  static V lanes() { return V{0, 1, 2, 3, 4, 5, 6, 7}; }
-};
-typedef int32_t I32 __attribute__((vector_size(kBlock * sizeof(int32_t))));
-typedef uint32_t U32 __attribute__((vector_size(kBlock * sizeof(uint32_t))));
-typedef float F32 __attribute__((vector_size(kBlock * sizeof(float))));
-
-template <typename T>
-T load(const void* p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <typename T>
-void store(void* p, const T& v) {
-  std::memcpy(p, &v, sizeof v);
-}
-template <typename I>
-I32 mask32(const I& m) {
-  if constexpr (sizeof(I) == sizeof(I32))
-    return m;
-  else
-    return __builtin_convertvector(m, I32);
-}
-
-// Bit q set where lane q of the mask is true (one instruction with AVX;
-// built without it, -DGSPM_GATHER_X86_64_V3=OFF, a loop over the lanes).
-template <typename I>
-unsigned laneBits(const I& m) {
-#if defined(__AVX__)
-  if constexpr (sizeof(I) == 32 && sizeof(m[0]) == 4) {
-    __m256i x;
-    std::memcpy(&x, &m, sizeof x);
-    return unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(x)));
-  } else
-#endif
-  {
-    unsigned bits = 0u;
-    for (int q = 0; q < kBlock; ++q) bits |= unsigned(m[q] != 0) << q;
-    return bits;
-  }
-}
+// Scenes of at most this many polygons are projected whole at every point:
+// a hierarchy over them would remove less work than its walk costs.
+constexpr size_t kFlatPolygons = 64;
 
 template <typename Real>
 Real clampTo(Real x, Real bound) {  // also maps NaN to -bound
@@ -209,7 +161,8 @@ namespace {
 // sBase + sB * along >= 0 (its side of a quad's diagonal), else idB.
 template <typename Real, typename Int>
 inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Real sB, uint32_t idA,
-                         uint32_t idB, const Real* along, Real* depth, uint32_t* ids) {
+                         uint32_t idB, const Real* along, Real* depth, uint32_t* ids,
+                         uint64_t& written) {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
@@ -219,6 +172,7 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
     const V w = base + bCoef * al;
     const V d = load<V>(depth + i);
     const I nearer = (w > d) & (lanes <= iEnd - i);
+    written += unsigned(__builtin_popcount(laneBits(nearer)));
     store(depth + i, nearer ? w : d);
     const I32 sideA = mask32((sBase + sB * al) >= Real(0));
     const U32 old = load<U32>(ids + i);
@@ -234,7 +188,8 @@ template <typename Real, typename Int>
 inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
                           typename Lanes<Real>::V h, typename Lanes<Real>::V base, Real bCoef,
                           typename Lanes<Real>::V sBase, Real sB, uint32_t idA, uint32_t idB,
-                          const Real* along, const int32_t* lineOf, Real* depth, uint32_t* ids) {
+                          const Real* along, const int32_t* lineOf, Real* depth, uint32_t* ids,
+                          uint64_t& written) {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
@@ -248,6 +203,7 @@ inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
     const I nearer = (al >= __builtin_shuffle(l, lane)) & (al <= __builtin_shuffle(h, lane)) &
                      (w > d) & (lanes <= iEnd - i);
     const I32 sideA = mask32((__builtin_shuffle(sBase, lane) + sB * al) >= Real(0));
+    written += unsigned(__builtin_popcount(laneBits(nearer)));
     // (Blends and whole stores: AVX2's masked stores measured slower here.)
     store(depth + i, nearer ? w : d);
     store(ids + i, mask32(nearer) ? (sideA ? a : b) : load<U32>(ids + i));
@@ -265,6 +221,15 @@ inline std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
     e[3] = std::max(e[3], b[k]);
   }
   return e;
+}
+
+// A rectangle widened by twice the edge slack: it holds every sample a
+// polygon with that rectangle may take.
+template <typename Real>
+inline std::array<Real, 4> widened(const std::array<Real, 4>& e) {
+  const Real pad = Real(2) * kEdgeSlack<Real>;
+  return {e[0] - pad * (Real(1) + std::abs(e[0])), e[1] + pad * (Real(1) + std::abs(e[1])),
+          e[2] - pad * (Real(1) + std::abs(e[2])), e[3] + pad * (Real(1) + std::abs(e[3]))};
 }
 
 // The first of a line's count sorted along-coordinates x that is >= key
@@ -345,7 +310,8 @@ std::optional<LineFamily> oneVerticalFamily(const SampleSet& set, std::vector<ui
 
 template <typename Real>
 GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
-                                               std::shared_ptr<const SampleSet> samplesIn)
+                                               std::shared_ptr<const SampleSet> samplesIn,
+                                               bool cull)
     : Gather(std::move(samplesIn)) {
   const SampleSet& set = samples();
   wide_ = widenedWindow(Real(set.window()));
@@ -446,99 +412,55 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     }
   }
 
-  // Distinct vertex positions, and the valid triangles on them.
-  struct Tri {
-    uint32_t v[3];
-    Vec3 normal;
-    uint32_t id;
-  };
-  std::vector<Tri> tris;
-  std::map<std::tuple<float, float, float>, uint32_t> vertexIndex;
-  std::vector<Vec3> verts;
-  auto vertexOf = [&](const Vec3& p) {
-    const auto [it, inserted] = vertexIndex.try_emplace({p.x, p.y, p.z}, uint32_t(verts.size()));
-    if (inserted) verts.push_back(p);
-    return it->second;
-  };
-  tris.reserve(scene.triangleCount());
-  for (uint32_t i = 0; i < scene.triangleCount(); ++i) {
-    const Vec3 a = scene.vertex(i, 0), b = scene.vertex(i, 1), c = scene.vertex(i, 2);
-    // Zero-area and non-finite triangles can be hit by neither gather.
-    if (!(scene.triangleArea[i] > 0.0f) || !isFinite(a) || !isFinite(b) || !isFinite(c)) continue;
-    // The plane's normal as Embree forms it, so that a plane through o gives
-    // c = 0 exactly in both gathers (o on a wall's plane: the wall is edge-on).
-    const glm::dvec3 da(a), db(b), dc(c);
-    const Vec3 normal(glm::cross(db - da, dc - da));
-    if (!(glm::length(normal) > 0.0f) || !isFinite(normal)) continue;
-    tris.push_back(Tri{{vertexOf(a), vertexOf(b), vertexOf(c)}, normal, i});
-  }
-
-  // Merge pairs sharing an edge (greedily, in scene order) where the fourth
-  // vertex is on the first triangle's plane and the quad is strictly convex:
-  // its diagonals P-Q and R_A-R_B cross.
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<uint32_t>> byEdge;
-  for (uint32_t t = 0; t < tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t p = tris[t].v[k], q = tris[t].v[(k + 1) % 3];
-      byEdge[{std::min(p, q), std::max(p, q)}].push_back(t);
-    }
-  std::vector<bool> merged(tris.size(), false);
-  for (uint32_t t = 0; t < tris.size(); ++t) {
-    if (merged[t]) continue;
-    const Tri& A = tris[t];
-    Polygon poly{};
-    poly.normal = V3(A.normal);
-    poly.planeVertex = A.v[0];
-    poly.count = 3;
-    poly.id[0] = poly.id[1] = A.id;
-    for (int k = 0; k < 3; ++k) poly.vertex[k] = A.v[k];
-    merged[t] = true;
-    for (int k = 0; k < 3 && poly.count == 3; ++k) {
-      const uint32_t p = A.v[k], q = A.v[(k + 1) % 3], r = A.v[(k + 2) % 3];
-      for (uint32_t u : byEdge[{std::min(p, q), std::max(p, q)}]) {
-        if (merged[u]) continue;
-        const Tri& B = tris[u];
-        uint32_t s = UINT32_MAX;
-        for (uint32_t w : B.v)
-          if (w != p && w != q) s = w;
-        if (s == UINT32_MAX || s == r) continue;
-        const glm::dvec3 P(verts[p]), Q(verts[q]), RA(verts[r]), RB(verts[s]);
-        const glm::dvec3 n = glm::normalize(glm::cross(Q - P, RA - P));
-        const double size =
-            std::max({glm::length(Q - P), glm::length(RA - P), glm::length(RB - P)});
-        if (!(std::abs(glm::dot(n, RB - P)) <= kCoplanarTolerance * size)) continue;
-        // Opposite sides of the diagonal P-Q, and P, Q on opposite sides of R_A-R_B.
-        const double sideA = glm::dot(n, glm::cross(Q - P, RA - P)),
-                     sideB = glm::dot(n, glm::cross(Q - P, RB - P));
-        const double sideP = glm::dot(n, glm::cross(RB - RA, P - RA)),
-                     sideQ = glm::dot(n, glm::cross(RB - RA, Q - RA));
-        if (!(sideA * sideB < 0.0) || !(sideP * sideQ < 0.0)) continue;
-        poly.vertex[0] = p;
-        poly.vertex[1] = r;
-        poly.vertex[2] = q;
-        poly.vertex[3] = s;
-        poly.id[1] = B.id;
-        poly.count = 4;
-        merged[u] = true;
-        break;
-      }
-    }
-    polygons_.push_back(poly);
-  }
   // The set's index -> the gather's, padded with a valid index.
   if (!order.empty()) {
     inverse_.assign(order.size() + kBlock, 0);
     for (size_t j = 0; j < order.size(); ++j) inverse_[order[j]] = int32_t(j);
   }
-  const size_t padded = (verts.size() + kBlock - 1) / kBlock * kBlock;
-  vx_.assign(padded, Real(0));
-  vy_.assign(padded, Real(0));
-  vz_.assign(padded, Real(0));
-  for (size_t i = 0; i < verts.size(); ++i) {
-    vx_[i] = Real(verts[i].x);
-    vy_[i] = Real(verts[i].y);
-    vz_[i] = Real(verts[i].z);
+
+  // The polygons, in the hierarchy's leaf order where there is one.
+  const std::vector<SoupPolygon> soup = buildPolygonSoup(scene);
+  if (soup.size() > kFlatPolygons) {
+    std::vector<PolygonBox> boxes(soup.size());
+    for (size_t k = 0; k < soup.size(); ++k) {
+      boxes[k] = {soup[k].vertex[0], soup[k].vertex[0]};
+      for (uint32_t j = 1; j < soup[k].count; ++j) {
+        boxes[k].lo = glm::min(boxes[k].lo, soup[k].vertex[j]);
+        boxes[k].hi = glm::max(boxes[k].hi, soup[k].vertex[j]);
+      }
+    }
+    hierarchy_ = PolygonHierarchy(boxes);
   }
+  cull_ = cull && !hierarchy_.nodes().empty();
+  polygons_.reserve(soup.size());
+  for (size_t k = 0; k < soup.size(); ++k) {
+    const SoupPolygon& sp = soup[hierarchy_.nodes().empty() ? k : hierarchy_.order()[k]];
+    Polygon poly{};
+    for (int j = 0; j < 4; ++j) poly.vertex[j] = V3(sp.vertex[j]);
+    poly.normal = V3(sp.normal);
+    poly.planeVertex = sp.planeVertex;
+    poly.id[0] = sp.id[0];
+    poly.id[1] = sp.id[1];
+    poly.count = sp.count;
+    polygons_.push_back(poly);
+  }
+
+  // What the walk asks of the z-buffer, in the gather's own sample order
+  // (also with culling off: small polygons are rasterised through it).
+  if (!hierarchy_.nodes().empty()) {
+    std::vector<Vec2> own(set.size());
+    for (size_t k = 0; k < own.size(); ++k) own[k] = set.positions()[order.empty() ? k : order[k]];
+    coverage_ = std::make_unique<SampleCoverage<Real>>(own);
+  }
+}
+
+template <typename Real>
+GradientSpaceGather<Real>::~GradientSpaceGather() = default;
+
+template <typename Real>
+size_t GradientSpaceGather<Real>::bytes() const {
+  return polygons_.size() * sizeof(Polygon) + hierarchy_.bytes() +
+         hierarchy_.order().size() * sizeof(uint32_t);
 }
 
 template <typename Real>
@@ -581,8 +503,8 @@ template <typename Real>
 inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
                                                  const std::array<Real, 4>& box, int j0, int j1,
                                                  const Affine& depthPlane, const Affine& side,
-                                                 const uint32_t* id, Real* depth,
-                                                 uint32_t* ids) const {
+                                                 const uint32_t* id, Real* depth, uint32_t* ids,
+                                                 uint64_t& written) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
   const auto [amin, amax, bmin, bmax] = box;
@@ -633,7 +555,7 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
         depthTestSpan<Real, Int>(fam.start[size_t(jb)],
                                  fam.start[size_t(jLast)] + Int(fam.last[size_t(jLast)]), jb, l, h,
                                  depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
-                                 side.b, id[0], id[1], along, lineOf_.data(), depth, ids);
+                                 side.b, id[0], id[1], along, lineOf_.data(), depth, ids, written);
         continue;
       }
       const V first = load<V>(fam.first.data() + jb);
@@ -670,7 +592,8 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
         if (i > iEnd) continue;
         const Real pq = p[q];
         depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b,
-                                side.a * pq + side.c, side.b, id[0], id[1], along, depth, ids);
+                                side.a * pq + side.c, side.b, id[0], id[1], along, depth, ids,
+                                written);
       }
     }
   }
@@ -683,8 +606,8 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
 template <typename Real>
 void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int nv,
                                               const Affine& depthPlane, const Affine& side,
-                                              const uint32_t* id, Real* depth,
-                                              uint32_t* ids) const {
+                                              const uint32_t* id, Real* depth, uint32_t* ids,
+                                              uint64_t& written) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const BinGrid& g = bins_;
@@ -707,6 +630,7 @@ void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int 
       const V w = (depthPlane.a * pu + depthPlane.c) + depthPlane.b * pv;
       const V d = load<V>(depth + i);
       const I nearer = ok & (pv >= l) & (pv <= h) & (w > d) & (lanes < Int(end - i));
+      written += unsigned(__builtin_popcount(laneBits(nearer)));
       store(depth + i, nearer ? w : d);
       const I32 sideA = mask32(((side.a * pu + side.c) + side.b * pv) >= Real(0));
       const U32 old = load<U32>(ids + i);
@@ -715,118 +639,282 @@ void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int 
   }
 }
 
+// One gather point: its frame, its buffers and what it has done so far.
+template <typename Real>
+struct GradientSpaceGather<Real>::View {
+  V3 o, t, b, n;
+  V3 columnSum;  // |t_i| + |b_i| + |n_i|: a world axis' largest reach in the frame
+  Real* depth;
+  uint32_t* ids;
+  Real* coverage;  // SampleCoverage's scratch, or null without one
+  GatherWork work;
+};
+
+namespace {
+
+// Node boxes are projected in float from float vertex positions; their
+// corners' rounding is below kBoxRounding times the box's reach from o.
+// (about 8 roundings of float).
+template <typename Real>
+constexpr Real kBoxRounding = Real(1.0 / (1 << 20));
+// A box with a corner this close to the horizon, relative to its reach, is
+// opened rather than projected: its corners' u, v are too uncertain there
+// (beyond 89 degrees, past every set's window).
+template <typename Real>
+constexpr Real kGrazing = Real(64);
+// A projected box's rectangle is widened by this much of (1 + |edge|):
+// its and the polygons' rounding is below 1e-6 (reach / z) (1 + |u|), so
+// below 6.4e-5 (1 + |u|) short of kGrazing.
+template <typename Real>
+constexpr Real kRectMargin = Real(1.0 / 4096);
+// And its nearest depth made nearer by this factor, beyond the rounding of
+// a polygon's w.
+template <typename Real>
+constexpr Real kDepthMargin = Real(1.0 / 4096);
+// A polygon inside the window whose rectangle touches at most this many
+// cells of the coverage grid is rasterised through the grid's few samples
+// rather than by lines.
+constexpr int kSmallPolygonCells = 4;
+
+enum class NodeSight { Hidden, Open, Seen };
+
+}  // namespace
+
+// A polygon's plane m . p = c in the frame as w(u, v) = (m . (u, v, 1)) / c
+// = aU u + aV v + aC, and for a quad its diagonal P-Q: the plane through o,
+// P and Q, oriented to be positive on R_A's side (triangle A).
+template <typename Real>
+inline typename GradientSpaceGather<Real>::Plane GradientSpaceGather<Real>::planeOf(
+    const Polygon& poly, const V3* p, const View& view) const {
+  Plane pl;
+  const V3 d0 = poly.vertex[poly.planeVertex] - view.o;
+  const Real c = glm::dot(poly.normal, d0);
+  pl.ok = std::abs(c) > kTinyOffset<Real>;
+  const Real invC = Real(1) / c;
+  pl.aU = glm::dot(poly.normal, view.t) * invC;
+  pl.aV = glm::dot(poly.normal, view.b) * invC;
+  pl.aC = glm::dot(poly.normal, view.n) * invC;
+  pl.diag = V3(Real(0), Real(0), Real(1));
+  if (poly.count == 4) {
+    pl.diag = glm::cross(p[0], p[2]);
+    if (glm::dot(pl.diag, p[1]) < Real(0)) pl.diag = -pl.diag;
+  }
+  return pl;
+}
+
+template <typename Real>
+bool GradientSpaceGather<Real>::project(const Polygon& poly, View& view) const {
+  const int count = int(poly.count);
+  V3 p[4];
+  bool above = false;
+  for (int k = 0; k < count; ++k) {
+    const V3 d = poly.vertex[k] - view.o;
+    p[k] = V3(d.x * view.t.x + d.y * view.t.y + d.z * view.t.z,
+              d.x * view.b.x + d.y * view.b.y + d.z * view.b.z,
+              d.x * view.n.x + d.y * view.n.y + d.z * view.n.z);
+    above |= p[k].z > Real(0);
+  }
+  if (!above) return false;  // below the horizon
+  const Real wide = wide_;
+
+  // Outcodes against the four window planes: trivial reject and accept.
+  unsigned all = 15u, any = 0u;
+  for (int k = 0; k < count; ++k) {
+    const Real wz = wide * p[k].z;
+    const unsigned code = unsigned(p[k].x > wz) | unsigned(-p[k].x > wz) << 1 |
+                          unsigned(p[k].y > wz) << 2 | unsigned(-p[k].y > wz) << 3;
+    all &= code;
+    any |= code;
+  }
+  if (all) return false;
+
+  // A small polygon inside the window: its few samples through the grid.
+  if (any == 0u && view.coverage) {
+    Real u[4], v[4];
+    bool positive = true;
+    for (int k = 0; k < count; ++k) {
+      positive &= p[k].z > Real(0);
+      const Real invZ = Real(1) / p[k].z;
+      u[k] = p[k].x * invZ;
+      v[k] = p[k].y * invZ;
+    }
+    const std::array<Real, 4> box = widened(extent(u, v, count));
+    const auto range = coverage_->cells(box[0], box[1], box[2], box[3]);
+    if (positive && range.count() <= kSmallPolygonCells) {
+      // Nothing to do unless a sample inside its rectangle is not already
+      // nearer than its nearest vertex.
+      Real zmin = p[0].z;
+      for (int k = 1; k < count; ++k) zmin = std::min(zmin, p[k].z);
+      if (!coverage_->mayBeSeen(view.coverage, range, box[0], box[1], box[2], box[3],
+                                (Real(1) + kDepthMargin<Real>) / zmin))
+        return true;
+      const Plane pl = planeOf(poly, p, view);
+      if (!pl.ok) return false;
+      const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
+      view.work.samplesWritten +=
+          coverage_->rasterizeSmall(view.coverage, range, u, v, count, box.data(), pl.aU, pl.aV,
+                                    pl.aC, side, poly.id, kEdgeSlack<Real>, view.depth, view.ids);
+      return true;
+    }
+  }
+  const Plane pl = planeOf(poly, p, view);
+  if (!pl.ok) return false;
+  const Real aU = pl.aU, aV = pl.aV, aC = pl.aC;
+  const V3 diag = pl.diag;
+
+  V3 clipped[kMaxClippedPolygonVertices];
+  const V3* poly3 = p;
+  int nv = count;
+  if (any) {
+    nv = clipToSampleWindow(p, count, wide, clipped, any);
+    if (nv < 3) return false;
+    poly3 = clipped;
+  }
+  Real u[kMaxClippedPolygonVertices] = {}, v[kMaxClippedPolygonVertices] = {};
+  for (int k = 0; k < nv; ++k) {
+    // After the clip z > 0 up to rounding; never divide by z <= 0.
+    const Real z = poly3[k].z > std::numeric_limits<Real>::min() ? poly3[k].z
+                                                                 : std::numeric_limits<Real>::min();
+    const Real invZ = Real(1) / z;
+    u[k] = clampTo(poly3[k].x * invZ, wide);
+    v[k] = clampTo(poly3[k].y * invZ, wide);
+  }
+  const std::array<Real, 4> box = extent(u, v, nv);
+  uint64_t& written = view.work.samplesWritten;
+  const uint64_t before = written;
+  if (ordered_) {
+    const std::array<Real, 4> boxVU = {box[2], box[3], box[0], box[1]};
+    int j[2][2];
+    const bool cross0 = families_[0].linesCrossed(u, v, nv, box, j[0][0], j[0][1]);
+    const bool cross1 = families_[1].linesCrossed(v, u, nv, boxVU, j[1][0], j[1][1]);
+    if (!cross0 && !cross1) return true;
+    Edges uv, vu;  // both families' edges in one pass
+    Edges::build(u, v, nv, cross0 ? &uv : nullptr, cross1 ? &vu : nullptr);
+    if (cross0)
+      rasterize(families_[0], uv, box, j[0][0], j[0][1], Affine{aU, aV, aC},
+                Affine{diag.x, diag.y, diag.z}, poly.id, view.depth, view.ids, written);
+    if (cross1)
+      rasterize(families_[1], vu, boxVU, j[1][0], j[1][1], Affine{aV, aU, aC},
+                Affine{diag.y, diag.x, diag.z}, poly.id, view.depth, view.ids, written);
+  } else {
+    rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, view.depth,
+                  view.ids, written);
+  }
+  // The grid's copies stay those of the z-buffer (small polygons read them).
+  if (view.coverage && written != before) {
+    const std::array<Real, 4> wide4 = widened(box);
+    coverage_->refresh(view.coverage, view.depth, wide4[0], wide4[1], wide4[2], wide4[3]);
+  }
+  return true;
+}
+
+template <typename Real>
+void GradientSpaceGather<Real>::walk(View& view) const {
+  using V = typename Lanes<Real>::V;
+  const std::vector<HierarchyNode>& nodes = hierarchy_.nodes();
+  // The eight corners of a box, one per lane: lo + (mx sx, my sy, mz sz).
+  const V mx = {0, 1, 0, 1, 0, 1, 0, 1}, my = {0, 0, 1, 1, 0, 0, 1, 1},
+          mz = {0, 0, 0, 0, 1, 1, 1, 1};
+  const V3 t = view.t, b = view.b, n = view.n, o = view.o;
+  const Real wide = wide_;
+  // Whether a node may be seen at some sample (DESIGN.md 7.1).
+  auto sight = [&](const HierarchyNode& node) {
+    const V3 lo(node.lo[0], node.lo[1], node.lo[2]);
+    const Real sx = Real(node.hi[0]) - lo.x, sy = Real(node.hi[1]) - lo.y,
+               sz = Real(node.hi[2]) - lo.z;
+    const V3 d = lo - o;
+    const Real cx = d.x * t.x + d.y * t.y + d.z * t.z, cy = d.x * b.x + d.y * b.y + d.z * b.z,
+               cz = d.x * n.x + d.y * n.y + d.z * n.z;
+    const V X = cx + mx * (t.x * sx) + my * (t.y * sy) + mz * (t.z * sz);
+    const V Y = cy + mx * (b.x * sx) + my * (b.y * sy) + mz * (b.z * sz);
+    const V Z = cz + mx * (n.x * sx) + my * (n.y * sy) + mz * (n.z * sz);
+    const Real reach = std::abs(cx) + std::abs(cy) + std::abs(cz) + sx * view.columnSum.x +
+                       sy * view.columnSum.y + sz * view.columnSum.z;
+    const Real rounding = reach * kBoxRounding<Real>;
+    if (simd::maxLane(Z) <= -rounding) return NodeSight::Hidden;  // below the horizon
+    const Real zmin = simd::minLane(Z);
+    if (zmin * kGrazing<Real> <= reach) return NodeSight::Open;  // at the horizon, or holds o
+    const V iz = Real(1) / Z;
+    const V U = X * iz, W = Y * iz;
+    Real u0 = simd::minLane(U), u1 = simd::maxLane(U), v0 = simd::minLane(W), v1 = simd::maxLane(W);
+    u0 -= kRectMargin<Real> * (Real(1) + std::abs(u0));
+    u1 += kRectMargin<Real> * (Real(1) + std::abs(u1));
+    v0 -= kRectMargin<Real> * (Real(1) + std::abs(v0));
+    v1 += kRectMargin<Real> * (Real(1) + std::abs(v1));
+    if (u0 > wide || u1 < -wide || v0 > wide || v1 < -wide) return NodeSight::Hidden;
+    const Real wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
+    return coverage_->mayBeSeen(view.coverage, std::max(u0, -wide), std::min(u1, wide),
+                                std::max(v0, -wide), std::min(v1, wide), wNear)
+               ? NodeSight::Seen
+               : NodeSight::Hidden;
+  };
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const uint32_t self = stack[--top];
+    const HierarchyNode& node = nodes[self];
+    ++view.work.nodesVisited;
+    if (cull_ && sight(node) == NodeSight::Hidden) continue;
+    if (node.leaf()) {
+      for (uint32_t k = node.index, end = node.index + node.count(); k < end; ++k) {
+        ++view.work.polygonsProjected;
+        project(polygons_[k], view);
+      }
+      continue;
+    }
+    // Near to far: the first child holds the smaller centres along the axis.
+    const int axis = int(node.info);
+    const bool firstNearer =
+        Real(o[axis]) < Real(0.5) * (Real(node.lo[axis]) + Real(node.hi[axis]));
+    const uint32_t first = self + 1, second = node.index;
+    stack[top++] = firstNearer ? second : first;
+    stack[top++] = firstNearer ? first : second;
+  }
+}
+
 template <typename Real>
 void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& ctx) const {
   const size_t n = samples().size();
   const size_t nPad = n + kBlock;  // every array is read and written kBlock at a time
-  const size_t nVerts = vx_.size();
   // A set without order (or with its lines regrouped) is rasterised in the
   // gather's own order, into ids kept in the scratch too, then put in the
   // set's order.
   const bool permuted = !inverse_.empty();
   const size_t idSlots = permuted ? (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real) : 0;
+  const bool covered = !hierarchy_.nodes().empty();
+  const size_t coverageSlots = covered ? coverage_->scratchSize() : 0;
   std::vector<Real>& scratch = ctx.depthScratch<Real>();
-  scratch.resize(nPad + 3 * nVerts + idSlots);
+  scratch.resize(nPad + coverageSlots + idSlots);
   ctx.hits.triangle.resize(nPad);
   ctx.hits.height.resize(nPad);
-  Real* depth = scratch.data();  // w = 1/h; 0 = nothing seen
-  Real* lx = depth + nPad;
-  Real* ly = lx + nVerts;
-  Real* lz = ly + nVerts;
+  View view;
+  view.depth = scratch.data();  // w = 1/h; 0 = nothing seen
+  view.coverage = covered ? view.depth + nPad : nullptr;
   // (Only ever accessed through memcpy.)
-  uint32_t* ids = permuted ? reinterpret_cast<uint32_t*>(lz + nVerts) : ctx.hits.triangle.data();
+  view.ids = permuted ? reinterpret_cast<uint32_t*>(view.depth + nPad + coverageSlots)
+                      : ctx.hits.triangle.data();
   {
     using V = typename Lanes<Real>::V;
-    for (size_t i = 0; i < n; i += kBlock) store(depth + i, V{});  // up to n + kBlock - 1 < nPad
+    for (size_t i = 0; i < n; i += kBlock)
+      store(view.depth + i, V{});  // up to n + kBlock - 1 < nPad
   }
+  if (covered) coverage_->clear(view.coverage);
+  view.o = V3(frame.origin);
+  view.t = V3(frame.frame.t);
+  view.b = V3(frame.frame.b);
+  view.n = V3(frame.frame.n);
+  view.columnSum = glm::abs(view.t) + glm::abs(view.b) + glm::abs(view.n);
 
-  const V3 o(frame.origin), t(frame.frame.t), bt(frame.frame.b), nn(frame.frame.n);
-  const Real wide = wide_;
-
-  // Every vertex into the frame once.
-  for (size_t k = 0; k < nVerts; ++k) {
-    const Real dx = vx_[k] - o.x, dy = vy_[k] - o.y, dz = vz_[k] - o.z;
-    lx[k] = dx * t.x + dy * t.y + dz * t.z;
-    ly[k] = dx * bt.x + dy * bt.y + dz * bt.z;
-    lz[k] = dx * nn.x + dy * nn.y + dz * nn.z;
+  if (hierarchy_.nodes().empty()) {
+    for (const Polygon& poly : polygons_) project(poly, view);
+    view.work.polygonsProjected = polygons_.size();
+  } else {
+    walk(view);
   }
-
-  for (const Polygon& poly : polygons_) {
-    const int count = int(poly.count);
-    V3 p[4];
-    bool above = false;
-    for (int k = 0; k < count; ++k) {
-      const uint32_t vi = poly.vertex[k];
-      p[k] = V3(lx[vi], ly[vi], lz[vi]);
-      above |= p[k].z > Real(0);
-    }
-    if (!above) continue;  // below the horizon
-
-    // Outcodes against the four window planes: trivial reject and accept.
-    unsigned all = 15u, any = 0u;
-    for (int k = 0; k < count; ++k) {
-      const Real wz = wide * p[k].z;
-      const unsigned code = unsigned(p[k].x > wz) | unsigned(-p[k].x > wz) << 1 |
-                            unsigned(p[k].y > wz) << 2 | unsigned(-p[k].y > wz) << 3;
-      all &= code;
-      any |= code;
-    }
-    if (all) continue;
-
-    // Plane m . p = c in the frame; w(u, v) = (m . (u, v, 1)) / c.
-    const uint32_t pv = poly.planeVertex;
-    const V3 d0(vx_[pv] - o.x, vy_[pv] - o.y, vz_[pv] - o.z);
-    const Real c = glm::dot(poly.normal, d0);
-    if (!(std::abs(c) > kTinyOffset<Real>)) continue;
-    const Real invC = Real(1) / c;
-    const Real aU = glm::dot(poly.normal, t) * invC;
-    const Real aV = glm::dot(poly.normal, bt) * invC;
-    const Real aC = glm::dot(poly.normal, nn) * invC;
-    // A quad's diagonal P-Q: the plane through o, P and Q, oriented to be
-    // positive on R_A's side (triangle A).
-    V3 diag(Real(0), Real(0), Real(1));
-    if (count == 4) {
-      diag = glm::cross(p[0], p[2]);
-      if (glm::dot(diag, p[1]) < Real(0)) diag = -diag;
-    }
-
-    V3 clipped[kMaxClippedPolygonVertices];
-    const V3* poly3 = p;
-    int nv = count;
-    if (any) {
-      nv = clipToSampleWindow(p, count, wide, clipped, any);
-      if (nv < 3) continue;
-      poly3 = clipped;
-    }
-    Real u[kMaxClippedPolygonVertices] = {}, v[kMaxClippedPolygonVertices] = {};
-    for (int k = 0; k < nv; ++k) {
-      // After the clip z > 0 up to rounding; never divide by z <= 0.
-      const Real z = poly3[k].z > std::numeric_limits<Real>::min()
-                         ? poly3[k].z
-                         : std::numeric_limits<Real>::min();
-      const Real invZ = Real(1) / z;
-      u[k] = clampTo(poly3[k].x * invZ, wide);
-      v[k] = clampTo(poly3[k].y * invZ, wide);
-    }
-    if (ordered_) {
-      const std::array<Real, 4> box = extent(u, v, nv), boxVU = {box[2], box[3], box[0], box[1]};
-      int j[2][2];
-      const bool cross0 = families_[0].linesCrossed(u, v, nv, box, j[0][0], j[0][1]);
-      const bool cross1 = families_[1].linesCrossed(v, u, nv, boxVU, j[1][0], j[1][1]);
-      if (!cross0 && !cross1) continue;
-      Edges uv, vu;  // both families' edges in one pass
-      Edges::build(u, v, nv, cross0 ? &uv : nullptr, cross1 ? &vu : nullptr);
-      if (cross0)
-        rasterize(families_[0], uv, box, j[0][0], j[0][1], Affine{aU, aV, aC},
-                  Affine{diag.x, diag.y, diag.z}, poly.id, depth, ids);
-      if (cross1)
-        rasterize(families_[1], vu, boxVU, j[1][0], j[1][1], Affine{aV, aU, aC},
-                  Affine{diag.y, diag.x, diag.z}, poly.id, depth, ids);
-    } else {
-      rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, depth,
-                    ids);
-    }
-  }
+  ctx.work = view.work;
+  Real* depth = view.depth;
+  uint32_t* ids = view.ids;
 
   float* height = ctx.hits.height.data();
   if (!permuted) {

@@ -1,13 +1,18 @@
-// The final gather by gradient-space projection (DESIGN.md 2, 3, 7): every
-// polygon is transformed into the gather frame, culled if it lies entirely
-// below o's horizon, clipped in 3D to the frustum of the sample window,
-// projected to the gradient plane and rasterised into a per-sample z-buffer
-// of w = 1/h (affine in u, v) and triangle id: line by line for a
+// The final gather by gradient-space projection (DESIGN.md 2, 3, 7): the
+// polygons are visited through a hierarchy of boxes, near to far (7.1); a
+// node whose box lies below o's horizon, or whose projected rectangle holds
+// no sample that is not already nearer, is skipped with all it holds. Every
+// polygon reached is transformed into the gather frame, culled if it lies
+// entirely below o's horizon, clipped in 3D to the frustum of the sample
+// window, projected to the gradient plane and rasterised into a per-sample
+// z-buffer of w = 1/h (affine in u, v) and triangle id: line by line for a
 // line-ordered set (3.1), through a 2D bin grid for a set without order (3.3).
+// Culling only removes work: the hits are those of projecting everything.
 //
 // The polygons are the scene's triangles, with each pair of coplanar
 // triangles that share an edge and form a convex quad merged into that quad
-// at construction (a mesh of quads costs half as many polygons). A sample
+// at construction (polygon_soup.hpp: a mesh of quads costs half as many
+// polygons). A sample
 // inside a quad gets the triangle on its side of the shared diagonal: in
 // gradient space the diagonal is a line, so that is one sign test per covered
 // sample, and the ids are those of the triangles except at float noise on the
@@ -23,15 +28,23 @@
 
 #include "engine/scene.hpp"
 #include "gather/gather.hpp"
+#include "gather/polygon_hierarchy.hpp"
+#include "gather/polygon_soup.hpp"
 
 namespace gspm {
+
+template <typename Real>
+class SampleCoverage;  // sample_coverage.hpp (SIMD: kept out of this header)
 
 template <typename Real>
 class GradientSpaceGather final : public Gather {
  public:
   // Keeps its own copy of the scene's triangles (merged into quads where it
-  // can); takes line-ordered sets and sets without order.
-  GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samples);
+  // can); takes line-ordered sets and sets without order. cull = false
+  // projects every polygon at every point (what the culling is checked against).
+  GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samples,
+                      bool cull = true);
+  ~GradientSpaceGather() override;
 
   std::string_view name() const override;
   void gather(const GatherFrame& frame, GatherContext& ctx) const override;
@@ -42,20 +55,30 @@ class GradientSpaceGather final : public Gather {
   // Lines of the vertical (0) and horizontal (1) family as rasterised: the
   // set's own, or one regrouped vertical family (and none horizontal).
   int lineCount(int family) const { return families_[family].lines; }
+  // The hierarchy walked (empty where the scene is too small to gain from one).
+  const PolygonHierarchy& hierarchy() const { return hierarchy_; }
+  // Bytes of the polygons and the hierarchy (not of the per-thread scratch).
+  size_t bytes() const;
 
  private:
   using V3 = glm::vec<3, Real>;
   using Int = std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>;
 
-  // A triangle, or a convex quad of two coplanar triangles A = (P, R_A, Q)
-  // and B = (Q, R_B, P) stored as P, R_A, Q, R_B (diagonal vertex 0 - 2).
+  // A SoupPolygon in Real.
   struct Polygon {
+    V3 vertex[4];
     V3 normal;             // of triangle A, as Embree forms it
-    uint32_t vertex[4];    // into the vertex arrays
     uint32_t planeVertex;  // triangle A's first vertex: the plane offset is normal . (it - o)
     uint32_t id[2];        // scene triangles A and B (B = A for a triangle)
     uint32_t count;        // 3 or 4
   };
+  struct View;  // one gather point's frame and buffers
+  struct Plane {
+    Real aU, aV, aC;  // w = aU u + aV v + aC
+    V3 diag;          // a quad's diagonal plane (0, 0, 1 for a triangle)
+    bool ok;          // false: the plane passes through o (edge-on)
+  };
+  Plane planeOf(const Polygon& poly, const V3* p, const View& view) const;
   // One line family as flat tables, plus an O(1) position -> line lookup
   // through a bin table over s = p / (warp + |p|).
   struct Family {
@@ -95,15 +118,23 @@ class GradientSpaceGather final : public Gather {
     Real a, b, c;
   };
 
+  // Projects and rasterises one polygon; false if nothing of it reached the
+  // sample rasterisation (below the horizon, outside the window, edge-on).
+  bool project(const Polygon& poly, View& view) const;
+  // Walks the hierarchy near to far, projecting the leaves that may be seen.
+  void walk(View& view) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
   void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
                  int j1, const Affine& depthPlane, const Affine& side, const uint32_t* id,
-                 Real* depth, uint32_t* ids) const;
+                 Real* depth, uint32_t* ids, uint64_t& written) const;
   void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
-                     const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids) const;
+                     const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids,
+                     uint64_t& written) const;
 
-  std::vector<Polygon> polygons_;
-  std::vector<Real> vx_, vy_, vz_;  // distinct vertex positions (padded to whole blocks)
+  std::vector<Polygon> polygons_;  // in the hierarchy's leaf order
+  PolygonHierarchy hierarchy_;
+  // Of the z-buffer, in the gather's sample order (with a hierarchy only).
+  std::unique_ptr<SampleCoverage<Real>> coverage_;
   Family families_[2];
   std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
   std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
@@ -112,7 +143,8 @@ class GradientSpaceGather final : public Gather {
   // are the same (line-ordered sets, unless regrouped into one family).
   std::vector<int32_t> inverse_;
   bool ordered_ = true;
-  Real wide_ = 0;  // W' = W (1 + 1e-5)
+  bool cull_ = false;  // walk the hierarchy with its tests (else every leaf, in the same order)
+  Real wide_ = 0;      // W' = W (1 + 1e-5)
 };
 
 extern template class GradientSpaceGather<float>;

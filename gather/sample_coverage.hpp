@@ -1,0 +1,225 @@
+// What the hierarchy walk asks of the z-buffer (DESIGN.md 7.1): does a
+// rectangle of the gradient plane hold a sample that something at w (= 1/h)
+// no nearer than wNear could still win? The samples are sorted into a grid
+// of cells over s = p / (1 + |p|) in u and v (about kPerCell samples a
+// cell), each with its own copy of its z-buffer entry and the cell's
+// farthest depth (smallest w: Greene's hierarchical z, one level over the
+// samples), refreshed from the z-buffer after each leaf of the walk. A cell
+// whose farthest sample is nearer than wNear is passed over whole; in the
+// others the samples inside the rectangle are tested, kBlock at a time.
+// Stale farthest depths only cost culling power: w only grows while a
+// gather runs. Small polygons are rasterised straight through the grid
+// (rasterizeSmall: the few samples of the cells their rectangle touches,
+// inside by edge functions), writing the z-buffer and the copies at once.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "engine/math.hpp"
+#include "gather/simd_lanes.hpp"
+
+namespace gspm {
+
+template <typename Real>
+class SampleCoverage {
+ public:
+  static constexpr int kPerCell = 6;
+
+  // Cells [c0, c1] x [r0, r1] that a rectangle touches.
+  struct CellRange {
+    int c0, c1, r0, r1;
+    int count() const { return (c1 - c0 + 1) * (r1 - r0 + 1); }
+  };
+
+  SampleCoverage() = default;
+  // The samples' (u, v) in the order of the z-buffer it will read.
+  explicit SampleCoverage(const std::vector<Vec2>& positions) {
+    const size_t n = positions.size();
+    size_ = std::max(1, int(std::ceil(std::sqrt(double(n) / double(kPerCell)))));
+    halfBins_ = Real(size_) / Real(2);
+    const size_t cells = size_t(size_) * size_t(size_);
+    start_.assign(cells + 1, 0);
+    std::vector<int32_t> cellOf(n);
+    for (size_t i = 0; i < n; ++i) {
+      cellOf[i] = binOf(Real(positions[i].y)) * size_ + binOf(Real(positions[i].x));
+      ++start_[size_t(cellOf[i]) + 1];
+    }
+    for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    u_.assign(n + simd::kBlock, Real(0));
+    v_.assign(n + simd::kBlock, Real(0));
+    sample_.assign(n + simd::kBlock, 0);
+    std::vector<int32_t> fill(start_.begin(), start_.end() - 1);
+    for (size_t i = 0; i < n; ++i) {
+      const size_t j = size_t(fill[size_t(cellOf[i])]++);
+      u_[j] = Real(positions[i].x);
+      v_[j] = Real(positions[i].y);
+      sample_[j] = int32_t(i);
+    }
+    padded_ = n + simd::kBlock;
+    // Empty cells never need a look: their farthest depth is "nearest".
+    init_.assign(padded_ + cells, Real(0));
+    for (size_t c = 0; c < cells; ++c)
+      if (start_[c] == start_[c + 1]) init_[padded_ + c] = std::numeric_limits<Real>::max();
+  }
+
+  // Reals of per-gather scratch: the copies, then the cells' farthest depths.
+  size_t scratchSize() const { return init_.size(); }
+  void clear(Real* scratch) const { std::copy(init_.begin(), init_.end(), scratch); }
+
+  bool mayBeSeen(const Real* scratch, Real u0, Real u1, Real v0, Real v1, Real wNear) const {
+    return mayBeSeen(scratch, cells(u0, u1, v0, v1), u0, u1, v0, v1, wNear);
+  }
+  bool mayBeSeen(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0, Real v1,
+                 Real wNear) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    const Real* depth = scratch;
+    const Real* farthest = scratch + padded_;
+    const auto [c0, c1, r0, r1] = range;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = r * size_ + c0, cEnd = r * size_ + c1; c <= cEnd; ++c) {
+        if (farthest[c] > wNear) continue;
+        const int end = start_[size_t(c) + 1];
+        for (int i = start_[size_t(c)]; i < end; i += simd::kBlock) {
+          const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
+          const V d = simd::load<V>(depth + i);
+          const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
+                       (lanes < typename simd::Lanes<Real>::I{} + (end - i));
+          if (simd::laneBits(in) != 0u) return true;
+        }
+      }
+    return false;
+  }
+
+  CellRange cells(Real u0, Real u1, Real v0, Real v1) const {
+    // One vector division for the four warps.
+    typedef Real R4 __attribute__((vector_size(4 * sizeof(Real))));
+    typedef std::conditional_t<sizeof(Real) == 4, int32_t, int64_t> IntR;
+    typedef IntR I4 __attribute__((vector_size(4 * sizeof(Real))));
+    const R4 p = {u0, u1, v0, v1};
+    const R4 a = p < Real(0) ? -p : p;
+    const R4 s = (p / (Real(1) + a) + Real(1)) * halfBins_;
+    I4 b = __builtin_convertvector(s, I4);
+    b = b < 0 ? b - b : b;
+    b = b > size_ - 1 ? b - b + (size_ - 1) : b;
+    return {int(b[0]), int(b[1]), int(b[2]), int(b[3])};
+  }
+
+  // Rasterises the convex polygon (u, v)[0..nv) (nv <= 4, inside the
+  // window; box: its rectangle, widened by the slack) with depth
+  // w = aU u + aV v + aC, id[0] where side . (u, v, 1) >= 0 else id[1], into
+  // the z-buffer (depth, ids: its order) and the copies, over the cells
+  // `range`. Edges are inclusive within the slack, as the line rasteriser's;
+  // the rectangle keeps a sliver seen edge-on from taking samples along its
+  // line far beyond its ends. Returns the samples written.
+  unsigned rasterizeSmall(Real* scratch, const CellRange& range, const Real* u, const Real* v,
+                          int nv, const Real* box, Real aU, Real aV, Real aC, const Real* side,
+                          const uint32_t* id, Real slackScale, Real* zbuffer, uint32_t* ids) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    // Edge functions e_k = a u + b v + c, >= -tol inside (either winding).
+    Real area = Real(0);
+    for (int k = 0; k < nv; ++k) {
+      const int j = k + 1 == nv ? 0 : k + 1;
+      area += u[k] * v[j] - u[j] * v[k];
+    }
+    if (area == Real(0)) return 0u;
+    const Real orient = area > Real(0) ? Real(1) : Real(-1);
+    Real ea[4], eb[4], ec[4], tol[4];
+    for (int k = 0; k < 4; ++k) {
+      const int kk = k < nv ? k : nv - 1;  // a repeated last edge for triangles
+      const int j = kk + 1 == nv ? 0 : kk + 1;
+      ea[k] = orient * (v[kk] - v[j]);
+      eb[k] = orient * (u[j] - u[kk]);
+      ec[k] = -(ea[k] * u[kk] + eb[k] * v[kk]);
+      tol[k] = slackScale * (std::abs(ea[k]) + std::abs(eb[k])) *
+               (Real(1) + std::abs(u[kk]) + std::abs(v[kk]));
+    }
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    Real* depth = scratch;
+    Real* farthest = scratch + padded_;
+    unsigned written = 0u;
+    for (int r = range.r0; r <= range.r1; ++r) {
+      const int cBegin = r * size_ + range.c0, cEnd = r * size_ + range.c1;
+      const int end = start_[size_t(cEnd) + 1];
+      bool wrote = false;
+      for (int i = start_[size_t(cBegin)]; i < end; i += simd::kBlock) {
+        const V U = simd::load<V>(u_.data() + i), W = simd::load<V>(v_.data() + i);
+        I in = (lanes < typename simd::Lanes<Real>::I{} + (end - i)) & (U >= box[0]) &
+               (U <= box[1]) & (W >= box[2]) & (W <= box[3]);
+        for (int k = 0; k < 4; ++k) in &= (ea[k] * U + eb[k] * W + ec[k]) >= -tol[k];
+        if (simd::laneBits(in) == 0u) continue;
+        const V w = (aU * U + aC) + aV * W;
+        const V d = simd::load<V>(depth + i);
+        const I nearer = in & (w > d);
+        unsigned bits = simd::laneBits(nearer);
+        if (bits == 0u) continue;
+        const I sideA = (side[0] * U + side[1] * W + side[2]) >= Real(0);
+        simd::store(depth + i, nearer ? w : d);
+        wrote = true;
+        for (; bits != 0u; bits &= bits - 1u) {
+          const int q = __builtin_ctz(bits);
+          const int32_t at = sample_[size_t(i + q)];
+          zbuffer[at] = w[q];
+          const uint32_t seen = sideA[q] ? id[0] : id[1];
+          std::memcpy(ids + at, &seen, sizeof seen);  // (ids may live in a Real scratch)
+          ++written;
+        }
+      }
+      if (wrote) updateFarthest(farthest, cBegin, cEnd, depth);
+    }
+    return written;
+  }
+
+  // Copies the z-buffer's entries of the cells the rectangle touches.
+  void refresh(Real* scratch, const Real* zbuffer, Real u0, Real u1, Real v0, Real v1) const {
+    Real* depth = scratch;
+    Real* farthest = scratch + padded_;
+    const auto [c0, c1, r0, r1] = cells(u0, u1, v0, v1);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = r * size_ + c0, cEnd = r * size_ + c1; c <= cEnd; ++c) {
+        const int end = start_[size_t(c) + 1];
+        if (start_[size_t(c)] == end) continue;
+        Real m = std::numeric_limits<Real>::max();
+        for (int i = start_[size_t(c)]; i < end; ++i) {
+          const Real w = zbuffer[sample_[size_t(i)]];
+          depth[i] = w;
+          m = w < m ? w : m;
+        }
+        farthest[c] = m;
+      }
+  }
+
+  void updateFarthest(Real* farthest, int cBegin, int cEnd, const Real* depth) const {
+    for (int c = cBegin; c <= cEnd; ++c) {
+      const int end = start_[size_t(c) + 1];
+      if (start_[size_t(c)] == end) continue;
+      Real m = std::numeric_limits<Real>::max();
+      for (int i = start_[size_t(c)]; i < end; ++i) m = depth[i] < m ? depth[i] : m;
+      farthest[c] = m;
+    }
+  }
+
+  // Monotone in p up to rounding, which the callers' widened rectangles absorb.
+  int binOf(Real p) const {
+    return std::clamp(int((p / (Real(1) + std::abs(p)) + Real(1)) * halfBins_), 0, size_ - 1);
+  }
+
+ private:
+  int size_ = 1;
+  Real halfBins_ = Real(0.5);
+  size_t padded_ = simd::kBlock;
+  std::vector<int32_t> start_;   // size * size + 1: first cell-ordered index of each cell
+  std::vector<Real> u_, v_;      // per cell-ordered sample (padded)
+  std::vector<int32_t> sample_;  // cell-ordered index -> z-buffer index
+  std::vector<Real> init_;       // scratch with nothing seen
+};
+
+}  // namespace gspm
