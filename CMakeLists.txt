@@ -52,3 +52,26 @@ if(GSPM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# imported-files.txt: every file an imported target points at. These are the
+# files the packages' generated *Targets-*.cmake check exist at configure time
+# (Debian's OpenImageIO config checks /usr/bin/iconvert, from a package its -dev
+# package does not depend on); .ci/check-packages maps each to the Debian
+# package that owns it and fails if setup.sh's list does not pull that package in.
+# Kept last so the GTest and benchmark targets are included.
+get_directory_property(_gspm_imported IMPORTED_TARGETS)
+set(_gspm_imported_files "")
+foreach(_target IN LISTS _gspm_imported)
+  foreach(_prop IN ITEMS IMPORTED_LOCATION IMPORTED_LOCATION_NONE IMPORTED_LOCATION_RELEASE
+                         IMPORTED_LOCATION_RELWITHDEBINFO IMPORTED_LOCATION_DEBUG
+                         IMPORTED_LOCATION_NOCONFIG IMPORTED_IMPLIB)
+    get_target_property(_file ${_target} ${_prop})
+    if(_file)
+      list(APPEND _gspm_imported_files "${_file}")
+    endif()
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES _gspm_imported_files)
+list(SORT _gspm_imported_files)
+list(JOIN _gspm_imported_files "\n" _gspm_imported_text)
+file(WRITE "${CMAKE_BINARY_DIR}/imported-files.txt" "${_gspm_imported_text}\n")

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# gspm's one set-up script (the README's two commands):
+# gspm's one set-up script (the README's two commands, and the one package list):
 #   ./setup.sh render   install what is missing, build, render scenes/cornell-box.json
 #   ./setup.sh test     install what is missing, build, run the whole test suite (ctest)
+#   ./setup.sh packages print the Debian packages it installs, one a line (nothing else;
+#                       .ci/check-packages reads the list from here)
 # Idempotent: packages already installed are not touched; the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 mode="${1:-render}"
-case "$mode" in render|test) ;; *) echo "usage: $0 render|test" >&2; exit 2;; esac
+case "$mode" in render|test|packages) ;; *) echo "usage: $0 render|test|packages" >&2; exit 2;; esac
 
 # openimageio-tools: Debian's OpenImageIO CMake config checks that its programs
 # (/usr/bin/iconvert, oiiotool, ...) exist, and libopenimageio-dev does not
@@ -15,6 +17,10 @@ case "$mode" in render|test) ;; *) echo "usage: $0 render|test" >&2; exit 2;; es
 packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
           openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
           libgtest-dev libbenchmark-dev)
+if [ "$mode" = packages ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
