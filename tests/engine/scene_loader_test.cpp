@@ -213,8 +213,11 @@ TEST(SceneLoaderBox, NormalsOutAndIn) {
 
 TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
   const Scene plain = loadScene(kSourceDir + "/scenes/cornell-box.json");
-  for (const auto& [scale, shift] :
+  for (const auto& scaleShift :
        {std::pair{1e-4, 0.0}, std::pair{1e6, 0.0}, std::pair{1.0, 1e6}, std::pair{-2.0, 3.0}}) {
+    // Plain variables, not a structured binding: the lambdas below capture
+    // them, which Clang 14 does not allow for bindings.
+    const double scale = scaleShift.first, shift = scaleShift.second;
     // Splice a scene-wide transform into the Cornell box.
     std::ifstream in(kSourceDir + "/scenes/cornell-box.json");
     std::stringstream text;
