@@ -47,10 +47,6 @@ using simd::U32;
 // 33 samples at 2113, and Sillion & Puech's up to 46 all gain).
 constexpr uint32_t kShortLine = 64;
 
-// Scenes of at most this many polygons are projected whole at every point:
-// a hierarchy over them would remove less work than its walk costs.
-constexpr size_t kFlatPolygons = 64;
-
 template <typename Real>
 Real clampTo(Real x, Real bound) {  // also maps NaN to -bound
   return x > -bound ? (x < bound ? x : bound) : -bound;
@@ -86,7 +82,8 @@ struct GradientSpaceGather<Real>::Edges {
   // The edges in (a, b) into ab and those in (b, a) into ba (either may be
   // null), all at once, one per lane: a and b hold kMaxClippedPolygonVertices
   // = kBlock entries (the ones past nv initialised, unused).
-  static void build(const Real* a, const Real* b, int nv, Edges* ab, Edges* ba) {
+  [[gnu::always_inline]] static void build(const Real* a, const Real* b, int nv, Edges* ab,
+                                           Edges* ba) {
     static_assert(kMaxClippedPolygonVertices == kBlock);
     const I lane = __builtin_convertvector(Lanes<Real>::lanes(), I);
     const I next = lane + 1 == nv ? lane - lane : lane + 1;
@@ -311,7 +308,7 @@ std::optional<LineFamily> oneVerticalFamily(const SampleSet& set, std::vector<ui
 template <typename Real>
 GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
                                                std::shared_ptr<const SampleSet> samplesIn,
-                                               bool cull)
+                                               Walk walkMode)
     : Gather(std::move(samplesIn)) {
   const SampleSet& set = samples();
   wide_ = widenedWindow(Real(set.window()));
@@ -420,7 +417,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
 
   // The polygons, in the hierarchy's leaf order where there is one.
   const std::vector<SoupPolygon> soup = buildPolygonSoup(scene);
-  if (soup.size() > kFlatPolygons) {
+  if (walkMode != Walk::Auto || soup.size() > kFlatPolygons) {
     std::vector<PolygonBox> boxes(soup.size());
     for (size_t k = 0; k < soup.size(); ++k) {
       boxes[k] = {soup[k].vertex[0], soup[k].vertex[0]};
@@ -431,7 +428,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     }
     hierarchy_ = PolygonHierarchy(boxes);
   }
-  cull_ = cull && !hierarchy_.nodes().empty();
+  cull_ = walkMode != Walk::Unculled && !hierarchy_.nodes().empty();
   polygons_.reserve(soup.size());
   for (size_t k = 0; k < soup.size(); ++k) {
     const SoupPolygon& sp = soup[hierarchy_.nodes().empty() ? k : hierarchy_.order()[k]];
@@ -676,8 +673,6 @@ constexpr Real kDepthMargin = Real(1.0 / 4096);
 // rather than by lines.
 constexpr int kSmallPolygonCells = 4;
 
-enum class NodeSight { Hidden, Open, Seen };
-
 }  // namespace
 
 // A polygon's plane m . p = c in the frame as w(u, v) = (m . (u, v, 1)) / c
@@ -811,65 +806,100 @@ bool GradientSpaceGather<Real>::project(const Polygon& poly, View& view) const {
 template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view) const {
   using V = typename Lanes<Real>::V;
-  const std::vector<HierarchyNode>& nodes = hierarchy_.nodes();
-  // The eight corners of a box, one per lane: lo + (mx sx, my sy, mz sz).
-  const V mx = {0, 1, 0, 1, 0, 1, 0, 1}, my = {0, 0, 1, 1, 0, 0, 1, 1},
-          mz = {0, 0, 0, 0, 1, 1, 1, 1};
+  using I = typename Lanes<Real>::I;
+  static_assert(WideNode::kWidth == kBlock);
+  const std::vector<WideNode>& nodes = hierarchy_.nodes();
   const V3 t = view.t, b = view.b, n = view.n, o = view.o;
   const Real wide = wide_;
-  // Whether a node may be seen at some sample (DESIGN.md 7.1).
-  auto sight = [&](const HierarchyNode& node) {
-    const V3 lo(node.lo[0], node.lo[1], node.lo[2]);
-    const Real sx = Real(node.hi[0]) - lo.x, sy = Real(node.hi[1]) - lo.y,
-               sz = Real(node.hi[2]) - lo.z;
-    const V3 d = lo - o;
-    const Real cx = d.x * t.x + d.y * t.y + d.z * t.z, cy = d.x * b.x + d.y * b.y + d.z * b.z,
-               cz = d.x * n.x + d.y * n.y + d.z * n.z;
-    const V X = cx + mx * (t.x * sx) + my * (t.y * sy) + mz * (t.z * sz);
-    const V Y = cy + mx * (b.x * sx) + my * (b.y * sy) + mz * (b.z * sz);
-    const V Z = cz + mx * (n.x * sx) + my * (n.y * sy) + mz * (n.z * sz);
-    const Real reach = std::abs(cx) + std::abs(cy) + std::abs(cz) + sx * view.columnSum.x +
-                       sy * view.columnSum.y + sz * view.columnSum.z;
-    const Real rounding = reach * kBoxRounding<Real>;
-    if (simd::maxLane(Z) <= -rounding) return NodeSight::Hidden;  // below the horizon
-    const Real zmin = simd::minLane(Z);
-    if (zmin * kGrazing<Real> <= reach) return NodeSight::Open;  // at the horizon, or holds o
-    const V iz = Real(1) / Z;
-    const V U = X * iz, W = Y * iz;
-    Real u0 = simd::minLane(U), u1 = simd::maxLane(U), v0 = simd::minLane(W), v1 = simd::maxLane(W);
-    u0 -= kRectMargin<Real> * (Real(1) + std::abs(u0));
-    u1 += kRectMargin<Real> * (Real(1) + std::abs(u1));
-    v0 -= kRectMargin<Real> * (Real(1) + std::abs(v0));
-    v1 += kRectMargin<Real> * (Real(1) + std::abs(v1));
-    if (u0 > wide || u1 < -wide || v0 > wide || v1 < -wide) return NodeSight::Hidden;
-    const Real wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
-    return coverage_->mayBeSeen(view.coverage, std::max(u0, -wide), std::min(u1, wide),
-                                std::max(v0, -wide), std::min(v1, wide), wNear)
-               ? NodeSight::Seen
-               : NodeSight::Hidden;
+  const V zero = V{} * Real(0);
+  // Children waiting, nearest on top: the node's index and its info.
+  struct Entry {
+    uint32_t index, info;
   };
-  uint32_t stack[128];
+  Entry stack[WideNode::kWidth * 128];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0u, WideNode::kInner};
   while (top > 0) {
-    const uint32_t self = stack[--top];
-    const HierarchyNode& node = nodes[self];
-    ++view.work.nodesVisited;
-    if (cull_ && sight(node) == NodeSight::Hidden) continue;
-    if (node.leaf()) {
-      for (uint32_t k = node.index, end = node.index + node.count(); k < end; ++k) {
+    const Entry e = stack[--top];
+    if (e.info & WideNode::kLeaf) {
+      for (uint32_t k = e.index, end = e.index + (e.info & ~WideNode::kLeaf); k < end; ++k) {
         ++view.work.polygonsProjected;
         project(polygons_[k], view);
       }
       continue;
     }
-    // Near to far: the first child holds the smaller centres along the axis.
-    const int axis = int(node.info);
-    const bool firstNearer =
-        Real(o[axis]) < Real(0.5) * (Real(node.lo[axis]) + Real(node.hi[axis]));
-    const uint32_t first = self + 1, second = node.index;
-    stack[top++] = firstNearer ? second : first;
-    stack[top++] = firstNearer ? first : second;
+    const WideNode& node = nodes[e.index];
+    // All children at once, one per lane (DESIGN.md 7.1): their boxes' eight
+    // corners in the frame, the nearest height, the bounding rectangle of
+    // the corners' (u, v) where every corner is well above the horizon.
+    const V lx = __builtin_convertvector(load<typename Lanes<float>::V>(node.lo[0]), V),
+            ly = __builtin_convertvector(load<typename Lanes<float>::V>(node.lo[1]), V),
+            lz = __builtin_convertvector(load<typename Lanes<float>::V>(node.lo[2]), V);
+    const V sx = __builtin_convertvector(load<typename Lanes<float>::V>(node.hi[0]), V) - lx,
+            sy = __builtin_convertvector(load<typename Lanes<float>::V>(node.hi[1]), V) - ly,
+            sz = __builtin_convertvector(load<typename Lanes<float>::V>(node.hi[2]), V) - lz;
+    const I valid = sx >= Real(0);  // empty slots have lo > hi
+    const V dx = lx - o.x, dy = ly - o.y, dz = lz - o.z;
+    const V cx = dx * t.x + dy * t.y + dz * t.z, cy = dx * b.x + dy * b.y + dz * b.z,
+            cz = dx * n.x + dy * n.y + dz * n.z;
+    // A world axis' step in the frame, per child.
+    const V xx = sx * t.x, xy = sx * b.x, xz = sx * n.x;
+    const V yx = sy * t.y, yy = sy * b.y, yz = sy * n.y;
+    const V zx = sz * t.z, zy = sz * b.z, zz = sz * n.z;
+    const V big = zero + std::numeric_limits<Real>::max();
+    V zmin = big, zmax = -big, u0 = big, u1 = -big, v0 = big, v1 = -big;
+    for (int corner = 0; corner < 8; ++corner) {
+      V X = cx, Y = cy, Z = cz;
+      if (corner & 1) X += xx, Y += xy, Z += xz;
+      if (corner & 2) X += yx, Y += yy, Z += yz;
+      if (corner & 4) X += zx, Y += zy, Z += zz;
+      zmin = Z < zmin ? Z : zmin;
+      zmax = Z > zmax ? Z : zmax;
+      const V iz = Real(1) / Z;
+      const V U = X * iz, W = Y * iz;
+      u0 = U < u0 ? U : u0;
+      u1 = U > u1 ? U : u1;
+      v0 = W < v0 ? W : v0;
+      v1 = W > v1 ? W : v1;
+    }
+    const auto absV = [](const V& x) { return x < Real(0) ? -x : x; };
+    const V reach = absV(cx) + absV(cy) + absV(cz) + sx * view.columnSum.x + sy * view.columnSum.y +
+                    sz * view.columnSum.z;
+    const V rounding = reach * kBoxRounding<Real>;
+    const I above = valid & (zmax > -rounding);
+    const I open = above & (zmin * kGrazing<Real> <= reach);  // at the horizon, or holding o
+    u0 -= kRectMargin<Real> * (Real(1) + absV(u0));
+    u1 += kRectMargin<Real> * (Real(1) + absV(u1));
+    v0 -= kRectMargin<Real> * (Real(1) + absV(v0));
+    v1 += kRectMargin<Real> * (Real(1) + absV(v1));
+    const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide);
+    const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
+    // Without culling every child is visited, in the same order.
+    unsigned visit = laneBits(cull_ ? (open | (above & inWindow)) : valid);
+    if (cull_) {
+      for (unsigned test = laneBits(above & inWindow & ~open); test != 0u; test &= test - 1u) {
+        const int q = __builtin_ctz(test);
+        if (!coverage_->mayBeSeen(view.coverage, std::max(u0[q], -wide), std::min(u1[q], wide),
+                                  std::max(v0[q], -wide), std::min(v1[q], wide), wNear[q]))
+          visit &= ~(1u << q);
+      }
+    }
+    // Push far to near (by the distance from o to the box's centre), so the
+    // nearest is on top.
+    const V mx = dx + Real(0.5) * sx, my = dy + Real(0.5) * sy, mz = dz + Real(0.5) * sz;
+    const V distance = mx * mx + my * my + mz * mz;
+    int order[WideNode::kWidth], count = 0;
+    for (unsigned bits = laneBits(valid); bits != 0u; bits &= bits - 1u) {
+      const int q = __builtin_ctz(bits);
+      int k = count++;
+      for (; k > 0 && distance[order[k - 1]] < distance[q]; --k) order[k] = order[k - 1];
+      order[k] = q;
+    }
+    for (int k = 0; k < count; ++k) {
+      const int q = order[k];
+      if (visit & (1u << q)) stack[top++] = {node.child[q], node.info[q]};
+    }
+    ++view.work.nodesVisited;
   }
 }
 

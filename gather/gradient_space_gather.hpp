@@ -39,11 +39,19 @@ class SampleCoverage;  // sample_coverage.hpp (SIMD: kept out of this header)
 template <typename Real>
 class GradientSpaceGather final : public Gather {
  public:
+  // How the polygons are visited. Auto: through the hierarchy, culled,
+  // above kFlatPolygons polygons, every one in scene order below (a walk
+  // would remove less than it costs). Culled: through the hierarchy,
+  // culled, whatever the size. Unculled: through the hierarchy in the same
+  // order as Culled, projecting every polygon (what culling is checked
+  // against: the hits must be the same, sample by sample).
+  enum class Walk { Auto, Culled, Unculled };
+  static constexpr size_t kFlatPolygons = 64;
+
   // Keeps its own copy of the scene's triangles (merged into quads where it
-  // can); takes line-ordered sets and sets without order. cull = false
-  // projects every polygon at every point (what the culling is checked against).
+  // can); takes line-ordered sets and sets without order.
   GradientSpaceGather(const Scene& scene, std::shared_ptr<const SampleSet> samples,
-                      bool cull = true);
+                      Walk walk = Walk::Auto);
   ~GradientSpaceGather() override;
 
   std::string_view name() const override;
@@ -78,7 +86,7 @@ class GradientSpaceGather final : public Gather {
     V3 diag;          // a quad's diagonal plane (0, 0, 1 for a triangle)
     bool ok;          // false: the plane passes through o (edge-on)
   };
-  Plane planeOf(const Polygon& poly, const V3* p, const View& view) const;
+  [[gnu::always_inline]] Plane planeOf(const Polygon& poly, const V3* p, const View& view) const;
   // One line family as flat tables, plus an O(1) position -> line lookup
   // through a bin table over s = p / (warp + |p|).
   struct Family {

@@ -137,17 +137,73 @@ class Builder {
   std::vector<Vec3> centre_;
 };
 
+float area(const HierarchyNode& n) {
+  const float dx = n.hi[0] - n.lo[0], dy = n.hi[1] - n.lo[1], dz = n.hi[2] - n.lo[2];
+  return dx * dy + dy * dz + dz * dx;
+}
+
+// The wide node over the binary node b's descendants: its children opened,
+// largest box first, until kWidth are gathered or all are leaves.
+uint32_t collapse(const std::vector<HierarchyNode>& binary, uint32_t b,
+                  std::vector<WideNode>& wide) {
+  std::vector<uint32_t> kids;
+  if (binary[b].leaf())
+    kids.push_back(b);
+  else
+    kids = {b + 1, binary[b].index};
+  while (int(kids.size()) < WideNode::kWidth) {
+    int open = -1;
+    for (int k = 0; k < int(kids.size()); ++k)
+      if (!binary[kids[size_t(k)]].leaf() &&
+          (open < 0 || area(binary[kids[size_t(k)]]) > area(binary[kids[size_t(open)]])))
+        open = k;
+    if (open < 0) break;
+    const uint32_t n = kids[size_t(open)];
+    kids[size_t(open)] = n + 1;
+    kids.insert(kids.begin() + open + 1, binary[n].index);
+  }
+  const uint32_t self = uint32_t(wide.size());
+  wide.push_back(WideNode{});
+  WideNode node{};
+  for (int k = 0; k < WideNode::kWidth; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      node.lo[a][k] = std::numeric_limits<float>::max();
+      node.hi[a][k] = -std::numeric_limits<float>::max();
+    }
+    node.info[k] = WideNode::kEmpty;
+  }
+  for (size_t k = 0; k < kids.size(); ++k) {
+    const HierarchyNode& c = binary[kids[k]];
+    for (int a = 0; a < 3; ++a) {
+      node.lo[a][k] = c.lo[a];
+      node.hi[a][k] = c.hi[a];
+    }
+    if (c.leaf()) {
+      node.child[k] = c.index;
+      node.info[k] = WideNode::kLeaf | c.count();
+    } else {
+      node.child[k] = collapse(binary, kids[k], wide);
+      node.info[k] = WideNode::kInner;
+    }
+  }
+  wide[self] = node;
+  return self;
+}
+
 }  // namespace
 
 PolygonHierarchy::PolygonHierarchy(const std::vector<PolygonBox>& boxes) {
   order_.resize(boxes.size());
   for (uint32_t k = 0; k < order_.size(); ++k) order_[k] = k;
   if (boxes.empty()) return;
-  nodes_.reserve(2 * boxes.size() / kLeafPolygons + 2);
-  Builder builder(boxes, nodes_, order_);
+  std::vector<HierarchyNode> binary;
+  binary.reserve(2 * boxes.size() / kLeafPolygons + 2);
+  Builder builder(boxes, binary, order_);
   builder.build(0, uint32_t(boxes.size()), 0);
   depth_ = builder.depth;
   GSPM_CHECK(depth_ < 120);
+  nodes_.reserve(binary.size() / 4 + 1);
+  collapse(binary, 0, nodes_);
 }
 
 }  // namespace gspm

@@ -3,10 +3,11 @@
 // before any of its polygons, so that what cannot be seen at any sample
 // costs one box test (DESIGN.md 7.1).
 //
-// Binary, built top-down by binned SAH on the boxes' centres (median split
-// where SAH finds nothing, and below a depth limit), leaves of at most
-// kLeafPolygons polygons, flattened depth first: an inner node's first
-// child follows it, its second child is at `index`. The polygons are
+// Built binary, top-down by binned SAH on the boxes' centres (median split
+// where SAH finds nothing, and below a depth limit), with leaves of at most
+// kLeafPolygons polygons; then collapsed into nodes of up to kWidth
+// children whose boxes are stored side by side (one SIMD lane a child), so
+// that one pass projects all the children of a node. The polygons are
 // reordered so that every leaf's are one range.
 #pragma once
 
@@ -17,13 +18,27 @@
 
 namespace gspm {
 
+// A binary node of the build.
 struct HierarchyNode {
   float lo[3], hi[3];  // the box of every polygon below
-  uint32_t index;      // inner: the second child; leaf: the first polygon
+  uint32_t index;      // inner: the second child (the first follows it); leaf: the first polygon
   uint32_t info;       // inner: the split axis (0-2); leaf: kLeaf | polygon count
   static constexpr uint32_t kLeaf = 0x80000000u;
   bool leaf() const { return (info & kLeaf) != 0u; }
   uint32_t count() const { return info & ~kLeaf; }
+};
+
+// A node of the walked hierarchy: up to kWidth children, structure of arrays.
+struct WideNode {
+  static constexpr int kWidth = 8;
+  static constexpr uint32_t kLeaf = 0x80000000u;   // in info: a leaf of (info & ~kLeaf) polygons
+  static constexpr uint32_t kEmpty = 0u;           // in info: no child in this slot
+  static constexpr uint32_t kInner = 0x40000000u;  // in info: an inner node
+  // Children's boxes (empty slots: lo = +max, hi = -max).
+  alignas(32) float lo[3][kWidth];
+  alignas(32) float hi[3][kWidth];
+  uint32_t child[kWidth];  // inner: its WideNode index; leaf: its first polygon
+  uint32_t info[kWidth];
 };
 
 struct PolygonBox {
@@ -39,13 +54,14 @@ class PolygonHierarchy {
   // k-th polygon in leaf order.
   explicit PolygonHierarchy(const std::vector<PolygonBox>& boxes);
 
-  const std::vector<HierarchyNode>& nodes() const { return nodes_; }
+  // The root is nodes()[0]; empty if there were no polygons.
+  const std::vector<WideNode>& nodes() const { return nodes_; }
   const std::vector<uint32_t>& order() const { return order_; }
-  int depth() const { return depth_; }  // of the deepest leaf (root: 0)
-  size_t bytes() const { return nodes_.size() * sizeof(HierarchyNode); }
+  int depth() const { return depth_; }  // of the deepest leaf in the binary build (root: 0)
+  size_t bytes() const { return nodes_.size() * sizeof(WideNode); }
 
  private:
-  std::vector<HierarchyNode> nodes_;
+  std::vector<WideNode> nodes_;
   std::vector<uint32_t> order_;
   int depth_ = 0;
 };
