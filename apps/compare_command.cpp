@@ -10,8 +10,8 @@
 #include "engine/renderer.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/sample_set_factory.hpp"
-#include "photon/photon_gather_radiance.hpp"
 #include "photon/photon_integrator.hpp"
+#include "photon/photon_radiance_source.hpp"
 
 namespace gspm::app {
 
@@ -126,18 +126,13 @@ int runCompare(CompareArgs& a) {
     throw InputError(a.scene, "/shapes", "the scene has no diffuse surface to gather at");
 
   // The radiance gathered at the hits (emission-only is always compared too).
-  std::unique_ptr<PhotonIntegrator> photons;
+  PhotonRadianceSource photons;
   std::unique_ptr<HitRadiance> radiance;
   if (a.radiance == "photons") {
-    RenderSettings s = scene.settings;
-    s.integrator = "photon";
-    s.indirect = "photons";
-    s.gather = "projection";  // makes the plan precompute irradiance for the lookup
-    photons = std::make_unique<PhotonIntegrator>(scene, embree, lights, s, a.flags.quiet);
     RenderStats stats;
-    runWithThreads(threads, [&] { photons->prepare(stats); });
-    if (!photons->radianceLookup().empty())
-      radiance = std::make_unique<PhotonMapRadiance>(photons->radianceLookup());
+    photons =
+        preparePhotonRadiance(scene, embree, lights, scene.settings, threads, a.flags.quiet, stats);
+    radiance = std::move(photons.radiance);
   } else if (a.radiance == "direct") {
     radiance = std::make_unique<DirectLightRadiance>(embree, lights, scene.surfaceEpsilon());
   }
