@@ -3,6 +3,7 @@
 # and the paper's tables behind `gspm tables`.
 add_library(gspm_verify
   paper_tables.cpp
+  scale_scenes.cpp
   stability_cases.cpp
   stability_suite.cpp
 )

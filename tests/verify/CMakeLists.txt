@@ -6,3 +6,5 @@ add_dependencies(stability_cli_test gspm)
 # The paper's tables (issue 5): Lambert's irradiance on the Figure 6 scene
 # against numerical integration, small runs of both tables.
 gspm_test(paper_tables_test paper_tables_test.cpp LIBS gspm_verify)
+# The generated scale scenes of `gspm bench gather` (their counts, their files).
+gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
