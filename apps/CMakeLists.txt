@@ -1,6 +1,7 @@
 # apps: the gspm command line. Parses flags and calls the libraries.
 add_executable(gspm
   main.cpp
+  bench_command.cpp
   integrators.cpp
   compare_command.cpp
   render_command.cpp

@@ -16,5 +16,6 @@ Command addRenderCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);  // gspm bench gather
 
 }  // namespace gspm::app

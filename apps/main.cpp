@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "gspm 0.1.0");
   std::vector<gspm::app::Command> commands = {
       gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
-      gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app)};
+      gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app),
+      gspm::app::addBenchCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -1,7 +1,9 @@
 # verify: checks that compare gspm's methods with each other and with
 # analytic answers -- the numerical stability suite behind `gspm stability`
-# and the paper's tables behind `gspm tables`.
+# and the paper's tables behind `gspm tables` -- and the generated scale
+# scenes and the timing loop behind `gspm bench gather`.
 add_library(gspm_verify
+  gather_bench.cpp
   paper_tables.cpp
   scale_scenes.cpp
   stability_cases.cpp
