@@ -106,6 +106,9 @@ int runRender(RenderArgs& a) {
   opt.cancel = &gInterrupted;
   gInterrupted = false;
   auto previous = std::signal(SIGINT, onInterrupt);
+  if (!a.flags.quiet)
+    std::fprintf(stderr, "gspm: rendering %dx%d, %d spp (Ctrl-C writes the finished tiles)\n",
+                 width, height, opt.spp);
   RenderResult result;
   {
     StageTimer t(stats, "render");

@@ -168,7 +168,6 @@ TEST(Cli, InterruptWritesFinishedTilesAndExitsNonZero) {
                                    "64x64",
                                    "--threads",
                                    "1",
-                                   "-q",
                                    "-o",
                                    out,
                                    "--stats",
@@ -176,12 +175,38 @@ TEST(Cli, InterruptWritesFinishedTilesAndExitsNonZero) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // Interrupt once the render has begun (its log line says so), however
+  // long loading takes on a busy machine.
+  int pipeFds[2];
+  ASSERT_EQ(::pipe(pipeFds), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipeFds[1]);
+  std::string log;
+  char buffer[256];
+  while (log.find("gspm: rendering") == std::string::npos) {
+    const ssize_t got = ::read(pipeFds[0], buffer, sizeof buffer);
+    if (got <= 0) break;
+    log.append(buffer, size_t(got));
+  }
+  ASSERT_NE(log.find("gspm: rendering"), std::string::npos) << log;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(pid, SIGINT);
+  std::thread drain([fd = pipeFds[0]] {
+    char b[256];
+    while (::read(fd, b, sizeof b) > 0) {
+    }
+    ::close(fd);
+  });
   int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const pid_t waited = ::waitpid(pid, &status, 0);
+  drain.join();
+  ASSERT_EQ(waited, pid);
   ASSERT_TRUE(WIFEXITED(status)) << "gspm must exit, not die, on Ctrl-C";
   EXPECT_EQ(WEXITSTATUS(status), 130);
   ASSERT_TRUE(fs::exists(out));
