@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 
 namespace gspm {
@@ -9,8 +10,11 @@ namespace gspm {
 namespace {
 
 // Two triangles merge into a quad only if the fourth vertex lies this close
-// to the first triangle's plane, relative to the quad's size.
+// to the first triangle's plane, relative to the quad's size, or within the
+// rounding of float coordinates of its magnitude (a small quad far from the
+// origin, such as a fine sphere's, is planar only to that rounding).
 constexpr double kCoplanarTolerance = 1e-6;
+constexpr double kCoordinateRoundings = 8.0;
 
 struct Tri {
   uint32_t v[3];  // welded vertex indices
@@ -114,7 +118,12 @@ std::vector<SoupPolygon> buildPolygonSoup(const Scene& scene) {
         const glm::dvec3 n = glm::normalize(glm::cross(Q - P, RA - P));
         const double size =
             std::max({glm::length(Q - P), glm::length(RA - P), glm::length(RB - P)});
-        if (!(std::abs(glm::dot(n, RB - P)) <= kCoplanarTolerance * size)) continue;
+        const double magnitude = std::max({std::abs(P.x), std::abs(P.y), std::abs(P.z),
+                                           std::abs(RB.x), std::abs(RB.y), std::abs(RB.z)});
+        const double tolerance =
+            kCoplanarTolerance * size +
+            kCoordinateRoundings * double(std::numeric_limits<float>::epsilon()) * magnitude;
+        if (!(std::abs(glm::dot(n, RB - P)) <= tolerance)) continue;
         // Opposite sides of the diagonal P-Q, and P, Q on opposite sides of R_A-R_B.
         const double sideA = glm::dot(n, glm::cross(Q - P, RA - P)),
                      sideB = glm::dot(n, glm::cross(Q - P, RB - P));
