@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <span>
@@ -433,7 +434,11 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
   for (size_t k = 0; k < soup.size(); ++k) {
     const SoupPolygon& sp = soup[hierarchy_.nodes().empty() ? k : hierarchy_.order()[k]];
     Polygon poly{};
-    for (int j = 0; j < 4; ++j) poly.vertex[j] = V3(sp.vertex[j]);
+    for (int j = 0; j < 4; ++j) {
+      vx_.push_back(Real(sp.vertex[j].x));
+      vy_.push_back(Real(sp.vertex[j].y));
+      vz_.push_back(Real(sp.vertex[j].z));
+    }
     poly.normal = V3(sp.normal);
     poly.planeVertex = sp.planeVertex;
     poly.id[0] = sp.id[0];
@@ -441,6 +446,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     poly.count = sp.count;
     polygons_.push_back(poly);
   }
+  for (std::vector<Real>* c : {&vx_, &vy_, &vz_}) c->resize(c->size() + kBlock, Real(0));
 
   // What the walk asks of the z-buffer, in the gather's own sample order
   // (also with culling off: small polygons are rasterised through it).
@@ -456,7 +462,7 @@ GradientSpaceGather<Real>::~GradientSpaceGather() = default;
 
 template <typename Real>
 size_t GradientSpaceGather<Real>::bytes() const {
-  return polygons_.size() * sizeof(Polygon) + hierarchy_.bytes() +
+  return polygons_.size() * sizeof(Polygon) + 3 * vx_.size() * sizeof(Real) + hierarchy_.bytes() +
          hierarchy_.order().size() * sizeof(uint32_t);
 }
 
@@ -680,9 +686,11 @@ constexpr int kSmallPolygonCells = 4;
 // P and Q, oriented to be positive on R_A's side (triangle A).
 template <typename Real>
 inline typename GradientSpaceGather<Real>::Plane GradientSpaceGather<Real>::planeOf(
-    const Polygon& poly, const V3* p, const View& view) const {
+    size_t k, const V3* p, const View& view) const {
+  const Polygon& poly = polygons_[k];
   Plane pl;
-  const V3 d0 = poly.vertex[poly.planeVertex] - view.o;
+  const size_t at = 4 * k + poly.planeVertex;
+  const V3 d0 = V3(vx_[at], vy_[at], vz_[at]) - view.o;
   const Real c = glm::dot(poly.normal, d0);
   pl.ok = std::abs(c) > kTinyOffset<Real>;
   const Real invC = Real(1) / c;
@@ -698,15 +706,28 @@ inline typename GradientSpaceGather<Real>::Plane GradientSpaceGather<Real>::plan
 }
 
 template <typename Real>
-bool GradientSpaceGather<Real>::project(const Polygon& poly, View& view) const {
+void GradientSpaceGather<Real>::toFrame(size_t first, size_t count, const View& view, Real* x,
+                                        Real* y, Real* z) const {
+  using V = typename Lanes<Real>::V;
+  const V3 o = view.o, t = view.t, b = view.b, n = view.n;
+  for (size_t i = 4 * first, end = 4 * (first + count), j = 0; i < end; i += kBlock, j += kBlock) {
+    const V dx = load<V>(vx_.data() + i) - o.x, dy = load<V>(vy_.data() + i) - o.y,
+            dz = load<V>(vz_.data() + i) - o.z;
+    store(x + j, dx * t.x + dy * t.y + dz * t.z);
+    store(y + j, dx * b.x + dy * b.y + dz * b.z);
+    store(z + j, dx * n.x + dy * n.y + dz * n.z);
+  }
+}
+
+template <typename Real>
+bool GradientSpaceGather<Real>::project(size_t index, const Real* x, const Real* y, const Real* z,
+                                        View& view) const {
+  const Polygon& poly = polygons_[index];
   const int count = int(poly.count);
   V3 p[4];
   bool above = false;
   for (int k = 0; k < count; ++k) {
-    const V3 d = poly.vertex[k] - view.o;
-    p[k] = V3(d.x * view.t.x + d.y * view.t.y + d.z * view.t.z,
-              d.x * view.b.x + d.y * view.b.y + d.z * view.b.z,
-              d.x * view.n.x + d.y * view.n.y + d.z * view.n.z);
+    p[k] = V3(x[k], y[k], z[k]);
     above |= p[k].z > Real(0);
   }
   if (!above) return false;  // below the horizon
@@ -743,7 +764,7 @@ bool GradientSpaceGather<Real>::project(const Polygon& poly, View& view) const {
       if (!coverage_->mayBeSeen(view.coverage, range, box[0], box[1], box[2], box[3],
                                 (Real(1) + kDepthMargin<Real>) / zmin))
         return true;
-      const Plane pl = planeOf(poly, p, view);
+      const Plane pl = planeOf(index, p, view);
       if (!pl.ok) return false;
       const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
       view.work.samplesWritten +=
@@ -752,7 +773,7 @@ bool GradientSpaceGather<Real>::project(const Polygon& poly, View& view) const {
       return true;
     }
   }
-  const Plane pl = planeOf(poly, p, view);
+  const Plane pl = planeOf(index, p, view);
   if (!pl.ok) return false;
   const Real aU = pl.aU, aV = pl.aV, aC = pl.aC;
   const V3 diag = pl.diag;
@@ -822,10 +843,12 @@ void GradientSpaceGather<Real>::walk(View& view) const {
   while (top > 0) {
     const Entry e = stack[--top];
     if (e.info & WideNode::kLeaf) {
-      for (uint32_t k = e.index, end = e.index + (e.info & ~WideNode::kLeaf); k < end; ++k) {
-        ++view.work.polygonsProjected;
-        project(polygons_[k], view);
-      }
+      const uint32_t count = e.info & ~WideNode::kLeaf;
+      Real x[4 * PolygonHierarchy::kLeafPolygons + kBlock], y[std::size(x)], z[std::size(x)];
+      toFrame(e.index, count, view, x, y, z);
+      for (uint32_t k = 0; k < count; ++k)
+        project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
+      view.work.polygonsProjected += count;
       continue;
     }
     const WideNode& node = nodes[e.index];
@@ -914,8 +937,10 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   const size_t idSlots = permuted ? (nPad * sizeof(uint32_t) + sizeof(Real) - 1) / sizeof(Real) : 0;
   const bool covered = !hierarchy_.nodes().empty();
   const size_t coverageSlots = covered ? coverage_->scratchSize() : 0;
+  // The flat path's vertices in the frame, at the end.
+  const size_t frameSlots = hierarchy_.nodes().empty() ? 3 * (4 * polygons_.size() + kBlock) : 0;
   std::vector<Real>& scratch = ctx.depthScratch<Real>();
-  scratch.resize(nPad + coverageSlots + idSlots);
+  scratch.resize(nPad + coverageSlots + idSlots + frameSlots);
   ctx.hits.triangle.resize(nPad);
   ctx.hits.height.resize(nPad);
   View view;
@@ -937,7 +962,14 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   view.columnSum = glm::abs(view.t) + glm::abs(view.b) + glm::abs(view.n);
 
   if (hierarchy_.nodes().empty()) {
-    for (const Polygon& poly : polygons_) project(poly, view);
+    // Every polygon's vertices into the frame at once, then each projected.
+    const size_t slots = 4 * polygons_.size() + kBlock;
+    std::vector<Real>& local = ctx.depthScratch<Real>();
+    Real* x = local.data() + (local.size() - 3 * slots);
+    Real* y = x + slots;
+    Real* z = y + slots;
+    toFrame(0, polygons_.size(), view, x, y, z);
+    for (size_t k = 0; k < polygons_.size(); ++k) project(k, x + 4 * k, y + 4 * k, z + 4 * k, view);
     view.work.polygonsProjected = polygons_.size();
   } else {
     walk(view);

@@ -72,9 +72,8 @@ class GradientSpaceGather final : public Gather {
   using V3 = glm::vec<3, Real>;
   using Int = std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>;
 
-  // A SoupPolygon in Real.
+  // A SoupPolygon in Real; its vertices are in vx_, vy_, vz_ (4 a polygon).
   struct Polygon {
-    V3 vertex[4];
     V3 normal;             // of triangle A, as Embree forms it
     uint32_t planeVertex;  // triangle A's first vertex: the plane offset is normal . (it - o)
     uint32_t id[2];        // scene triangles A and B (B = A for a triangle)
@@ -86,7 +85,10 @@ class GradientSpaceGather final : public Gather {
     V3 diag;          // a quad's diagonal plane (0, 0, 1 for a triangle)
     bool ok;          // false: the plane passes through o (edge-on)
   };
-  [[gnu::always_inline]] Plane planeOf(const Polygon& poly, const V3* p, const View& view) const;
+  [[gnu::always_inline]] Plane planeOf(size_t k, const V3* p, const View& view) const;
+  // Polygons [first, first + count)'s vertices in the frame, into x, y, z
+  // (4 a polygon; kBlock at a time, so room for kBlock - 1 more).
+  void toFrame(size_t first, size_t count, const View& view, Real* x, Real* y, Real* z) const;
   // One line family as flat tables, plus an O(1) position -> line lookup
   // through a bin table over s = p / (warp + |p|).
   struct Family {
@@ -126,9 +128,10 @@ class GradientSpaceGather final : public Gather {
     Real a, b, c;
   };
 
-  // Projects and rasterises one polygon; false if nothing of it reached the
-  // sample rasterisation (below the horizon, outside the window, edge-on).
-  bool project(const Polygon& poly, View& view) const;
+  // Projects and rasterises polygon k, whose vertices in the frame are
+  // (x, y, z)[0..count); false if nothing of it reached the sample
+  // rasterisation (below the horizon, outside the window, edge-on).
+  bool project(size_t k, const Real* x, const Real* y, const Real* z, View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen.
   void walk(View& view) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
@@ -139,7 +142,8 @@ class GradientSpaceGather final : public Gather {
                      const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids,
                      uint64_t& written) const;
 
-  std::vector<Polygon> polygons_;  // in the hierarchy's leaf order
+  std::vector<Polygon> polygons_;   // in the hierarchy's leaf order
+  std::vector<Real> vx_, vy_, vz_;  // their vertices, 4 a polygon (padded to whole blocks)
   PolygonHierarchy hierarchy_;
   // Of the z-buffer, in the gather's sample order (with a hierarchy only).
   std::unique_ptr<SampleCoverage<Real>> coverage_;
