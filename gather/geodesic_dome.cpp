@@ -11,8 +11,10 @@
 namespace gspm {
 
 std::optional<int> geodesicDomeFrequency(int count) {
-  for (int n = 2; geodesicDomeCount(n) <= count; ++n)
-    if (geodesicDomeCount(n) == count) return n;
+  // In 64 bits: near INT_MAX the count of the next n overflows an int, and
+  // the loop would never end.
+  for (int64_t n = 2; 2 * n * (n - 1) + 1 <= int64_t(count); ++n)
+    if (2 * n * (n - 1) + 1 == int64_t(count)) return int(n);
   return std::nullopt;
 }
 
@@ -34,7 +36,7 @@ std::string geodesicDomeName(const GeodesicDomeParams& p) {
 SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
   const int n = params.frequency;
   const double a = params.shape;
-  GSPM_CHECK(n >= 2 && n <= 4096);
+  GSPM_CHECK(n >= kDomeMinFrequency && n <= kDomeMaxFrequency);
   GSPM_CHECK(a > 0.0 && std::isfinite(a));
 
   SampleSet::Desc desc;

@@ -12,18 +12,26 @@ namespace gspm {
 
 enum class DomeWeights { Exact, Plain };
 
+// The frequencies and shapes a spec may ask for (sample_set_factory.hpp):
+// n = 1000 is 1998001 samples (24 bytes each in the set, more per gather
+// thread).
+inline constexpr int kDomeMinFrequency = 2;
+inline constexpr int kDomeMaxFrequency = 1000;
+inline constexpr double kDomeMaxShape = 100.0;  // a in (0, kDomeMaxShape]
+
 struct GeodesicDomeParams {
-  int frequency = 9;  // n >= 2
+  int frequency = 9;  // n in kDomeMinFrequency..kDomeMaxFrequency
   double shape =
       0.70710678118654752440;  // a: base corners at (+-a, +-a, 0); 1/sqrt(2) = octahedron
   DomeWeights weights = DomeWeights::Exact;
 };
 
-// 2n(n-1)+1: 145, 365, 685, 1301, 2113 for n = 9, 14, 19, 26, 33.
+// 2n(n-1)+1: 145, 365, 685, 1301, 2113 for n = 9, 14, 19, 26, 33 (fits an
+// int for n <= 32768).
 inline int geodesicDomeCount(int frequency) {
   return 2 * frequency * (frequency - 1) + 1;
 }
-// The frequency whose dome has `count` samples, if there is one.
+// The frequency whose dome has `count` samples, if there is one (any int).
 std::optional<int> geodesicDomeFrequency(int count);
 
 // Canonical spec of a dome, e.g. "geodesic:n=9,a=0.707106781,weights=exact".

@@ -84,7 +84,7 @@ std::vector<DiskPoint> poissonDisk(int count, double d, Rng& rng) {
 }  // namespace
 
 SampleSet makeUnorderedSet(const UnorderedSetParams& params) {
-  GSPM_CHECK(params.count >= 1 && params.count <= 1000000);
+  GSPM_CHECK(params.count >= 1 && params.count <= kUnorderedMaxCount);
   // One stream per kind and count; the index space is far from the gather
   // points' (which are numbered from 0).
   const uint64_t index =

@@ -13,6 +13,9 @@ namespace gspm {
 
 enum class UnorderedKind { Random, Poisson };
 
+// The largest count a spec may ask for (sample_set_factory.hpp).
+inline constexpr int kUnorderedMaxCount = 1000000;
+
 struct UnorderedSetParams {
   UnorderedKind kind = UnorderedKind::Random;
   int count = 145;

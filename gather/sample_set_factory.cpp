@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -32,10 +33,23 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
 }
 
-bool parseInt(const std::string& s, int& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
+// Every integer parameter: parsed into 64 bits (so "2147483647" or a
+// 20-digit value is a number out of range, not a parse failure or a wrapped
+// int) and range-checked before anything is computed from it.
+// `note` follows the range in messages ("(2n(n-1)+1 for n = 2..1000)").
+int64_t intIn(const std::string& spec, const std::string& what, const std::string& text, int64_t lo,
+              int64_t hi, const std::string& note = "") {
+  int64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  const std::string range =
+      std::to_string(lo) + ".." + std::to_string(hi) + (note.empty() ? "" : " " + note);
+  if (r.ptr != end || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) ||
+      text.empty())
+    bad(spec, what + " must be an integer in " + range + ", got \"" + text + "\"");
+  if (r.ec == std::errc::result_out_of_range || v < lo || v > hi)
+    bad(spec, what + " must be in " + range + ", got " + text);
+  return v;
 }
 
 bool parseDouble(const std::string& s, double& out) {
@@ -49,9 +63,10 @@ bool parseDouble(const std::string& s, double& out) {
   return used == s.size() && std::isfinite(out);
 }
 
-// Positional count first, then key=value options; `keys` lists the options.
+// Positional count first (kept as text: each kind checks its own range),
+// then key=value options; `keys` lists the options.
 struct SpecArgs {
-  std::optional<int> count;
+  std::optional<std::string> count;
   std::map<std::string, std::string> options;
 };
 SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args,
@@ -61,10 +76,8 @@ SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args
     const std::string& arg = args[i];
     const size_t eq = arg.find('=');
     if (eq == std::string::npos) {
-      int c = 0;
-      if (i != 0 || !parseInt(arg, c))
-        bad(spec, "expected a sample count or key=value, got \"" + arg + "\"");
-      out.count = c;
+      if (i != 0) bad(spec, "expected key=value after the sample count, got \"" + arg + "\"");
+      out.count = arg;
       continue;
     }
     const std::string key = arg.substr(0, eq);
@@ -81,16 +94,13 @@ SpecArgs parseArgs(const std::string& spec, const std::vector<std::string>& args
 
 GeodesicDomeParams parseGeodesic(const std::string& spec, const SpecArgs& a) {
   GeodesicDomeParams p;
-  std::optional<int> count = a.count, frequency;
-  if (a.options.count("n")) {
-    int f = 0;
-    if (!parseInt(a.options.at("n"), f) || f < 2 || f > 1000)
-      bad(spec, "n must be an integer in 2..1000");
-    frequency = f;
-  }
+  std::optional<int> frequency;
+  if (a.options.count("n"))
+    frequency = int(intIn(spec, "n", a.options.at("n"), kDomeMinFrequency, kDomeMaxFrequency));
   if (a.options.count("a")) {
-    if (!parseDouble(a.options.at("a"), p.shape) || !(p.shape > 0.0) || p.shape > 100.0)
-      bad(spec, "a must be a number in (0, 100]");
+    if (!parseDouble(a.options.at("a"), p.shape) || !(p.shape > 0.0) || p.shape > kDomeMaxShape)
+      bad(spec, "a must be a number in (0, " + formatNumber(kDomeMaxShape) + "], got \"" +
+                    a.options.at("a") + "\"");
   }
   if (a.options.count("weights")) {
     const std::string& w = a.options.at("weights");
@@ -101,12 +111,16 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const SpecArgs& a) {
     else
       bad(spec, "weights must be exact or plain");
   }
-  if (count) {
-    const std::optional<int> f = geodesicDomeFrequency(*count);
+  if (a.count) {
+    const int lo = geodesicDomeCount(kDomeMinFrequency), hi = geodesicDomeCount(kDomeMaxFrequency);
+    const int count = int(intIn(spec, "sample count", *a.count, lo, hi,
+                                "(2n(n-1)+1 for n = " + std::to_string(kDomeMinFrequency) + ".." +
+                                    std::to_string(kDomeMaxFrequency) + ")"));
+    const std::optional<int> f = geodesicDomeFrequency(count);
     if (!f) {
-      int below = 2;
-      while (geodesicDomeCount(below + 1) <= *count) ++below;
-      bad(spec, std::to_string(*count) + " is not a geodesic dome count 2n(n-1)+1; nearest are " +
+      int below = kDomeMinFrequency;
+      while (geodesicDomeCount(below + 1) <= count) ++below;
+      bad(spec, std::to_string(count) + " is not a geodesic dome count 2n(n-1)+1; nearest are " +
                     std::to_string(geodesicDomeCount(below)) + " and " +
                     std::to_string(geodesicDomeCount(below + 1)));
     }
@@ -125,10 +139,7 @@ struct ParsedSpec {
 };
 
 int intOption(const std::string& spec, const SpecArgs& a, const std::string& key, int lo, int hi) {
-  int v = 0;
-  if (!parseInt(a.options.at(key), v) || v < lo || v > hi)
-    bad(spec, key + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
+  return int(intIn(spec, key, a.options.at(key), lo, hi));
 }
 
 ParsedSpec parseSillionPuech(const std::string& spec, const std::vector<std::string>& args) {
@@ -145,12 +156,12 @@ ParsedSpec parseSillionPuech(const std::string& spec, const std::vector<std::str
   const bool mu = a.options.count("mu"), mv = a.options.count("mv");
   if (a.count) {
     if (mu || mv) bad(spec, "give a sample count or mu= and mv=, not both");
-    if (*a.count < 9 || *a.count > 1000000) bad(spec, "sample count must be in 9..1000000");
-    p = sillionPuechNearest(*a.count);
+    p = sillionPuechNearest(
+        int(intIn(spec, "sample count", *a.count, kSillionPuechMinCount, kSillionPuechMaxCount)));
   } else {
     if (!mu || !mv) bad(spec, "needs a sample count or both mu= and mv=");
-    p.mu = intOption(spec, a, "mu", 1, 2000);
-    p.mv = intOption(spec, a, "mv", 1, 2000);
+    p.mu = intOption(spec, a, "mu", 1, kSillionPuechMaxM);
+    p.mv = intOption(spec, a, "mv", 1, kSillionPuechMaxM);
   }
   p.weights = weights;
   return {sillionPuechName(p), [p] { return makeSillionPuech(p); }};
@@ -161,21 +172,21 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
   const SpecArgs a = parseArgs(spec, args, {"n", "seed"});
   UnorderedSetParams p;
   p.kind = kind;
+  std::optional<int> count;
+  if (a.count) count = int(intIn(spec, "sample count", *a.count, 1, kUnorderedMaxCount));
   if (a.options.count("n")) {
-    const int n = intOption(spec, a, "n", 1, 1000000);
-    if (a.count && *a.count != n) bad(spec, "count and n disagree");
-    p.count = n;
-  } else if (a.count) {
-    if (*a.count < 1 || *a.count > 1000000) bad(spec, "sample count must be in 1..1000000");
-    p.count = *a.count;
-  } else {
-    bad(spec, "needs a sample count");
+    const int n = intOption(spec, a, "n", 1, kUnorderedMaxCount);
+    if (count && *count != n) bad(spec, "count and n disagree");
+    count = n;
   }
+  if (!count) bad(spec, "needs a sample count");
+  p.count = *count;
   if (a.options.count("seed")) {
     const std::string& v = a.options.at("seed");
     const auto r = std::from_chars(v.data(), v.data() + v.size(), p.seed);
-    if (r.ec != std::errc() || r.ptr != v.data() + v.size())
-      bad(spec, "seed must be a non-negative integer");
+    if (r.ec != std::errc() || r.ptr != v.data() + v.size() || v.empty())
+      bad(spec, "seed must be an integer in 0.." +
+                    std::to_string(std::numeric_limits<uint64_t>::max()) + ", got \"" + v + "\"");
   }
   return {unorderedSetName(p), [p] { return makeUnorderedSet(p); }};
 }
@@ -183,12 +194,17 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
 }  // namespace
 
 std::string sampleSetSpecHelp() {
-  return "available: geodesic:<count> or geodesic:n=<frequency>, count 2n(n-1)+1 such as 145, 365, "
-         "685, 1301, 2113, options ,a=<shape> ,weights=exact|plain ,order=lines|bins; "
-         "sillion-puech:<count> (the nearest "
-         "(2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'>, option "
-         ",weights=exact|plain; random:<count> and "
-         "poisson:<count>, option ,seed=<seed>";
+  const std::string n =
+      std::to_string(kDomeMinFrequency) + ".." + std::to_string(kDomeMaxFrequency);
+  return "available: geodesic:<count> or geodesic:n=<frequency>, n in " + n +
+         ", count 2n(n-1)+1 such as 145, 365, 685, 1301, 2113, options ,a=<shape> in (0, " +
+         formatNumber(kDomeMaxShape) +
+         "] ,weights=exact|plain ,order=lines|bins; sillion-puech:<count> (count in " +
+         std::to_string(kSillionPuechMinCount) + ".." + std::to_string(kSillionPuechMaxCount) +
+         ", the nearest (2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'> (in "
+         "1.." +
+         std::to_string(kSillionPuechMaxM) + "), option ,weights=exact|plain; random:<count> and " +
+         "poisson:<count> (in 1.." + std::to_string(kUnorderedMaxCount) + "), option ,seed=<seed>";
 }
 
 std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {

@@ -14,15 +14,19 @@ namespace gspm {
 // shared (thread-safe). Throws InputError naming the spec on a bad one.
 //
 //   geodesic:<count>[,<option>...]   count = 2n(n-1)+1: 145, 365, 685, 1301, 2113, ...
-//   geodesic:n=<frequency>[,...]
-//   options: a=<shape>   (default 0.70710678, the octahedron)
+//   geodesic:n=<frequency>[,...]     n in 2..1000 (count 5..1998001)
+//   options: a=<shape>   in (0, 100] (default 0.70710678, the octahedron)
 //            weights=exact|plain   (default exact: Lambert cell weights)
-//   sillion-puech:<count>            the (2m+1)^2 or (2m+1)(2m+3) grid nearest to count
-//   sillion-puech:mu=<m>,mv=<m'>     (2m+1)(2m'+1) crossings (sillion_puech.hpp)
+//            order=lines|bins      (default lines)
+//   sillion-puech:<count>            the (2m+1)^2 or (2m+1)(2m+3) grid nearest to count,
+//                                    count in 9..1000000
+//   sillion-puech:mu=<m>,mv=<m'>     (2m+1)(2m'+1) crossings, m, m' in 1..2000 (sillion_puech.hpp)
 //            option weights=exact|plain (default exact: Lambert cell weights)
 //   random:<count>[,seed=<s>]        cosine-distributed, weights pi/N (random_sets.hpp)
 //   poisson:<count>[,seed=<s>]       Poisson disc by dart throwing, weights pi/N
-//   (default seed 1; a set is the same for the same count and seed)
+//   (count or n= in 1..1000000, seed in 0..2^64-1, default 1; a set is the same
+//   for the same count and seed)
+// Every number is range-checked before anything is computed from it.
 std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec);
 
 // "Available sample sets: ..." for help texts and error messages.

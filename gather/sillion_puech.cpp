@@ -70,7 +70,7 @@ double cellWeight(double u0, double u1, double v0, double v1) {
 
 SampleSet makeSillionPuech(const SillionPuechParams& params) {
   const int mu = params.mu, mv = params.mv;
-  GSPM_CHECK(mu >= 1 && mv >= 1 && mu <= 2000 && mv <= 2000);
+  GSPM_CHECK(mu >= 1 && mv >= 1 && mu <= kSillionPuechMaxM && mv <= kSillionPuechMaxM);
   const double da = M_PI / (2 * mu + 1), db = M_PI / (2 * mv + 1);
 
   SampleSet::Desc desc;

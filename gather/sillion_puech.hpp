@@ -16,6 +16,12 @@ namespace gspm {
 // the weights sum to pi exactly (db likewise).
 enum class GridWeights { Exact, Plain };
 
+// What a spec may ask for (sample_set_factory.hpp): mu, mv in 1..2000, or
+// a count in 9..1000000 (the nearest grid is taken).
+inline constexpr int kSillionPuechMaxM = 2000;
+inline constexpr int kSillionPuechMinCount = 9;
+inline constexpr int kSillionPuechMaxCount = 1000000;
+
 struct SillionPuechParams {
   int mu = 5;
   int mv = 6;

@@ -69,6 +69,22 @@ TEST(Cli, BadFlagValuesExitTwo) {
   EXPECT_EQ(gspm("render scenes/cornell-box.json --bogus-flag").exitCode, 2);
 }
 
+// Issue 14: --samples geodesic:2147483647 hung at 100% CPU; every sample-set
+// number is range-checked first, and the message says the range.
+TEST(Cli, SampleSetCountOutOfRangeExitsTwoAtOnce) {
+  const fs::path d = scratch("samples-range");
+  const CommandRun r = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--spp 1 -q --samples geodesic:2147483647 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("sample set \"geodesic:2147483647\": sample count must be in 5..1998001"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");
   const CommandRun r =

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "engine/error.hpp"
 #include "gather/geodesic_dome.hpp"
@@ -130,6 +131,45 @@ TEST(SampleSetFactory, BadSpecsSayWhatIsWrong) {
     sampleSetFromSpec("geodesic:150");
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("145 and 181"), std::string::npos) << e.what();
+  }
+}
+
+// Issue 14: geodesic:2147483647 looped for ever (2n(n-1)+1 overflowed int on
+// the way to the count). Every number of every kind is range-checked before
+// anything is computed from it, and the message states the range.
+TEST(SampleSetFactory, EveryParameterIsRangeCheckedFirst) {
+  EXPECT_FALSE(geodesicDomeFrequency(std::numeric_limits<int>::max()).has_value());
+  const std::pair<const char*, const char*> cases[] = {
+      {"geodesic:2147483647", "sample count must be in 5..1998001 (2n(n-1)+1 for n = 2..1000)"},
+      {"geodesic:99999999999999999999", "sample count must be in 5..1998001"},
+      {"geodesic:4", "sample count must be in 5..1998001"},
+      {"geodesic:-145", "sample count must be in 5..1998001"},
+      {"geodesic:n=2147483648", "n must be in 2..1000, got 2147483648"},
+      {"geodesic:n=1001", "n must be in 2..1000"},
+      {"geodesic:n=x", "n must be an integer in 2..1000, got \"x\""},
+      {"geodesic:145,a=1e300", "a must be a number in (0, 100]"},
+      {"geodesic:145,a=0", "a must be a number in (0, 100]"},
+      {"geodesic:145,a=nan", "a must be a number in (0, 100]"},
+      {"sillion-puech:2147483647", "sample count must be in 9..1000000"},
+      {"sillion-puech:8", "sample count must be in 9..1000000"},
+      {"sillion-puech:mu=2001,mv=1", "mu must be in 1..2000"},
+      {"sillion-puech:mu=1,mv=99999999999", "mv must be in 1..2000"},
+      {"random:1000001", "sample count must be in 1..1000000"},
+      {"random:n=0", "n must be in 1..1000000"},
+      {"poisson:2147483648", "sample count must be in 1..1000000"},
+      {"poisson:145,seed=-1", "seed must be an integer in 0..18446744073709551615"},
+      {"poisson:145,seed=18446744073709551616",
+       "seed must be an integer in 0..18446744073709551615"},
+  };
+  for (const auto& [spec, expected] : cases) {
+    try {
+      sampleSetFromSpec(spec);
+      ADD_FAILURE() << spec << " accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("sample set \"") + spec + "\""), std::string::npos) << what;
+      EXPECT_NE(what.find(expected), std::string::npos) << spec << ": " << what;
+    }
   }
 }
 
