@@ -7,6 +7,7 @@
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
+#include "gather/sample_set_factory.hpp"
 
 namespace gspm::app {
 
@@ -33,9 +34,8 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
                  "final gather: projection (gradient space, default), rays (Embree, same "
                  "directions) or none (read the global photon map directly)")
       ->check(CLI::IsMember({"projection", "rays", "none"}));
-  cmd.add_option(
-      "--samples", f.samples,
-      "gather sample set, e.g. geodesic:2113 or geodesic:n=33 (145, 365, 685, 1301, 2113)");
+  cmd.add_option("--samples", f.samples,
+                 "gather sample set, e.g. geodesic:2113 or geodesic:n=33; " + sampleSetSpecHelp());
   cmd.add_option("--photons", f.photons, "photons emitted for the global map")
       ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
   cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")

@@ -8,6 +8,8 @@
 #include "apps/command.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
+#include "gather/geodesic_dome.hpp"
+#include "gather/sample_set_factory.hpp"
 #include "verify/paper_tables.hpp"
 #include "verify/stability_cases.hpp"
 
@@ -67,7 +69,24 @@ Command addTablesCommand(CLI::App& app) {
   cmd->add_option("--dome-shape", args->tables.domeShape,
                   "the geodesic dome's shape a (DESIGN.md 3.1; default 0.70710678, the "
                   "octahedron): to measure how the dome's rows depend on it")
-      ->check(CLI::Range(0.01, 100.0));
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // The sample-set spec's own range for a (geodesic_dome.hpp).
+            const std::string range = domeShapeRange();
+            double a = 0.0;
+            size_t used = 0;
+            try {
+              a = std::stod(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used == 0 || used != text.size())
+              return "must be a number in " + range + ", got '" + text + "'";
+            if (!(a >= kDomeMinShape) || a > kDomeMaxShape)
+              return "must be in " + range + ", got " + text;
+            return "";
+          },
+          "in " + domeShapeRange()));
   cmd->add_option(
       "--images", args->tables.imagesDir,
       "write Table 1's intensity images (PNG, one per scheme and count, and a montage) here");

@@ -37,7 +37,7 @@ SampleSet makeGeodesicDome(const GeodesicDomeParams& params) {
   const int n = params.frequency;
   const double a = params.shape;
   GSPM_CHECK(n >= kDomeMinFrequency && n <= kDomeMaxFrequency);
-  GSPM_CHECK(a > 0.0 && std::isfinite(a));
+  GSPM_CHECK(a >= kDomeMinShape && a <= kDomeMaxShape);
 
   SampleSet::Desc desc;
   desc.name = geodesicDomeName(params);

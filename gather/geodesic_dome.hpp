@@ -17,7 +17,10 @@ enum class DomeWeights { Exact, Plain };
 // thread).
 inline constexpr int kDomeMinFrequency = 2;
 inline constexpr int kDomeMaxFrequency = 1000;
-inline constexpr double kDomeMaxShape = 100.0;  // a in (0, kDomeMaxShape]
+// a in [kDomeMinShape, kDomeMaxShape]: far below 0.01 the cells' Lambert
+// weights round to 0 (a = 1e-30) and the float positions coincide (1e-300).
+inline constexpr double kDomeMinShape = 0.01;
+inline constexpr double kDomeMaxShape = 100.0;
 
 struct GeodesicDomeParams {
   int frequency = 9;  // n in kDomeMinFrequency..kDomeMaxFrequency

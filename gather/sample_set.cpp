@@ -63,7 +63,10 @@ SampleSet::SampleSet(Desc desc) : desc_(std::move(desc)) {
         }
         if (line.step > 0.0f && line.count > 1) {
           const float expected = line.first + float(k) * line.step;
-          if (std::abs(expected - along) > 1e-5f * (1.0f + std::abs(along)))
+          // Relative to the terms, not to the result: near the line's middle
+          // first + k * step cancels to about 0 and keeps the terms' rounding.
+          const float terms = std::abs(line.first) + float(k) * line.step;
+          if (std::abs(expected - along) > 1e-5f * (1.0f + terms))
             fail(nm, "evenly spaced line disagrees with its positions");
         }
       }

@@ -98,9 +98,10 @@ GeodesicDomeParams parseGeodesic(const std::string& spec, const SpecArgs& a) {
   if (a.options.count("n"))
     frequency = int(intIn(spec, "n", a.options.at("n"), kDomeMinFrequency, kDomeMaxFrequency));
   if (a.options.count("a")) {
-    if (!parseDouble(a.options.at("a"), p.shape) || !(p.shape > 0.0) || p.shape > kDomeMaxShape)
-      bad(spec, "a must be a number in (0, " + formatNumber(kDomeMaxShape) + "], got \"" +
-                    a.options.at("a") + "\"");
+    if (!parseDouble(a.options.at("a"), p.shape) || !(p.shape >= kDomeMinShape) ||
+        p.shape > kDomeMaxShape)
+      bad(spec,
+          "a must be a number in " + domeShapeRange() + ", got \"" + a.options.at("a") + "\"");
   }
   if (a.options.count("weights")) {
     const std::string& w = a.options.at("weights");
@@ -193,13 +194,17 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
 
 }  // namespace
 
+std::string domeShapeRange() {
+  return "[" + formatNumber(kDomeMinShape) + ", " + formatNumber(kDomeMaxShape) + "]";
+}
+
 std::string sampleSetSpecHelp() {
   const std::string n =
       std::to_string(kDomeMinFrequency) + ".." + std::to_string(kDomeMaxFrequency);
   return "available: geodesic:<count> or geodesic:n=<frequency>, n in " + n +
-         ", count 2n(n-1)+1 such as 145, 365, 685, 1301, 2113, options ,a=<shape> in (0, " +
-         formatNumber(kDomeMaxShape) +
-         "] ,weights=exact|plain ,order=lines|bins; sillion-puech:<count> (count in " +
+         ", count 2n(n-1)+1 such as 145, 365, 685, 1301, 2113, options ,a=<shape> in " +
+         domeShapeRange() +
+         " ,weights=exact|plain ,order=lines|bins; sillion-puech:<count> (count in " +
          std::to_string(kSillionPuechMinCount) + ".." + std::to_string(kSillionPuechMaxCount) +
          ", the nearest (2m+1)x(2m+1) or (2m+1)x(2m+3) grid) or sillion-puech:mu=<m>,mv=<m'> (in "
          "1.." +

@@ -15,7 +15,7 @@ namespace gspm {
 //
 //   geodesic:<count>[,<option>...]   count = 2n(n-1)+1: 145, 365, 685, 1301, 2113, ...
 //   geodesic:n=<frequency>[,...]     n in 2..1000 (count 5..1998001)
-//   options: a=<shape>   in (0, 100] (default 0.70710678, the octahedron)
+//   options: a=<shape>   in [0.01, 100] (default 0.70710678, the octahedron)
 //            weights=exact|plain   (default exact: Lambert cell weights)
 //            order=lines|bins      (default lines)
 //   sillion-puech:<count>            the (2m+1)^2 or (2m+1)(2m+3) grid nearest to count,
@@ -31,5 +31,7 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec);
 
 // "Available sample sets: ..." for help texts and error messages.
 std::string sampleSetSpecHelp();
+// The geodesic dome's shapes a, "[0.01, 100]" (also gspm tables --dome-shape).
+std::string domeShapeRange();
 
 }  // namespace gspm

@@ -85,6 +85,27 @@ TEST(Cli, SampleSetCountOutOfRangeExitsTwoAtOnce) {
   EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
 }
 
+// Issue 14: geodesic:n=369 and above (documented as allowed) and `gspm
+// tables --dome-shape 100` ended in an internal error, exit 1. They work;
+// a shape beyond the real range is refused with it.
+TEST(Cli, WholeDomeRangeWorks) {
+  const fs::path d = scratch("dome-range");
+  const CommandRun r = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--spp 1 -q --samples geodesic:n=369 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "x.exr"));
+  const CommandRun t = gspm("tables --dome-shape 100 --table 1 --resolution 4");
+  EXPECT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_NE(t.out.find("| geodesic | exact |"), std::string::npos) << t.out;
+  const CommandRun bad = gspm("tables --dome-shape 0.001 --table 1 --resolution 4");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--dome-shape: must be in [0.01, 100], got 0.001"), std::string::npos)
+      << bad.err;
+}
+
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");
   const CommandRun r =

@@ -184,6 +184,18 @@ TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   EXPECT_EQ(t.badHeights, 0u);
 }
 
+// Issue 14: n = 369 and above, and a = 100, were refused with an internal
+// error (the set's own check measured the evenly spaced lines' rounding
+// against the result of first + k * step, which cancels to 0 mid-line,
+// instead of against its terms). Both gathers take them and agree.
+TEST_F(CornellGather, LargeFrequenciesAndShapesWork) {
+  const Tally large = run("geodesic:n=369", randomFrames(8, 12));
+  EXPECT_GE(large.fraction(), 0.9999);
+  EXPECT_EQ(large.badHeights, 0u);
+  const Tally wide = run("geodesic:n=26,a=100", randomFrames(100, 13));
+  EXPECT_GE(wide.fraction(), 0.999);
+}
+
 TEST(Gather, CornellSceneFileAgreement) {
   // The must-show of `gspm compare` on the shipped scene, on fewer points.
   const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";

@@ -104,6 +104,17 @@ TEST(GeodesicDome, ShapeParameterKeepsInvariants) {
   }
 }
 
+// Issue 14: the whole documented range builds (n = 369 .. 1000 and a up to
+// 100 ended in "evenly spaced line disagrees with its positions").
+TEST(GeodesicDome, WholeRangeBuilds) {
+  EXPECT_EQ(sampleSetFromSpec("geodesic:n=369")->size(), size_t(geodesicDomeCount(369)));
+  EXPECT_EQ(sampleSetFromSpec("geodesic:n=1000,weights=plain")->size(), 1998001u);
+  for (const char* spec :
+       {"geodesic:n=2,a=100", "geodesic:n=26,a=100", "geodesic:n=26,a=100,weights=plain",
+        "geodesic:n=200,a=100,weights=plain", "geodesic:n=200,a=0.01"})
+    EXPECT_NO_THROW(sampleSetFromSpec(spec)) << spec;
+}
+
 TEST(SampleSetFactory, SpecsAndCache) {
   const auto a = sampleSetFromSpec("geodesic:2113");
   const auto b = sampleSetFromSpec("geodesic:n=33");
@@ -147,9 +158,10 @@ TEST(SampleSetFactory, EveryParameterIsRangeCheckedFirst) {
       {"geodesic:n=2147483648", "n must be in 2..1000, got 2147483648"},
       {"geodesic:n=1001", "n must be in 2..1000"},
       {"geodesic:n=x", "n must be an integer in 2..1000, got \"x\""},
-      {"geodesic:145,a=1e300", "a must be a number in (0, 100]"},
-      {"geodesic:145,a=0", "a must be a number in (0, 100]"},
-      {"geodesic:145,a=nan", "a must be a number in (0, 100]"},
+      {"geodesic:145,a=1e300", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=0", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=1e-30", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=nan", "a must be a number in [0.01, 100]"},
       {"sillion-puech:2147483647", "sample count must be in 9..1000000"},
       {"sillion-puech:8", "sample count must be in 9..1000000"},
       {"sillion-puech:mu=2001,mv=1", "mu must be in 1..2000"},
