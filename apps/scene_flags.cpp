@@ -11,20 +11,52 @@
 
 namespace gspm::app {
 
+CLI::Validator intSetting(const IntRange& range) {
+  return CLI::Validator(
+      [range](std::string& text) {
+        int64_t v = 0;
+        const std::string error = parseIntSetting(text, range, v);
+        if (error.empty()) text = std::to_string(v);
+        return error;
+      },
+      "in " + range.text());
+}
+
+CLI::Validator seedSetting() {
+  return CLI::Validator(
+      [](std::string& text) {
+        uint64_t v = 0;
+        const std::string error = parseSeedSetting(text, v);
+        if (error.empty()) text = std::to_string(v);
+        return error;
+      },
+      "in " + settings::seedRangeText());
+}
+
+CLI::Validator maxRadiusSetting() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0.0;
+        return parseMaxRadiusSetting(text, v);
+      },
+      settings::maxRadiusRangeText());
+}
+
 void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
   if (renderOnly)
     cmd.add_option("--integrator", f.integrator, "path (reference path tracer) or photon")
         ->check(CLI::IsMember({"path", "photon"}));
   {
     cmd.add_option("--spp", f.spp, "samples per pixel (overrides the scene's render.spp)")
-        ->check(CLI::Range(1, 1 << 20));
+        ->transform(intSetting(settings::kSpp));
     cmd.add_option("--resolution", f.resolution,
                    "image size WxH, e.g. 512x512 (overrides the camera)");
   }
   cmd.add_option("--seed", f.seed,
-                 "random seed; the same seed gives the same image for any --threads");
+                 "random seed; the same seed gives the same image for any --threads")
+      ->transform(seedSetting());
   cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->transform(intSetting({0, 1024}));
   cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
   cmd.add_option("--indirect", f.indirect,
                  "photon integrator's indirect light: photons, single-bounce (gather direct light "
@@ -37,14 +69,14 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
   cmd.add_option("--samples", f.samples,
                  "gather sample set, e.g. geodesic:2113 or geodesic:n=33; " + sampleSetSpecHelp());
   cmd.add_option("--photons", f.photons, "photons emitted for the global map")
-      ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
+      ->transform(intSetting(settings::kPhotons));
   cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")
-      ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
+      ->transform(intSetting(settings::kPhotons));
   cmd.add_option("--k", f.k, "photons per density estimate (k nearest)")
-      ->check(CLI::Range(1, 100000));
+      ->transform(intSetting(settings::kK));
   cmd.add_option("--max-radius", f.maxRadius,
-                 "largest photon search radius in scene units (0 = relative to the scene size)")
-      ->check(CLI::Range(0.0f, 3.4e38f));
+                 "largest photon search radius in scene units (0 = 5% of the scene's diagonal)")
+      ->transform(maxRadiusSetting());
 }
 
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
@@ -59,7 +91,7 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   if (f.seed) s.seed = *f.seed;
   if (f.photons) s.photons = *f.photons;
   if (f.causticPhotons) s.causticPhotons = *f.causticPhotons;
-  if (f.maxRadius) s.maxRadius = *f.maxRadius;
+  if (f.maxRadius) s.maxRadius = float(*f.maxRadius);  // in float's range (maxRadiusSetting)
   return scene;
 }
 
@@ -71,8 +103,9 @@ std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
       throw InputError("--resolution", "",
                        "expected WxH such as 512x512, got '" + *f.resolution + "'");
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-      throw InputError("--resolution", "", "width and height must be in 1..16384");
+    if (!settings::kResolution.contains(w) || !settings::kResolution.contains(h))
+      throw InputError("--resolution", "",
+                       "width and height must be in " + settings::kResolution.text());
     return {w, h};
   }
   return {scene.camera->width, scene.camera->height};

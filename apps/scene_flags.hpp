@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/scene.hpp"
+#include "engine/setting_ranges.hpp"
 
 namespace gspm::app {
 
@@ -15,10 +16,17 @@ struct SceneFlags {
   std::optional<int> spp, k;
   std::optional<uint64_t> seed;
   std::optional<int64_t> photons, causticPhotons;
-  std::optional<float> maxRadius;
+  std::optional<double> maxRadius;
   int threads = 0;
   bool quiet = false;
 };
+
+// CLI11 checks from the ranges the scene file uses too (engine/setting_ranges.hpp),
+// e.g. "--spp: must be an integer in 1..1048576, got 'abc'". The integer ones
+// rewrite an integral number such as 2e5 to 200000, as the scene file reads it.
+CLI::Validator intSetting(const IntRange& range);
+CLI::Validator seedSetting();
+CLI::Validator maxRadiusSetting();
 
 // Adds the flags; `renderOnly` adds --integrator (commands that choose their own leave it out).
 void addSceneFlags(CLI::App& cmd, SceneFlags& flags, bool renderOnly);

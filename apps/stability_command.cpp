@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "verify/stability_suite.hpp"
@@ -57,7 +58,8 @@ Command addStabilityCommand(CLI::App& app) {
   cmd->add_option("--points", args->suite.cases.pointsPerCase,
                   "random points per case, on top of the designed ones (default 48)")
       ->check(CLI::Range(size_t(1), size_t(100000)));
-  cmd->add_option("--seed", args->suite.cases.seed, "seed of the random points (default 1)");
+  cmd->add_option("--seed", args->suite.cases.seed, "seed of the random points (default 1)")
+      ->transform(seedSetting());
   cmd->add_option("--case", args->suite.only, "run only this case (repeatable)");
   cmd->add_option("--scenes", args->suite.cases.scenesDir, "the repository's scenes/ folder")
       ->capture_default_str();

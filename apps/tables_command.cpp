@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "gather/geodesic_dome.hpp"
@@ -65,7 +66,8 @@ Command addTablesCommand(CLI::App& app) {
                   "Table 2: timed passes, the fastest counts (default 5)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", args->tables.seed,
-                  "seed of the rotations, the points and the random sets (default 1)");
+                  "seed of the rotations, the points and the random sets (default 1)")
+      ->transform(seedSetting());
   cmd->add_option("--dome-shape", args->tables.domeShape,
                   "the geodesic dome's shape a (DESIGN.md 3.1; default 0.70710678, the "
                   "octahedron): to measure how the dome's rows depend on it")

@@ -15,6 +15,7 @@ add_library(gspm_engine
   renderer.cpp
   scene.cpp
   scene_loader.cpp
+  setting_ranges.cpp
   stats.cpp
 )
 target_include_directories(gspm_engine PUBLIC ${PROJECT_SOURCE_DIR})

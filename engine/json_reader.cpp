@@ -317,7 +317,8 @@ int64_t JsonValue::asInt(int64_t lo, int64_t hi) const {
   if (n < lo || n > hi) {
     // Name both bounds only when both mean something to the user
     // ("1..16384"); an upper bound that is just the type's limit reads as noise.
-    const bool meaningfulHi = hi < std::numeric_limits<int32_t>::max();
+    const bool meaningfulHi =
+        hi != std::numeric_limits<int32_t>::max() && hi != std::numeric_limits<int64_t>::max();
     const bool meaningfulLo = lo != std::numeric_limits<int64_t>::min();
     std::string bounds;
     if (meaningfulLo && meaningfulHi)
@@ -329,6 +330,20 @@ int64_t JsonValue::asInt(int64_t lo, int64_t hi) const {
     fail(name_ + " must be " + bounds + ", got " + std::to_string(n));
   }
   return n;
+}
+
+uint64_t JsonValue::asUint64() const {
+  if (!value_->is_number()) fail(name_ + " must be an integer, not " + typeName(*value_));
+  const std::string range = "0.." + std::to_string(std::numeric_limits<uint64_t>::max());
+  if (value_->is_number_unsigned()) return value_->get<uint64_t>();
+  if (value_->is_number_integer())  // negative: non-negative ones are unsigned
+    fail(name_ + " must be in " + range + ", got " + std::to_string(value_->get<int64_t>()));
+  const double x = value_->get<double>();
+  if (!std::isfinite(x) || x != std::floor(x))
+    fail(name_ + " must be an integer, got " + formatNumber(x));
+  if (!(x >= 0.0 && x < 18446744073709551616.0))
+    fail(name_ + " must be in " + range + ", got " + formatNumber(x));
+  return uint64_t(x);
 }
 
 std::string JsonValue::asString() const {
@@ -437,6 +452,10 @@ int64_t JsonObject::integer(const std::string& key, int64_t lo, int64_t hi) {
 int64_t JsonObject::integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) {
   const auto v = find(key);
   return v ? v->asInt(lo, hi) : fallback;
+}
+uint64_t JsonObject::uint64(const std::string& key, uint64_t fallback) {
+  const auto v = find(key);
+  return v ? v->asUint64() : fallback;
 }
 std::string JsonObject::string(const std::string& key) {
   return get(key).asString();

@@ -74,6 +74,8 @@ class JsonValue {
   double asNumber(const Range& range = {}) const;
   int64_t asInt(int64_t lo = std::numeric_limits<int64_t>::min(),
                 int64_t hi = std::numeric_limits<int64_t>::max()) const;
+  // Any uint64 (a seed): a non-negative integer or integral float below 2^64.
+  uint64_t asUint64() const;
   std::string asString() const;
   // A string that must be one of `allowed` ("integrator must be one of path, photon").
   std::string asEnum(std::initializer_list<std::string_view> allowed) const;
@@ -111,6 +113,7 @@ class JsonObject {
   double number(const std::string& key, double fallback, const Range& range = {});
   int64_t integer(const std::string& key, int64_t lo, int64_t hi);
   int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
+  uint64_t uint64(const std::string& key, uint64_t fallback);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& fallback);
   std::string enumeration(const std::string& key, std::initializer_list<std::string_view> allowed);

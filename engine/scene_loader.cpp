@@ -2,7 +2,6 @@
 // loader, transforms applied in double precision, then Scene::finalize().
 #include "engine/scene_loader.hpp"
 
-#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include "engine/error.hpp"
 #include "engine/json_reader.hpp"
 #include "engine/mesh_loader.hpp"
+#include "engine/setting_ranges.hpp"
 
 namespace gspm {
 
@@ -119,8 +119,8 @@ class SceneReader {
     cam.fovYDegrees = float(o.number("fov", double(cam.fovYDegrees), Range::open(0.0, 180.0)));
     if (auto res = o.find("resolution")) {
       const std::vector<JsonValue> wh = res->asArray(2, 2);
-      cam.width = int(wh[0].asInt(1, 16384));
-      cam.height = int(wh[1].asInt(1, 16384));
+      cam.width = int(wh[0].asInt(settings::kResolution.lo, settings::kResolution.hi));
+      cam.height = int(wh[1].asInt(settings::kResolution.lo, settings::kResolution.hi));
     }
     o.finish();
 
@@ -141,20 +141,28 @@ class SceneReader {
     JsonObject o = value.asObject();
     RenderSettings& s = scene_.settings;
     s.integrator = o.enumeration("integrator", s.integrator, {"path", "photon"});
-    s.spp = int(o.integer("spp", s.spp, 1, INT_MAX));
-    s.seed = uint64_t(o.integer("seed", int64_t(s.seed), 0, INT64_MAX));
-    s.maxDepth = int(o.integer("max_depth", s.maxDepth, 1, INT_MAX));
+    // The ranges are the command line's too (setting_ranges.hpp).
+    s.spp = int(o.integer("spp", s.spp, settings::kSpp.lo, settings::kSpp.hi));
+    s.seed = o.uint64("seed", s.seed);
+    s.maxDepth =
+        int(o.integer("max_depth", s.maxDepth, settings::kMaxDepth.lo, settings::kMaxDepth.hi));
     s.indirect = o.enumeration("indirect", s.indirect, {"photons", "single-bounce", "none"});
     s.gather = o.enumeration("gather", s.gather, {"projection", "rays", "none"});
     if (auto samples = o.find("samples")) {
       s.samples = samples->asString();
       if (s.samples.empty()) samples->fail("samples must not be empty");
     }
-    s.photons = o.integer("photons", s.photons, 0, INT64_MAX);
-    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, 0, INT64_MAX);
-    s.k = int(o.integer("k", s.k, 1, INT_MAX));
-    if (auto r = o.find("max_radius"))
-      s.maxRadius = float(fitFloat(*r, r->asNumber(Range::atLeast(0))));
+    s.photons = o.integer("photons", s.photons, settings::kPhotons.lo, settings::kPhotons.hi);
+    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, settings::kPhotons.lo,
+                                 settings::kPhotons.hi);
+    s.k = int(o.integer("k", s.k, settings::kK.lo, settings::kK.hi));
+    if (auto r = o.find("max_radius")) {
+      const double radius = r->asNumber();
+      if (!settings::maxRadiusAllowed(radius))
+        r->fail("max_radius must be " + settings::maxRadiusRangeText() + ", got " +
+                formatNumber(radius));
+      s.maxRadius = float(radius);
+    }
     o.finish();
   }
 

@@ -11,19 +11,23 @@
 //     "up":       [x, y, z],                 default [0, 1, 0], not parallel to the view
 //     "fov":      39.3,                      vertical degrees in (0, 180), default 40
 //     "resolution": [w, h]                   each 1..16384, default [512, 512]
+//   (the ranges below are engine/setting_ranges.hpp's, which the flags share)
 //   },
 //   "render": {                              optional; defaults are RenderSettings'
 //     "integrator": "path" | "photon",       default "path"
-//     "spp": 16,                             >= 1
-//     "seed": 0,                             >= 0
-//     "max_depth": 64,                       >= 1
+//     "spp": 16,                             1..1048576
+//     "seed": 0,                             0..18446744073709551615
+//     "max_depth": 64,                       1..2147483647
 //     "indirect": "photons" | "single-bounce" | "none",
 //     "gather": "projection" | "rays" | "none",
 //     "samples": "geodesic:145",             non-empty; the sample-set factory checks it
-//     "photons": 200000,                     >= 0 (integral floats like 2e5 are accepted)
-//     "caustic_photons": 100000,             >= 0
-//     "k": 64,                               >= 1
-//     "max_radius": 0                        >= 0; 0 lets the photon map choose
+//     "photons": 200000,                     0..17179869184 (2^34; integral floats like 2e5
+//                                            are accepted, here and for every integer)
+//     "caustic_photons": 100000,             0..17179869184
+//     "k": 64,                               1..100000
+//     "max_radius": 0                        0 lets the photon map choose (5% of the scene's
+//                                            diagonal); else in [1.17549435e-38, 3.40282347e+38]
+//                                            (float's normal range: no value rounds to 0)
 //   },
 //   "materials": {                           optional; name -> material
 //     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required

@@ -58,7 +58,11 @@ INSTANTIATE_TEST_SUITE_P(SceneFiles, BadInput,
                                            std::pair{"bad-albedo-range.json", "/albedo"},
                                            std::pair{"bad-no-camera.json", "/camera"},
                                            std::pair{"bad-unknown-material.json", "/material"},
-                                           std::pair{"bad-enum.json", "one of"}),
+                                           std::pair{"bad-enum.json", "one of"},
+                                           std::pair{"bad-max-radius.json",
+                                                     ":5: /render/max_radius: max_radius must be 0 "
+                                                     "(automatic) or in [1.17549435e-38, "
+                                                     "3.40282347e+38], got 1e-300"}),
                          test::FileStemName());
 
 TEST(Cli, BadFlagValuesExitTwo) {
@@ -105,6 +109,44 @@ TEST(Cli, WholeDomeRangeWorks) {
   EXPECT_NE(bad.err.find("--dome-shape: must be in [0.01, 100], got 0.001"), std::string::npos)
       << bad.err;
 }
+
+// Issue 14: these flag values became the automatic radius or the seed
+// 2^64-1 without a word. Each is refused in one line that says the range (the
+// scene file's range too: tests/engine/setting_ranges_test.cpp).
+class BadFlag : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BadFlag, OneLineWithTheRangeExitTwoNoOutput) {
+  const auto [flag, message] = GetParam();
+  const fs::path d = scratch("bad-flag");
+  const CommandRun r = gspm(std::string("render scenes/cornell-box.json --resolution 8x8 -q ") +
+                            flag + " -o " + (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RenderSettings, BadFlag,
+    ::testing::Values(
+        std::pair{"--max-radius nan",
+                  "--max-radius: must be a number, 0 (automatic) or in [1.17549435e-38, "
+                  "3.40282347e+38], got 'nan'"},
+        std::pair{"--max-radius 1e-46",
+                  "--max-radius: must be 0 (automatic) or in [1.17549435e-38, 3.40282347e+38], "
+                  "got 1e-46"},
+        std::pair{"--seed -1", "--seed: must be in 0..18446744073709551615, got -1"},
+        std::pair{"--seed 18446744073709551616",
+                  "--seed: must be in 0..18446744073709551615, got 18446744073709551616"},
+        std::pair{"--k 100001", "--k: must be in 1..100000, got 100001"},
+        std::pair{"--photons 17179869185",
+                  "--photons: must be in 0..17179869184, got 17179869185"}),
+    [](const auto& info) {
+      std::string name = info.param.first;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
 
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");

@@ -349,9 +349,9 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
     std::string json, expected;
   };
   const Case cases[] = {
-      {cam + R"(, "render": {"spp": 0}})", "/render/spp: spp must be >= 1, got 0"},
+      {cam + R"(, "render": {"spp": 0}})", "/render/spp: spp must be in 1..1048576, got 0"},
       {cam + R"(, "render": {"k": 2.5}})", "/render/k: k must be an integer, got 2.5"},
-      {cam + R"(, "render": {"photons": -1}})", "photons must be >= 0"},
+      {cam + R"(, "render": {"photons": -1}})", "photons must be in 0..17179869184, got -1"},
       {cam + R"(, "render": {"gather": "ray"}})", "gather must be one of projection, rays, none"},
       {cam + R"(, "materials": {"g": {"type": "dielectric", "ior": 0.5}}})",
        "/materials/g/ior: ior must be in [1, 4], got 0.5"},
@@ -359,7 +359,7 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
        "/materials/l/radiance/0: radiance[0] must be >= 0"},
       {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [1e300, 0, 0]}}})",
        "/materials/l/radiance: radiance overflows single precision"},
-      {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be <= 2147483647"},
+      {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be in 1..1048576"},
       {cam + R"(, "render": {"samples": ""}})", "/render/samples: samples must not be empty"},
       {cam + R"(, "render": {"spp": "16"}})", "spp must be an integer, not a string"},
       {cam + R"(, "materials": {"l": {"type": "lambert"}}})",
