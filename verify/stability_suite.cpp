@@ -406,6 +406,13 @@ StabilityReport runStabilitySuite(const StabilitySuiteOptions& options) {
   StabilityReport report;
   report.samples = sampleSetFromSpec(options.samples)->name();
   const std::vector<StabilityCase> cases = stabilityCases(options.cases);
+  for (const std::string& name : options.only)
+    if (std::none_of(cases.begin(), cases.end(),
+                     [&](const StabilityCase& c) { return c.name == name; })) {
+      std::string list;
+      for (const StabilityCase& c : cases) list += (list.empty() ? "" : ", ") + c.name;
+      throw InputError("--case", "", "unknown case '" + name + "' (the cases: " + list + ")");
+    }
   std::set<std::string> references;
   for (const StabilityCase& c : cases)
     if (!c.sameAs.empty()) references.insert(c.sameAs);

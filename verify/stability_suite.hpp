@@ -28,7 +28,9 @@ struct StabilitySuiteOptions {
   std::string samples = "geodesic:2113";
   StabilityCaseOptions cases;
   StabilityThresholds thresholds;
-  std::vector<std::string> only;  // run only the cases with these names (empty: all)
+  // Run only the cases with these names (empty: all); a name that is no
+  // case is an InputError naming --case (gspm stability's flag) and listing them.
+  std::vector<std::string> only;
 };
 
 struct StabilityRow {

@@ -57,5 +57,22 @@ TEST(StabilityCommand, BadFlagExitsTwo) {
   EXPECT_EQ(gspm("stability --json /nonexistent-dir/x.json").exitCode, 2);
 }
 
+// Issue 14: an unknown --case ran nothing and exited 0 with "0 rows".
+TEST(StabilityCommand, UnknownCaseExitsTwoAndListsTheCases) {
+  const fs::path json = fs::temp_directory_path() /
+                        ("gspm-stability-bad-case-" + std::to_string(::getpid()) + ".json");
+  fs::remove(json);
+  const CommandRun r =
+      gspm("stability --case wall-foot --case nonexistent --points 2 --json " + json.string());
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("gspm: --case: unknown case 'nonexistent' (the cases: "), std::string::npos)
+      << r.err;
+  for (const char* name : {"wall-foot", "cornell", "bad-nan-vertex"})
+    EXPECT_NE(r.err.find(name), std::string::npos) << name << ": " << r.err;
+  EXPECT_EQ(r.out.find("rows"), std::string::npos) << "nothing ran: " << r.out;
+  EXPECT_FALSE(fs::exists(json));
+}
+
 }  // namespace
 }  // namespace gspm
