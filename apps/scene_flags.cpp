@@ -80,7 +80,18 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
 }
 
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
-  Scene scene = loadScene(path);
+  // The sample-set spec is checked here, at load, like every other setting:
+  // the file's at its JSON path, the flag's naming the flag.
+  SceneChecks checks;
+  checks.samples = checkSampleSetSpec;
+  Scene scene = loadScene(path, checks);
+  if (f.samples) {
+    try {
+      checkSampleSetSpec(*f.samples);
+    } catch (const InputError& e) {
+      throw InputError("--samples", "", e.what());
+    }
+  }
   RenderSettings& s = scene.settings;
   if (f.integrator) s.integrator = *f.integrator;
   if (f.indirect) s.indirect = *f.indirect;

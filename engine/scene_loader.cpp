@@ -89,8 +89,8 @@ std::string joinNames(const std::map<std::string, uint32_t>& names) {
 
 class SceneReader {
  public:
-  SceneReader(const JsonDocument& doc, std::string baseDir)
-      : doc_(doc), baseDir_(std::move(baseDir)) {}
+  SceneReader(const JsonDocument& doc, std::string baseDir, const SceneChecks& checks)
+      : doc_(doc), baseDir_(std::move(baseDir)), checks_(checks) {}
 
   Scene read() {
     JsonObject root(JsonValue(doc_, doc_.root(), "", "scene"));
@@ -151,6 +151,13 @@ class SceneReader {
     if (auto samples = o.find("samples")) {
       s.samples = samples->asString();
       if (s.samples.empty()) samples->fail("samples must not be empty");
+      if (checks_.samples) {
+        try {
+          checks_.samples(s.samples);
+        } catch (const InputError& e) {
+          samples->fail(e.what());  // "sample set \"geodesic:150\": 150 is not ..."
+        }
+      }
     }
     s.photons = o.integer("photons", s.photons, settings::kPhotons.lo, settings::kPhotons.hi);
     s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, settings::kPhotons.lo,
@@ -333,6 +340,7 @@ class SceneReader {
 
   const JsonDocument& doc_;
   std::string baseDir_;
+  const SceneChecks& checks_;
   Scene scene_;
   Transform sceneTransform_;
   std::map<std::string, uint32_t> materialIndex_;
@@ -341,12 +349,12 @@ class SceneReader {
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir) {
+                 const std::string& baseDir, const SceneChecks& checks) {
   const JsonDocument doc(jsonText, fileName);
-  return SceneReader(doc, baseDir).read();
+  return SceneReader(doc, baseDir, checks).read();
 }
 
-Scene loadScene(const std::string& path) {
+Scene loadScene(const std::string& path, const SceneChecks& checks) {
   std::ifstream file(path, std::ios::binary);
   if (!file || std::filesystem::is_directory(path))
     throw InputError(path, "", "cannot open scene file");
@@ -354,7 +362,7 @@ Scene loadScene(const std::string& path) {
   buffer << file.rdbuf();
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return parseScene(buffer.str(), path, baseDir);
+  return parseScene(buffer.str(), path, baseDir, checks);
 }
 
 }  // namespace gspm

@@ -20,7 +20,9 @@
 //     "max_depth": 64,                       1..2147483647
 //     "indirect": "photons" | "single-bounce" | "none",
 //     "gather": "projection" | "rays" | "none",
-//     "samples": "geodesic:145",             non-empty; the sample-set factory checks it
+//     "samples": "geodesic:145",             non-empty; checked at load by
+//                                            SceneChecks::samples when given (the apps
+//                                            give the sample-set factory's check)
 //     "photons": 200000,                     0..17179869184 (2^34; integral floats like 2e5
 //                                            are accepted, here and for every integer)
 //     "caustic_photons": 100000,             0..17179869184
@@ -66,18 +68,27 @@
 // coordinates that a transform pushes beyond float's range.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "engine/scene.hpp"
 
 namespace gspm {
 
+// Checks of values whose grammar belongs to a library above the engine (the
+// sample-set spec is gather's: gather/sample_set_factory.hpp). Each throws
+// InputError on a bad value; the loader reports it at the value's file, JSON
+// path and line, as any other key's error. Unset: the value is not checked here.
+struct SceneChecks {
+  std::function<void(const std::string& spec)> samples;  // "render": {"samples": ...}
+};
+
 // Reads the scene file at `path`; meshes are found relative to its folder.
-Scene loadScene(const std::string& path);
+Scene loadScene(const std::string& path, const SceneChecks& checks = {});
 
 // Parses scene JSON text. `fileName` is used in messages and as
 // scene.sourcePath; `baseDir` is where relative mesh paths start.
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir);
+                 const std::string& baseDir, const SceneChecks& checks = {});
 
 }  // namespace gspm

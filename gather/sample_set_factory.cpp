@@ -212,7 +212,9 @@ std::string sampleSetSpecHelp() {
          "poisson:<count> (in 1.." + std::to_string(kUnorderedMaxCount) + "), option ,seed=<seed>";
 }
 
-std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
+namespace {
+
+ParsedSpec parseSpec(const std::string& spec) {
   const size_t colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::vector<std::string> args =
@@ -247,6 +249,17 @@ std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
   } else {
     bad(spec, "unknown kind \"" + kind + "\"");
   }
+  return parsed;
+}
+
+}  // namespace
+
+void checkSampleSetSpec(const std::string& spec) {
+  parseSpec(spec);
+}
+
+std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec) {
+  const ParsedSpec parsed = parseSpec(spec);
 
   // Build once per canonical description (count, seed, options); sets are
   // immutable and shared.

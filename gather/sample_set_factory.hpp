@@ -29,6 +29,11 @@ namespace gspm {
 // Every number is range-checked before anything is computed from it.
 std::shared_ptr<const SampleSet> sampleSetFromSpec(const std::string& spec);
 
+// Checks `spec` as sampleSetFromSpec does without building the set (cheap:
+// for checking a scene file's or a flag's spec before any work). Throws the
+// same InputError; a spec it accepts builds.
+void checkSampleSetSpec(const std::string& spec);
+
 // "Available sample sets: ..." for help texts and error messages.
 std::string sampleSetSpecHelp();
 // The geodesic dome's shapes a, "[0.01, 100]" (also gspm tables --dome-shape).

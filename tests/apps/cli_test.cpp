@@ -148,6 +148,33 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// Issue 14: a scene's bad "samples" named neither the file nor the JSON path
+// and came after four "pass" log lines; --samples likewise after the passes.
+// Both are checked at load: one line (no log before it), exit 2, no output.
+TEST(Cli, SampleSetSpecCheckedAtLoad) {
+  const fs::path d = scratch("samples-at-load");
+  const CommandRun file =
+      gspm("render tests/data/bad-samples.json --photons 1000 -o " + (d / "x.exr").string());
+  EXPECT_EQ(file.exitCode, 2) << file.err;
+  EXPECT_EQ(lineCount(file.err), 1) << file.err;
+  EXPECT_EQ(file.err.rfind("gspm: tests/data/bad-samples.json:5: /render/samples: sample set "
+                           "\"geodesic:150\": 150 is not a geodesic dome count 2n(n-1)+1; "
+                           "nearest are 145 and 181",
+                           0),
+            0u)
+      << file.err;
+  const CommandRun flag = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--samples geodesic:n=1 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(flag.exitCode, 2) << flag.err;
+  EXPECT_EQ(lineCount(flag.err), 1) << flag.err;
+  EXPECT_EQ(flag.err.rfind("gspm: --samples: sample set \"geodesic:n=1\": n must be in 2..1000", 0),
+            0u)
+      << flag.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");
   const CommandRun r =

@@ -191,6 +191,30 @@ TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
   EXPECT_FLOAT_EQ(r.maxRadius, 0.25f);
 }
 
+// Issue 14: a bad "samples" spec is reported at load, at its file, JSON path
+// and line, by the check the caller gives (the apps give the sample-set
+// factory's); without one the loader only requires a non-empty string.
+TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
+  const std::string json =
+      std::string("{") + kCamera + ",\n\"render\": {\n\"samples\": \"geodesic:150\"}}";
+  SceneChecks checks;
+  std::vector<std::string> seen;
+  checks.samples = [&](const std::string& spec) {
+    seen.push_back(spec);
+    throw InputError("sample set \"" + spec + "\"", "", "not a dome count");
+  };
+  try {
+    parseScene(json, "inline.json", kData, checks);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "inline.json:3: /render/samples: sample set \"geodesic:150\": not a dome count");
+    EXPECT_EQ(e.jsonPath(), "/render/samples");
+  }
+  EXPECT_EQ(seen, std::vector<std::string>{"geodesic:150"});
+  EXPECT_EQ(parseScene(json, "inline.json", kData).settings.samples, "geodesic:150");
+}
+
 TEST(SceneLoaderBox, NormalsOutAndIn) {
   for (const char* mode : {"out", "in"}) {
     const Scene s =
