@@ -4,6 +4,7 @@ add_executable(gspm
   integrators.cpp
   compare_command.cpp
   render_command.cpp
+  output_checks.cpp
   scene_flags.cpp
   stability_command.cpp
   tables_command.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "apps/command.hpp"
+#include "apps/output_checks.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -107,11 +108,9 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
 
 int runCompare(CompareArgs& a) {
   Scene scene = loadSceneWithFlags(a.scene, a.flags);
-  for (const auto& [flag, path] : {std::pair{"--json", a.jsonPath}, std::pair{"-o", a.imagePath}}) {
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (!path.empty() && !dir.empty() && !std::filesystem::is_directory(dir))
-      throw InputError(flag, "", "directory of '" + path + "' does not exist");
-  }
+  // The same checks as gspm render's (-o must end in .exr or .png).
+  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
+  if (!a.imagePath.empty()) checkImageOutput(a.imagePath, "-o");
   const auto samples = sampleSetFromSpec(scene.settings.samples);
   const int threads = effectiveThreads(a.flags.threads);
   EmbreeScene embree(scene, threads);
@@ -165,12 +164,13 @@ Command addCompareCommand(CLI::App& app) {
       "compare", "run the projection and the ray gather at the same points and compare them");
   cmd->add_option("scene", args->scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--points", args->points, "random surface points (area-weighted, from --seed)")
-      ->check(CLI::Range(size_t(1), size_t(100000000)));
+      ->transform(intSetting({1, 100000000}));
   cmd->add_flag("--pixels", args->pixels, "also gather at every pixel's first diffuse hit");
   cmd->add_option("--json", args->jsonPath, "write the results as JSON");
   cmd->add_option("-o,--output", args->imagePath,
                   "also render the scene with each gather (photon integrator) and write "
-                  "FILE-projection, FILE-rays and FILE-diff (.exr and .png)");
+                  "FILE-projection, FILE-rays and FILE-diff (.exr and .png); FILE ends in .exr "
+                  "or .png");
   cmd->add_option("--radiance", args->radiance,
                   "what the gathers collect besides emission: photons (the photon map's Lo, "
                   "default), direct (light reflected once at the hit) or emission")

@@ -3,6 +3,7 @@
 // 2 for bad input (one line naming the file and the field), 1 for failures.
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "apps/command.hpp"
@@ -19,6 +20,26 @@ int main(int argc, char** argv) {
       gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
       gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app)};
 
+  // The first argument that is not a flag names the command; CLI11 would
+  // report an unknown one as "A subcommand is required".
+  if (argc < 2 || argv[1][0] != '-') {
+    const std::string first = argc < 2 ? "" : argv[1];
+    std::string names;
+    bool known = false;
+    for (const auto& c : commands) {
+      names += (names.empty() ? "" : ", ") + c.cli->get_name();
+      known = known || c.cli->get_name() == first;
+    }
+    if (!known) {
+      if (first.empty())
+        std::fprintf(stderr, "gspm: a command is required (commands: %s; see gspm --help)\n",
+                     names.c_str());
+      else
+        std::fprintf(stderr, "gspm: unknown command '%s' (commands: %s; see gspm --help)\n",
+                     first.c_str(), names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,6 +9,7 @@
 
 #include "apps/command.hpp"
 #include "apps/integrators.hpp"
+#include "apps/output_checks.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -35,18 +36,6 @@ std::string defaultOutput(const std::string& scenePath) {
   return "out/" + std::filesystem::path(scenePath).stem().string() + ".exr";
 }
 
-// Fails before any work when the output cannot be written where asked.
-void checkOutputPath(const std::string& path, const std::string& flag) {
-  const std::filesystem::path p(path);
-  const std::string ext = p.extension().string();
-  if (flag == "-o" && ext != ".exr" && ext != ".png")
-    throw InputError(flag, "",
-                     "output must end in .exr or .png (both are written), got '" + path + "'");
-  const auto dir = p.parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw InputError(flag, "", "directory '" + dir.string() + "' does not exist");
-}
-
 std::string fixed(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
@@ -63,8 +52,8 @@ int runRender(RenderArgs& a) {
   const auto [width, height] = imageSize(scene, a.flags);
   const bool defaultOut = a.output.empty();
   if (defaultOut) a.output = defaultOutput(a.scene);
-  if (!defaultOut) checkOutputPath(a.output, "-o");
-  if (!a.statsPath.empty()) checkOutputPath(a.statsPath, "--stats");
+  if (!defaultOut) checkImageOutput(a.output, "-o");
+  if (!a.statsPath.empty()) checkOutputDirectory(a.statsPath, "--stats");
   // Read the reference before rendering: a bad one fails fast, not after the work.
   std::optional<Image> reference;
   if (!a.reference.empty()) {

@@ -2,6 +2,7 @@
 
 #include <tbb/info.h>
 
+#include <charconv>
 #include <cstdio>
 #include <regex>
 
@@ -108,16 +109,22 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
 
 std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
   if (f.resolution) {
-    static const std::regex wxh(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
+    // The form first, then the size: 100000x100000 is WxH, only too large.
+    static const std::regex wxh(R"(^\s*(\d+)\s*[xX]\s*(\d+)\s*$)");
     std::smatch m;
     if (!std::regex_match(*f.resolution, m, wxh))
       throw InputError("--resolution", "",
                        "expected WxH such as 512x512, got '" + *f.resolution + "'");
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (!settings::kResolution.contains(w) || !settings::kResolution.contains(h))
-      throw InputError("--resolution", "",
-                       "width and height must be in " + settings::kResolution.text());
-    return {w, h};
+    int64_t size[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+      const std::string digits = m[i + 1];
+      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), size[i]);
+      if (r.ec != std::errc() || !settings::kResolution.contains(size[i]))
+        throw InputError("--resolution", "",
+                         "width and height must each be in " + settings::kResolution.text() +
+                             ", got " + *f.resolution);
+    }
+    return {int(size[0]), int(size[1])};
   }
   return {scene.camera->width, scene.camera->height};
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/output_checks.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -22,9 +23,7 @@ struct StabilityArgs {
 };
 
 int runStability(StabilityArgs& a) {
-  if (!a.jsonPath.empty() && std::filesystem::path(a.jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(a.jsonPath).parent_path()))
-    throw InputError("--json", "", "directory of '" + a.jsonPath + "' does not exist");
+  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
   if (!std::filesystem::is_directory(a.suite.cases.scenesDir))
     throw InputError("--scenes", "", "'" + a.suite.cases.scenesDir + "' is not a directory");
   const StabilityReport report = runStabilitySuite(a.suite);
@@ -57,7 +56,7 @@ Command addStabilityCommand(CLI::App& app) {
                   "sample set of the gathers (default geodesic:2113)");
   cmd->add_option("--points", args->suite.cases.pointsPerCase,
                   "random points per case, on top of the designed ones (default 48)")
-      ->check(CLI::Range(size_t(1), size_t(100000)));
+      ->transform(intSetting({1, 100000}));
   cmd->add_option("--seed", args->suite.cases.seed, "seed of the random points (default 1)")
       ->transform(seedSetting());
   cmd->add_option("--case", args->suite.only, "run only this case (repeatable)");

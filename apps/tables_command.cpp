@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/output_checks.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -24,9 +25,7 @@ struct TablesArgs {
 };
 
 int runTables(TablesArgs& a) {
-  if (!a.jsonPath.empty() && std::filesystem::path(a.jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(a.jsonPath).parent_path()))
-    throw InputError("--json", "", "directory of '" + a.jsonPath + "' does not exist");
+  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
   if (!std::filesystem::is_directory(a.tables.scenesDir))
     throw InputError("--scenes", "", "'" + a.tables.scenesDir + "' is not a directory");
   if (a.only == "1") a.tables.table2 = false;
@@ -54,17 +53,17 @@ Command addTablesCommand(CLI::App& app) {
   cmd->add_option("--table", args->only, "run only table 1 or 2")->check(CLI::IsMember({"1", "2"}));
   cmd->add_option("--resolution", args->tables.resolution,
                   "Table 1: gather points per side of the frame (default 128)")
-      ->check(CLI::Range(4, 4096));
+      ->transform(intSetting({4, 4096}));
   cmd->add_option("--gather", args->tables.table1Gather,
                   "Table 1's gather: auto (the projection gather, which takes every set), "
                   "projection or rays")
       ->check(CLI::IsMember({"auto", "projection", "rays"}));
   cmd->add_option("--points", args->tables.table2Points,
                   "Table 2: Cornell-box gather points (default 4000)")
-      ->check(CLI::Range(size_t(1), size_t(10000000)));
+      ->transform(intSetting({1, 10000000}));
   cmd->add_option("--repeats", args->tables.table2Repeats,
                   "Table 2: timed passes, the fastest counts (default 5)")
-      ->check(CLI::Range(1, 1000));
+      ->transform(intSetting({1, 1000}));
   cmd->add_option("--seed", args->tables.seed,
                   "seed of the rotations, the points and the random sets (default 1)")
       ->transform(seedSetting());

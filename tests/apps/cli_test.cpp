@@ -175,6 +175,34 @@ TEST(Cli, SampleSetSpecCheckedAtLoad) {
   EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
 }
 
+// Issue 14: messages that misled. Each case is now one line that says what
+// is wrong (exit 2, nothing written); compare checks -o as render does, with
+// the same function and the same words.
+TEST(Cli, MessagesSayWhatIsWrong) {
+  const fs::path d = scratch("messages");
+  const std::string out = (d / "x").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"render scenes/cornell-box.json -q --resolution 100000x100000 -o " + out + ".exr",
+       "gspm: --resolution: width and height must each be in 1..16384, got 100000x100000\n"},
+      {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
+       "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
+      {"bogus",
+       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables; see gspm "
+       "--help)\n"},
+      {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
+       "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
+      {"render scenes/cornell-box.json -q -o " + out + ".jpg",
+       "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandRun r = gspm(args);
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(message, 0), 0u) << args << "\n" << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
 TEST(Cli, RenderWritesExrPngAndStats) {
   const fs::path d = scratch("render");
   const CommandRun r =
