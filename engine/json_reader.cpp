@@ -29,11 +29,19 @@ std::string typeName(const nlohmann::json& j) {
   }
 }
 
-// Records the line on which every value starts, keyed by JSON pointer. nlohmann
-// does not expose positions to its callbacks, so this is a second, small scan.
-// It runs only after nlohmann accepted the text and so may assume valid JSON;
-// it keeps an explicit stack so deeply nested input cannot exhaust the C++ one.
-std::unordered_map<std::string, int> scanLines(const std::string& s) {
+// A key given twice in one object (nlohmann keeps the last value silently).
+struct DuplicateKey {
+  std::string pointer, key;
+  int line = 0, firstLine = 0;
+};
+
+// Records the line on which every value starts, keyed by JSON pointer, and
+// the first key that repeats within its object. nlohmann does not expose
+// positions to its callbacks, so this is a second, small scan. It runs only
+// after nlohmann accepted the text and so may assume valid JSON; it keeps an
+// explicit stack so deeply nested input cannot exhaust the C++ one.
+std::unordered_map<std::string, int> scanLines(const std::string& s,
+                                               std::optional<DuplicateKey>& duplicate) {
   std::unordered_map<std::string, int> lines;
   size_t i = 0;
   int line = 1;
@@ -57,6 +65,7 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
     std::string pointer;
     bool isObject;
     size_t index;
+    std::unordered_map<std::string, int> keys;  // an object's keys so far, with their lines
   };
   std::vector<Frame> stack;
   std::string pointer;
@@ -67,7 +76,7 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
     if (i >= s.size()) return lines;
     bool opened = false;
     if (s[i] == '{' || s[i] == '[') {
-      stack.push_back({pointer, s[i] == '{', 0});
+      stack.push_back({pointer, s[i] == '{', 0, {}});
       ++i;
       opened = true;
     } else if (s[i] == '"') {
@@ -91,10 +100,14 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
         skipSpace();
       }
       if (frame.isObject) {
+        const int keyLine = line;
+        // Decoded, so "a" and "\u0061" are the same key, as they are to nlohmann.
         const std::string key = nlohmann::json::parse(skipString()).get<std::string>();
         skipSpace();
         ++i;  // ':'
         pointer = frame.pointer + "/" + jsonPointerEscape(key);
+        const auto [seen, fresh] = frame.keys.emplace(key, keyLine);
+        if (!fresh && !duplicate) duplicate = DuplicateKey{pointer, key, keyLine, seen->second};
       } else {
         pointer = frame.pointer + "/" + std::to_string(frame.index++);
       }
@@ -244,7 +257,14 @@ JsonDocument::JsonDocument(const std::string& text, std::string fileName)
                        "number overflows a double (numbers must be finite)", line);
     throw InputError(fileName_, "", "JSON syntax error: " + cleanParseMessage(e.what()), line);
   }
-  lines_ = scanLines(text);
+  std::optional<DuplicateKey> duplicate;
+  lines_ = scanLines(text, duplicate);
+  if (duplicate)
+    throw InputError(fileName_, duplicate->pointer,
+                     "duplicate key '" + duplicate->key + "' (first at line " +
+                         std::to_string(duplicate->firstLine) +
+                         "): a key may appear once per object",
+                     duplicate->line);
 }
 
 int JsonDocument::lineOf(const std::string& pointer) const {

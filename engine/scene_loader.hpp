@@ -2,7 +2,8 @@
 // a finalized Scene. Every problem in the input is an InputError naming the
 // file, the JSON pointer and the line; nothing is silently defaulted.
 //
-// Scene file format (every number must be finite; unknown keys are errors):
+// Scene file format (every number must be finite; unknown keys and keys
+// given twice in one object are errors):
 //
 // {
 //   "camera": {                              required ("/camera: missing camera")

@@ -59,6 +59,10 @@ INSTANTIATE_TEST_SUITE_P(SceneFiles, BadInput,
                                            std::pair{"bad-no-camera.json", "/camera"},
                                            std::pair{"bad-unknown-material.json", "/material"},
                                            std::pair{"bad-enum.json", "one of"},
+                                           std::pair{"bad-duplicate-key.json",
+                                                     ":6: /render/spp: duplicate key 'spp' (first "
+                                                     "at line 4): a key may appear once per "
+                                                     "object"},
                                            std::pair{"bad-max-radius.json",
                                                      ":5: /render/max_radius: max_radius must be 0 "
                                                      "(automatic) or in [1.17549435e-38, "

@@ -215,6 +215,35 @@ TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
   EXPECT_EQ(parseScene(json, "inline.json", kData).settings.samples, "geodesic:150");
 }
 
+// Issue 14: a key given twice was read silently as its last value.
+TEST(SceneLoaderErrors, DuplicateKeysNameTheKeyThePathAndBothLines) {
+  EXPECT_EQ(parseError(std::string("{") + kCamera + ",\n\"render\": {\"spp\": 4,\n\"spp\": 8}}"),
+            "inline.json:3: /render/spp: duplicate key 'spp' (first at line 2): a key may appear "
+            "once per object");
+  // Top level; a user-chosen name (materials); inside an array; the same key
+  // spelled with an escape.
+  EXPECT_NE(parseError(std::string("{") + kCamera + ", " + kCamera + "}")
+                .find("inline.json:1: /camera: duplicate key 'camera'"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("{") + kCamera +
+                       R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]},
+                                          "m": {"type": "mirror"}}})")
+                .find("inline.json:2: /materials/m: duplicate key 'm' (first at line 1)"),
+            std::string::npos);
+  EXPECT_NE(
+      parseError(std::string("{") + kCamera + R"(, "shapes": [{"type": "box", "type": "quad"}]})")
+          .find("/shapes/0/type: duplicate key 'type'"),
+      std::string::npos);
+  EXPECT_NE(parseError(std::string("{") + kCamera + R"(, "render": {"k": 4, "\u006b": 5}})")
+                .find("/render/k: duplicate key 'k'"),
+            std::string::npos);
+  // The same key in different objects is no duplicate.
+  EXPECT_NO_THROW(
+      parseScene(std::string("{") + kCamera +
+                     R"(, "materials": {"a": {"type": "mirror"}, "b": {"type": "mirror"}}})",
+                 "inline.json", kData));
+}
+
 TEST(SceneLoaderBox, NormalsOutAndIn) {
   for (const char* mode : {"out", "in"}) {
     const Scene s =
