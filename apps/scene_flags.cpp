@@ -2,13 +2,46 @@
 
 #include <tbb/info.h>
 
+#include <charconv>
 #include <cstdio>
 #include <regex>
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
+#include "gather/sample_set_factory.hpp"
 
 namespace gspm::app {
+
+CLI::Validator intSetting(const IntRange& range) {
+  return CLI::Validator(
+      [range](std::string& text) {
+        int64_t v = 0;
+        const std::string error = parseIntSetting(text, range, v);
+        if (error.empty()) text = std::to_string(v);
+        return error;
+      },
+      "in " + range.text());
+}
+
+CLI::Validator seedSetting() {
+  return CLI::Validator(
+      [](std::string& text) {
+        uint64_t v = 0;
+        const std::string error = parseSeedSetting(text, v);
+        if (error.empty()) text = std::to_string(v);
+        return error;
+      },
+      "in " + settings::seedRangeText());
+}
+
+CLI::Validator maxRadiusSetting() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0.0;
+        return parseMaxRadiusSetting(text, v);
+      },
+      settings::maxRadiusRangeText());
+}
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
   if (renderOnly)
@@ -16,14 +49,15 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
         ->check(CLI::IsMember({"path", "photon"}));
   {
     cmd.add_option("--spp", f.spp, "samples per pixel (overrides the scene's render.spp)")
-        ->check(CLI::Range(1, 1 << 20));
+        ->transform(intSetting(settings::kSpp));
     cmd.add_option("--resolution", f.resolution,
                    "image size WxH, e.g. 512x512 (overrides the camera)");
   }
   cmd.add_option("--seed", f.seed,
-                 "random seed; the same seed gives the same image for any --threads");
+                 "random seed; the same seed gives the same image for any --threads")
+      ->transform(seedSetting());
   cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->transform(intSetting({0, 1024}));
   cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
   cmd.add_option("--indirect", f.indirect,
                  "photon integrator's indirect light: photons, single-bounce (gather direct light "
@@ -33,22 +67,32 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
                  "final gather: projection (gradient space, default), rays (Embree, same "
                  "directions) or none (read the global photon map directly)")
       ->check(CLI::IsMember({"projection", "rays", "none"}));
-  cmd.add_option(
-      "--samples", f.samples,
-      "gather sample set, e.g. geodesic:2113 or geodesic:n=33 (145, 365, 685, 1301, 2113)");
+  cmd.add_option("--samples", f.samples,
+                 "gather sample set, e.g. geodesic:2113 or geodesic:n=33; " + sampleSetSpecHelp());
   cmd.add_option("--photons", f.photons, "photons emitted for the global map")
-      ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
+      ->transform(intSetting(settings::kPhotons));
   cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")
-      ->check(CLI::Range(int64_t(0), int64_t(1) << 34));
+      ->transform(intSetting(settings::kPhotons));
   cmd.add_option("--k", f.k, "photons per density estimate (k nearest)")
-      ->check(CLI::Range(1, 100000));
+      ->transform(intSetting(settings::kK));
   cmd.add_option("--max-radius", f.maxRadius,
-                 "largest photon search radius in scene units (0 = relative to the scene size)")
-      ->check(CLI::Range(0.0f, 3.4e38f));
+                 "largest photon search radius in scene units (0 = 5% of the scene's diagonal)")
+      ->transform(maxRadiusSetting());
 }
 
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
-  Scene scene = loadScene(path);
+  // The sample-set spec is checked here, at load, like every other setting:
+  // the file's at its JSON path, the flag's naming the flag.
+  SceneChecks checks;
+  checks.samples = checkSampleSetSpec;
+  Scene scene = loadScene(path, checks);
+  if (f.samples) {
+    try {
+      checkSampleSetSpec(*f.samples);
+    } catch (const InputError& e) {
+      throw InputError("--samples", "", e.what());
+    }
+  }
   RenderSettings& s = scene.settings;
   if (f.integrator) s.integrator = *f.integrator;
   if (f.indirect) s.indirect = *f.indirect;
@@ -59,21 +103,28 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   if (f.seed) s.seed = *f.seed;
   if (f.photons) s.photons = *f.photons;
   if (f.causticPhotons) s.causticPhotons = *f.causticPhotons;
-  if (f.maxRadius) s.maxRadius = *f.maxRadius;
+  if (f.maxRadius) s.maxRadius = float(*f.maxRadius);  // in float's range (maxRadiusSetting)
   return scene;
 }
 
 std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
   if (f.resolution) {
-    static const std::regex wxh(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
+    // The form first, then the size: 100000x100000 is WxH, only too large.
+    static const std::regex wxh(R"(^\s*(\d+)\s*[xX]\s*(\d+)\s*$)");
     std::smatch m;
     if (!std::regex_match(*f.resolution, m, wxh))
       throw InputError("--resolution", "",
                        "expected WxH such as 512x512, got '" + *f.resolution + "'");
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-      throw InputError("--resolution", "", "width and height must be in 1..16384");
-    return {w, h};
+    int64_t size[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+      const std::string digits = m[i + 1];
+      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), size[i]);
+      if (r.ec != std::errc() || !settings::kResolution.contains(size[i]))
+        throw InputError("--resolution", "",
+                         "width and height must each be in " + settings::kResolution.text() +
+                             ", got " + *f.resolution);
+    }
+    return {int(size[0]), int(size[1])};
   }
   return {scene.camera->width, scene.camera->height};
 }

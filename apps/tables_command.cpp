@@ -6,8 +6,12 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/output_checks.hpp"
+#include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
+#include "gather/geodesic_dome.hpp"
+#include "gather/sample_set_factory.hpp"
 #include "verify/paper_tables.hpp"
 #include "verify/stability_cases.hpp"
 
@@ -21,9 +25,7 @@ struct TablesArgs {
 };
 
 int runTables(TablesArgs& a) {
-  if (!a.jsonPath.empty() && std::filesystem::path(a.jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(a.jsonPath).parent_path()))
-    throw InputError("--json", "", "directory of '" + a.jsonPath + "' does not exist");
+  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
   if (!std::filesystem::is_directory(a.tables.scenesDir))
     throw InputError("--scenes", "", "'" + a.tables.scenesDir + "' is not a directory");
   if (a.only == "1") a.tables.table2 = false;
@@ -51,23 +53,41 @@ Command addTablesCommand(CLI::App& app) {
   cmd->add_option("--table", args->only, "run only table 1 or 2")->check(CLI::IsMember({"1", "2"}));
   cmd->add_option("--resolution", args->tables.resolution,
                   "Table 1: gather points per side of the frame (default 128)")
-      ->check(CLI::Range(4, 4096));
+      ->transform(intSetting({4, 4096}));
   cmd->add_option("--gather", args->tables.table1Gather,
                   "Table 1's gather: auto (the projection gather, which takes every set), "
                   "projection or rays")
       ->check(CLI::IsMember({"auto", "projection", "rays"}));
   cmd->add_option("--points", args->tables.table2Points,
                   "Table 2: Cornell-box gather points (default 4000)")
-      ->check(CLI::Range(size_t(1), size_t(10000000)));
+      ->transform(intSetting({1, 10000000}));
   cmd->add_option("--repeats", args->tables.table2Repeats,
                   "Table 2: timed passes, the fastest counts (default 5)")
-      ->check(CLI::Range(1, 1000));
+      ->transform(intSetting({1, 1000}));
   cmd->add_option("--seed", args->tables.seed,
-                  "seed of the rotations, the points and the random sets (default 1)");
+                  "seed of the rotations, the points and the random sets (default 1)")
+      ->transform(seedSetting());
   cmd->add_option("--dome-shape", args->tables.domeShape,
                   "the geodesic dome's shape a (DESIGN.md 3.1; default 0.70710678, the "
                   "octahedron): to measure how the dome's rows depend on it")
-      ->check(CLI::Range(0.01, 100.0));
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // The sample-set spec's own range for a (geodesic_dome.hpp).
+            const std::string range = domeShapeRange();
+            double a = 0.0;
+            size_t used = 0;
+            try {
+              a = std::stod(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used == 0 || used != text.size())
+              return "must be a number in " + range + ", got '" + text + "'";
+            if (!(a >= kDomeMinShape) || a > kDomeMaxShape)
+              return "must be in " + range + ", got " + text;
+            return "";
+          },
+          "in " + domeShapeRange()));
   cmd->add_option(
       "--images", args->tables.imagesDir,
       "write Table 1's intensity images (PNG, one per scheme and count, and a montage) here");

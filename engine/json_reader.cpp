@@ -29,11 +29,19 @@ std::string typeName(const nlohmann::json& j) {
   }
 }
 
-// Records the line on which every value starts, keyed by JSON pointer. nlohmann
-// does not expose positions to its callbacks, so this is a second, small scan.
-// It runs only after nlohmann accepted the text and so may assume valid JSON;
-// it keeps an explicit stack so deeply nested input cannot exhaust the C++ one.
-std::unordered_map<std::string, int> scanLines(const std::string& s) {
+// A key given twice in one object (nlohmann keeps the last value silently).
+struct DuplicateKey {
+  std::string pointer, key;
+  int line = 0, firstLine = 0;
+};
+
+// Records the line on which every value starts, keyed by JSON pointer, and
+// the first key that repeats within its object. nlohmann does not expose
+// positions to its callbacks, so this is a second, small scan. It runs only
+// after nlohmann accepted the text and so may assume valid JSON; it keeps an
+// explicit stack so deeply nested input cannot exhaust the C++ one.
+std::unordered_map<std::string, int> scanLines(const std::string& s,
+                                               std::optional<DuplicateKey>& duplicate) {
   std::unordered_map<std::string, int> lines;
   size_t i = 0;
   int line = 1;
@@ -57,6 +65,7 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
     std::string pointer;
     bool isObject;
     size_t index;
+    std::unordered_map<std::string, int> keys;  // an object's keys so far, with their lines
   };
   std::vector<Frame> stack;
   std::string pointer;
@@ -67,7 +76,7 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
     if (i >= s.size()) return lines;
     bool opened = false;
     if (s[i] == '{' || s[i] == '[') {
-      stack.push_back({pointer, s[i] == '{', 0});
+      stack.push_back({pointer, s[i] == '{', 0, {}});
       ++i;
       opened = true;
     } else if (s[i] == '"') {
@@ -91,10 +100,14 @@ std::unordered_map<std::string, int> scanLines(const std::string& s) {
         skipSpace();
       }
       if (frame.isObject) {
+        const int keyLine = line;
+        // Decoded, so "a" and "\u0061" are the same key, as they are to nlohmann.
         const std::string key = nlohmann::json::parse(skipString()).get<std::string>();
         skipSpace();
         ++i;  // ':'
         pointer = frame.pointer + "/" + jsonPointerEscape(key);
+        const auto [seen, fresh] = frame.keys.emplace(key, keyLine);
+        if (!fresh && !duplicate) duplicate = DuplicateKey{pointer, key, keyLine, seen->second};
       } else {
         pointer = frame.pointer + "/" + std::to_string(frame.index++);
       }
@@ -244,7 +257,14 @@ JsonDocument::JsonDocument(const std::string& text, std::string fileName)
                        "number overflows a double (numbers must be finite)", line);
     throw InputError(fileName_, "", "JSON syntax error: " + cleanParseMessage(e.what()), line);
   }
-  lines_ = scanLines(text);
+  std::optional<DuplicateKey> duplicate;
+  lines_ = scanLines(text, duplicate);
+  if (duplicate)
+    throw InputError(fileName_, duplicate->pointer,
+                     "duplicate key '" + duplicate->key + "' (first at line " +
+                         std::to_string(duplicate->firstLine) +
+                         "): a key may appear once per object",
+                     duplicate->line);
 }
 
 int JsonDocument::lineOf(const std::string& pointer) const {
@@ -317,7 +337,8 @@ int64_t JsonValue::asInt(int64_t lo, int64_t hi) const {
   if (n < lo || n > hi) {
     // Name both bounds only when both mean something to the user
     // ("1..16384"); an upper bound that is just the type's limit reads as noise.
-    const bool meaningfulHi = hi < std::numeric_limits<int32_t>::max();
+    const bool meaningfulHi =
+        hi != std::numeric_limits<int32_t>::max() && hi != std::numeric_limits<int64_t>::max();
     const bool meaningfulLo = lo != std::numeric_limits<int64_t>::min();
     std::string bounds;
     if (meaningfulLo && meaningfulHi)
@@ -329,6 +350,20 @@ int64_t JsonValue::asInt(int64_t lo, int64_t hi) const {
     fail(name_ + " must be " + bounds + ", got " + std::to_string(n));
   }
   return n;
+}
+
+uint64_t JsonValue::asUint64() const {
+  if (!value_->is_number()) fail(name_ + " must be an integer, not " + typeName(*value_));
+  const std::string range = "0.." + std::to_string(std::numeric_limits<uint64_t>::max());
+  if (value_->is_number_unsigned()) return value_->get<uint64_t>();
+  if (value_->is_number_integer())  // negative: non-negative ones are unsigned
+    fail(name_ + " must be in " + range + ", got " + std::to_string(value_->get<int64_t>()));
+  const double x = value_->get<double>();
+  if (!std::isfinite(x) || x != std::floor(x))
+    fail(name_ + " must be an integer, got " + formatNumber(x));
+  if (!(x >= 0.0 && x < 18446744073709551616.0))
+    fail(name_ + " must be in " + range + ", got " + formatNumber(x));
+  return uint64_t(x);
 }
 
 std::string JsonValue::asString() const {
@@ -437,6 +472,10 @@ int64_t JsonObject::integer(const std::string& key, int64_t lo, int64_t hi) {
 int64_t JsonObject::integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) {
   const auto v = find(key);
   return v ? v->asInt(lo, hi) : fallback;
+}
+uint64_t JsonObject::uint64(const std::string& key, uint64_t fallback) {
+  const auto v = find(key);
+  return v ? v->asUint64() : fallback;
 }
 std::string JsonObject::string(const std::string& key) {
   return get(key).asString();

@@ -2,7 +2,6 @@
 // loader, transforms applied in double precision, then Scene::finalize().
 #include "engine/scene_loader.hpp"
 
-#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include "engine/error.hpp"
 #include "engine/json_reader.hpp"
 #include "engine/mesh_loader.hpp"
+#include "engine/setting_ranges.hpp"
 
 namespace gspm {
 
@@ -89,8 +89,8 @@ std::string joinNames(const std::map<std::string, uint32_t>& names) {
 
 class SceneReader {
  public:
-  SceneReader(const JsonDocument& doc, std::string baseDir)
-      : doc_(doc), baseDir_(std::move(baseDir)) {}
+  SceneReader(const JsonDocument& doc, std::string baseDir, const SceneChecks& checks)
+      : doc_(doc), baseDir_(std::move(baseDir)), checks_(checks) {}
 
   Scene read() {
     JsonObject root(JsonValue(doc_, doc_.root(), "", "scene"));
@@ -119,8 +119,8 @@ class SceneReader {
     cam.fovYDegrees = float(o.number("fov", double(cam.fovYDegrees), Range::open(0.0, 180.0)));
     if (auto res = o.find("resolution")) {
       const std::vector<JsonValue> wh = res->asArray(2, 2);
-      cam.width = int(wh[0].asInt(1, 16384));
-      cam.height = int(wh[1].asInt(1, 16384));
+      cam.width = int(wh[0].asInt(settings::kResolution.lo, settings::kResolution.hi));
+      cam.height = int(wh[1].asInt(settings::kResolution.lo, settings::kResolution.hi));
     }
     o.finish();
 
@@ -141,20 +141,35 @@ class SceneReader {
     JsonObject o = value.asObject();
     RenderSettings& s = scene_.settings;
     s.integrator = o.enumeration("integrator", s.integrator, {"path", "photon"});
-    s.spp = int(o.integer("spp", s.spp, 1, INT_MAX));
-    s.seed = uint64_t(o.integer("seed", int64_t(s.seed), 0, INT64_MAX));
-    s.maxDepth = int(o.integer("max_depth", s.maxDepth, 1, INT_MAX));
+    // The ranges are the command line's too (setting_ranges.hpp).
+    s.spp = int(o.integer("spp", s.spp, settings::kSpp.lo, settings::kSpp.hi));
+    s.seed = o.uint64("seed", s.seed);
+    s.maxDepth =
+        int(o.integer("max_depth", s.maxDepth, settings::kMaxDepth.lo, settings::kMaxDepth.hi));
     s.indirect = o.enumeration("indirect", s.indirect, {"photons", "single-bounce", "none"});
     s.gather = o.enumeration("gather", s.gather, {"projection", "rays", "none"});
     if (auto samples = o.find("samples")) {
       s.samples = samples->asString();
       if (s.samples.empty()) samples->fail("samples must not be empty");
+      if (checks_.samples) {
+        try {
+          checks_.samples(s.samples);
+        } catch (const InputError& e) {
+          samples->fail(e.what());  // "sample set \"geodesic:150\": 150 is not ..."
+        }
+      }
     }
-    s.photons = o.integer("photons", s.photons, 0, INT64_MAX);
-    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, 0, INT64_MAX);
-    s.k = int(o.integer("k", s.k, 1, INT_MAX));
-    if (auto r = o.find("max_radius"))
-      s.maxRadius = float(fitFloat(*r, r->asNumber(Range::atLeast(0))));
+    s.photons = o.integer("photons", s.photons, settings::kPhotons.lo, settings::kPhotons.hi);
+    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, settings::kPhotons.lo,
+                                 settings::kPhotons.hi);
+    s.k = int(o.integer("k", s.k, settings::kK.lo, settings::kK.hi));
+    if (auto r = o.find("max_radius")) {
+      const double radius = r->asNumber();
+      if (!settings::maxRadiusAllowed(radius))
+        r->fail("max_radius must be " + settings::maxRadiusRangeText() + ", got " +
+                formatNumber(radius));
+      s.maxRadius = float(radius);
+    }
     o.finish();
   }
 
@@ -325,6 +340,7 @@ class SceneReader {
 
   const JsonDocument& doc_;
   std::string baseDir_;
+  const SceneChecks& checks_;
   Scene scene_;
   Transform sceneTransform_;
   std::map<std::string, uint32_t> materialIndex_;
@@ -333,12 +349,12 @@ class SceneReader {
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir) {
+                 const std::string& baseDir, const SceneChecks& checks) {
   const JsonDocument doc(jsonText, fileName);
-  return SceneReader(doc, baseDir).read();
+  return SceneReader(doc, baseDir, checks).read();
 }
 
-Scene loadScene(const std::string& path) {
+Scene loadScene(const std::string& path, const SceneChecks& checks) {
   std::ifstream file(path, std::ios::binary);
   if (!file || std::filesystem::is_directory(path))
     throw InputError(path, "", "cannot open scene file");
@@ -346,7 +362,7 @@ Scene loadScene(const std::string& path) {
   buffer << file.rdbuf();
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return parseScene(buffer.str(), path, baseDir);
+  return parseScene(buffer.str(), path, baseDir, checks);
 }
 
 }  // namespace gspm

@@ -2,7 +2,8 @@
 // a finalized Scene. Every problem in the input is an InputError naming the
 // file, the JSON pointer and the line; nothing is silently defaulted.
 //
-// Scene file format (every number must be finite; unknown keys are errors):
+// Scene file format (every number must be finite; unknown keys and keys
+// given twice in one object are errors):
 //
 // {
 //   "camera": {                              required ("/camera: missing camera")
@@ -11,19 +12,25 @@
 //     "up":       [x, y, z],                 default [0, 1, 0], not parallel to the view
 //     "fov":      39.3,                      vertical degrees in (0, 180), default 40
 //     "resolution": [w, h]                   each 1..16384, default [512, 512]
+//   (the ranges below are engine/setting_ranges.hpp's, which the flags share)
 //   },
 //   "render": {                              optional; defaults are RenderSettings'
 //     "integrator": "path" | "photon",       default "path"
-//     "spp": 16,                             >= 1
-//     "seed": 0,                             >= 0
-//     "max_depth": 64,                       >= 1
+//     "spp": 16,                             1..1048576
+//     "seed": 0,                             0..18446744073709551615
+//     "max_depth": 64,                       1..2147483647
 //     "indirect": "photons" | "single-bounce" | "none",
 //     "gather": "projection" | "rays" | "none",
-//     "samples": "geodesic:145",             non-empty; the sample-set factory checks it
-//     "photons": 200000,                     >= 0 (integral floats like 2e5 are accepted)
-//     "caustic_photons": 100000,             >= 0
-//     "k": 64,                               >= 1
-//     "max_radius": 0                        >= 0; 0 lets the photon map choose
+//     "samples": "geodesic:145",             non-empty; checked at load by
+//                                            SceneChecks::samples when given (the apps
+//                                            give the sample-set factory's check)
+//     "photons": 200000,                     0..17179869184 (2^34; integral floats like 2e5
+//                                            are accepted, here and for every integer)
+//     "caustic_photons": 100000,             0..17179869184
+//     "k": 64,                               1..100000
+//     "max_radius": 0                        0 lets the photon map choose (5% of the scene's
+//                                            diagonal); else in [1.17549435e-38, 3.40282347e+38]
+//                                            (float's normal range: no value rounds to 0)
 //   },
 //   "materials": {                           optional; name -> material
 //     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required
@@ -62,18 +69,27 @@
 // coordinates that a transform pushes beyond float's range.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "engine/scene.hpp"
 
 namespace gspm {
 
+// Checks of values whose grammar belongs to a library above the engine (the
+// sample-set spec is gather's: gather/sample_set_factory.hpp). Each throws
+// InputError on a bad value; the loader reports it at the value's file, JSON
+// path and line, as any other key's error. Unset: the value is not checked here.
+struct SceneChecks {
+  std::function<void(const std::string& spec)> samples;  // "render": {"samples": ...}
+};
+
 // Reads the scene file at `path`; meshes are found relative to its folder.
-Scene loadScene(const std::string& path);
+Scene loadScene(const std::string& path, const SceneChecks& checks = {});
 
 // Parses scene JSON text. `fileName` is used in messages and as
 // scene.sourcePath; `baseDir` is where relative mesh paths start.
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir);
+                 const std::string& baseDir, const SceneChecks& checks = {});
 
 }  // namespace gspm

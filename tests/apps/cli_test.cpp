@@ -58,7 +58,15 @@ INSTANTIATE_TEST_SUITE_P(SceneFiles, BadInput,
                                            std::pair{"bad-albedo-range.json", "/albedo"},
                                            std::pair{"bad-no-camera.json", "/camera"},
                                            std::pair{"bad-unknown-material.json", "/material"},
-                                           std::pair{"bad-enum.json", "one of"}),
+                                           std::pair{"bad-enum.json", "one of"},
+                                           std::pair{"bad-duplicate-key.json",
+                                                     ":6: /render/spp: duplicate key 'spp' (first "
+                                                     "at line 4): a key may appear once per "
+                                                     "object"},
+                                           std::pair{"bad-max-radius.json",
+                                                     ":5: /render/max_radius: max_radius must be 0 "
+                                                     "(automatic) or in [1.17549435e-38, "
+                                                     "3.40282347e+38], got 1e-300"}),
                          test::FileStemName());
 
 TEST(Cli, BadFlagValuesExitTwo) {
@@ -67,6 +75,136 @@ TEST(Cli, BadFlagValuesExitTwo) {
   EXPECT_EQ(gspm("render scenes/cornell-box.json -o /no/such/dir/x.exr -q").exitCode, 2);
   EXPECT_EQ(gspm("render no-such-scene.json -q").exitCode, 2);
   EXPECT_EQ(gspm("render scenes/cornell-box.json --bogus-flag").exitCode, 2);
+}
+
+// Issue 14: --samples geodesic:2147483647 hung at 100% CPU; every sample-set
+// number is range-checked first, and the message says the range.
+TEST(Cli, SampleSetCountOutOfRangeExitsTwoAtOnce) {
+  const fs::path d = scratch("samples-range");
+  const CommandRun r = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--spp 1 -q --samples geodesic:2147483647 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("sample set \"geodesic:2147483647\": sample count must be in 5..1998001"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
+// Issue 14: geodesic:n=369 and above (documented as allowed) and `gspm
+// tables --dome-shape 100` ended in an internal error, exit 1. They work;
+// a shape beyond the real range is refused with it.
+TEST(Cli, WholeDomeRangeWorks) {
+  const fs::path d = scratch("dome-range");
+  const CommandRun r = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--spp 1 -q --samples geodesic:n=369 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "x.exr"));
+  const CommandRun t = gspm("tables --dome-shape 100 --table 1 --resolution 4");
+  EXPECT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_NE(t.out.find("| geodesic | exact |"), std::string::npos) << t.out;
+  const CommandRun bad = gspm("tables --dome-shape 0.001 --table 1 --resolution 4");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--dome-shape: must be in [0.01, 100], got 0.001"), std::string::npos)
+      << bad.err;
+}
+
+// Issue 14: these flag values became the automatic radius or the seed
+// 2^64-1 without a word. Each is refused in one line that says the range (the
+// scene file's range too: tests/engine/setting_ranges_test.cpp).
+class BadFlag : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BadFlag, OneLineWithTheRangeExitTwoNoOutput) {
+  const auto [flag, message] = GetParam();
+  const fs::path d = scratch("bad-flag");
+  const CommandRun r = gspm(std::string("render scenes/cornell-box.json --resolution 8x8 -q ") +
+                            flag + " -o " + (d / "x.exr").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RenderSettings, BadFlag,
+    ::testing::Values(
+        std::pair{"--max-radius nan",
+                  "--max-radius: must be a number, 0 (automatic) or in [1.17549435e-38, "
+                  "3.40282347e+38], got 'nan'"},
+        std::pair{"--max-radius 1e-46",
+                  "--max-radius: must be 0 (automatic) or in [1.17549435e-38, 3.40282347e+38], "
+                  "got 1e-46"},
+        std::pair{"--seed -1", "--seed: must be in 0..18446744073709551615, got -1"},
+        std::pair{"--seed 18446744073709551616",
+                  "--seed: must be in 0..18446744073709551615, got 18446744073709551616"},
+        std::pair{"--k 100001", "--k: must be in 1..100000, got 100001"},
+        std::pair{"--photons 17179869185",
+                  "--photons: must be in 0..17179869184, got 17179869185"}),
+    [](const auto& info) {
+      std::string name = info.param.first;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+// Issue 14: a scene's bad "samples" named neither the file nor the JSON path
+// and came after four "pass" log lines; --samples likewise after the passes.
+// Both are checked at load: one line (no log before it), exit 2, no output.
+TEST(Cli, SampleSetSpecCheckedAtLoad) {
+  const fs::path d = scratch("samples-at-load");
+  const CommandRun file =
+      gspm("render tests/data/bad-samples.json --photons 1000 -o " + (d / "x.exr").string());
+  EXPECT_EQ(file.exitCode, 2) << file.err;
+  EXPECT_EQ(lineCount(file.err), 1) << file.err;
+  EXPECT_EQ(file.err.rfind("gspm: tests/data/bad-samples.json:5: /render/samples: sample set "
+                           "\"geodesic:150\": 150 is not a geodesic dome count 2n(n-1)+1; "
+                           "nearest are 145 and 181",
+                           0),
+            0u)
+      << file.err;
+  const CommandRun flag = gspm(
+      "render scenes/cornell-box.json --integrator photon --photons 1000 --resolution 8x8 "
+      "--samples geodesic:n=1 -o " +
+      (d / "x.exr").string());
+  EXPECT_EQ(flag.exitCode, 2) << flag.err;
+  EXPECT_EQ(lineCount(flag.err), 1) << flag.err;
+  EXPECT_EQ(flag.err.rfind("gspm: --samples: sample set \"geodesic:n=1\": n must be in 2..1000", 0),
+            0u)
+      << flag.err;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
+}
+
+// Issue 14: messages that misled. Each case is now one line that says what
+// is wrong (exit 2, nothing written); compare checks -o as render does, with
+// the same function and the same words.
+TEST(Cli, MessagesSayWhatIsWrong) {
+  const fs::path d = scratch("messages");
+  const std::string out = (d / "x").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"render scenes/cornell-box.json -q --resolution 100000x100000 -o " + out + ".exr",
+       "gspm: --resolution: width and height must each be in 1..16384, got 100000x100000\n"},
+      {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
+       "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
+      {"bogus",
+       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables; see gspm "
+       "--help)\n"},
+      {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
+       "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
+      {"render scenes/cornell-box.json -q -o " + out + ".jpg",
+       "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandRun r = gspm(args);
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(message, 0), 0u) << args << "\n" << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file on bad input";
 }
 
 TEST(Cli, RenderWritesExrPngAndStats) {

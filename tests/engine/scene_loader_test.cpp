@@ -191,6 +191,59 @@ TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
   EXPECT_FLOAT_EQ(r.maxRadius, 0.25f);
 }
 
+// Issue 14: a bad "samples" spec is reported at load, at its file, JSON path
+// and line, by the check the caller gives (the apps give the sample-set
+// factory's); without one the loader only requires a non-empty string.
+TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
+  const std::string json =
+      std::string("{") + kCamera + ",\n\"render\": {\n\"samples\": \"geodesic:150\"}}";
+  SceneChecks checks;
+  std::vector<std::string> seen;
+  checks.samples = [&](const std::string& spec) {
+    seen.push_back(spec);
+    throw InputError("sample set \"" + spec + "\"", "", "not a dome count");
+  };
+  try {
+    parseScene(json, "inline.json", kData, checks);
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "inline.json:3: /render/samples: sample set \"geodesic:150\": not a dome count");
+    EXPECT_EQ(e.jsonPath(), "/render/samples");
+  }
+  EXPECT_EQ(seen, std::vector<std::string>{"geodesic:150"});
+  EXPECT_EQ(parseScene(json, "inline.json", kData).settings.samples, "geodesic:150");
+}
+
+// Issue 14: a key given twice was read silently as its last value.
+TEST(SceneLoaderErrors, DuplicateKeysNameTheKeyThePathAndBothLines) {
+  EXPECT_EQ(parseError(std::string("{") + kCamera + ",\n\"render\": {\"spp\": 4,\n\"spp\": 8}}"),
+            "inline.json:3: /render/spp: duplicate key 'spp' (first at line 2): a key may appear "
+            "once per object");
+  // Top level; a user-chosen name (materials); inside an array; the same key
+  // spelled with an escape.
+  EXPECT_NE(parseError(std::string("{") + kCamera + ", " + kCamera + "}")
+                .find("inline.json:1: /camera: duplicate key 'camera'"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("{") + kCamera +
+                       R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]},
+                                          "m": {"type": "mirror"}}})")
+                .find("inline.json:2: /materials/m: duplicate key 'm' (first at line 1)"),
+            std::string::npos);
+  EXPECT_NE(
+      parseError(std::string("{") + kCamera + R"(, "shapes": [{"type": "box", "type": "quad"}]})")
+          .find("/shapes/0/type: duplicate key 'type'"),
+      std::string::npos);
+  EXPECT_NE(parseError(std::string("{") + kCamera + R"(, "render": {"k": 4, "\u006b": 5}})")
+                .find("/render/k: duplicate key 'k'"),
+            std::string::npos);
+  // The same key in different objects is no duplicate.
+  EXPECT_NO_THROW(
+      parseScene(std::string("{") + kCamera +
+                     R"(, "materials": {"a": {"type": "mirror"}, "b": {"type": "mirror"}}})",
+                 "inline.json", kData));
+}
+
 TEST(SceneLoaderBox, NormalsOutAndIn) {
   for (const char* mode : {"out", "in"}) {
     const Scene s =
@@ -352,9 +405,9 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
     std::string json, expected;
   };
   const Case cases[] = {
-      {cam + R"(, "render": {"spp": 0}})", "/render/spp: spp must be >= 1, got 0"},
+      {cam + R"(, "render": {"spp": 0}})", "/render/spp: spp must be in 1..1048576, got 0"},
       {cam + R"(, "render": {"k": 2.5}})", "/render/k: k must be an integer, got 2.5"},
-      {cam + R"(, "render": {"photons": -1}})", "photons must be >= 0"},
+      {cam + R"(, "render": {"photons": -1}})", "photons must be in 0..17179869184, got -1"},
       {cam + R"(, "render": {"gather": "ray"}})", "gather must be one of projection, rays, none"},
       {cam + R"(, "materials": {"g": {"type": "dielectric", "ior": 0.5}}})",
        "/materials/g/ior: ior must be in [1, 4], got 0.5"},
@@ -362,7 +415,7 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
        "/materials/l/radiance/0: radiance[0] must be >= 0"},
       {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [1e300, 0, 0]}}})",
        "/materials/l/radiance: radiance overflows single precision"},
-      {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be <= 2147483647"},
+      {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be in 1..1048576"},
       {cam + R"(, "render": {"samples": ""}})", "/render/samples: samples must not be empty"},
       {cam + R"(, "render": {"spp": "16"}})", "spp must be an integer, not a string"},
       {cam + R"(, "materials": {"l": {"type": "lambert"}}})",

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "engine/error.hpp"
 #include "gather/geodesic_dome.hpp"
@@ -103,6 +104,17 @@ TEST(GeodesicDome, ShapeParameterKeepsInvariants) {
   }
 }
 
+// Issue 14: the whole documented range builds (n = 369 .. 1000 and a up to
+// 100 ended in "evenly spaced line disagrees with its positions").
+TEST(GeodesicDome, WholeRangeBuilds) {
+  EXPECT_EQ(sampleSetFromSpec("geodesic:n=369")->size(), size_t(geodesicDomeCount(369)));
+  EXPECT_EQ(sampleSetFromSpec("geodesic:n=1000,weights=plain")->size(), 1998001u);
+  for (const char* spec :
+       {"geodesic:n=2,a=100", "geodesic:n=26,a=100", "geodesic:n=26,a=100,weights=plain",
+        "geodesic:n=200,a=100,weights=plain", "geodesic:n=200,a=0.01"})
+    EXPECT_NO_THROW(sampleSetFromSpec(spec)) << spec;
+}
+
 TEST(SampleSetFactory, SpecsAndCache) {
   const auto a = sampleSetFromSpec("geodesic:2113");
   const auto b = sampleSetFromSpec("geodesic:n=33");
@@ -130,6 +142,46 @@ TEST(SampleSetFactory, BadSpecsSayWhatIsWrong) {
     sampleSetFromSpec("geodesic:150");
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("145 and 181"), std::string::npos) << e.what();
+  }
+}
+
+// Issue 14: geodesic:2147483647 looped for ever (2n(n-1)+1 overflowed int on
+// the way to the count). Every number of every kind is range-checked before
+// anything is computed from it, and the message states the range.
+TEST(SampleSetFactory, EveryParameterIsRangeCheckedFirst) {
+  EXPECT_FALSE(geodesicDomeFrequency(std::numeric_limits<int>::max()).has_value());
+  const std::pair<const char*, const char*> cases[] = {
+      {"geodesic:2147483647", "sample count must be in 5..1998001 (2n(n-1)+1 for n = 2..1000)"},
+      {"geodesic:99999999999999999999", "sample count must be in 5..1998001"},
+      {"geodesic:4", "sample count must be in 5..1998001"},
+      {"geodesic:-145", "sample count must be in 5..1998001"},
+      {"geodesic:n=2147483648", "n must be in 2..1000, got 2147483648"},
+      {"geodesic:n=1001", "n must be in 2..1000"},
+      {"geodesic:n=x", "n must be an integer in 2..1000, got \"x\""},
+      {"geodesic:145,a=1e300", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=0", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=1e-30", "a must be a number in [0.01, 100]"},
+      {"geodesic:145,a=nan", "a must be a number in [0.01, 100]"},
+      {"sillion-puech:2147483647", "sample count must be in 9..1000000"},
+      {"sillion-puech:8", "sample count must be in 9..1000000"},
+      {"sillion-puech:mu=2001,mv=1", "mu must be in 1..2000"},
+      {"sillion-puech:mu=1,mv=99999999999", "mv must be in 1..2000"},
+      {"random:1000001", "sample count must be in 1..1000000"},
+      {"random:n=0", "n must be in 1..1000000"},
+      {"poisson:2147483648", "sample count must be in 1..1000000"},
+      {"poisson:145,seed=-1", "seed must be an integer in 0..18446744073709551615"},
+      {"poisson:145,seed=18446744073709551616",
+       "seed must be an integer in 0..18446744073709551615"},
+  };
+  for (const auto& [spec, expected] : cases) {
+    try {
+      sampleSetFromSpec(spec);
+      ADD_FAILURE() << spec << " accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("sample set \"") + spec + "\""), std::string::npos) << what;
+      EXPECT_NE(what.find(expected), std::string::npos) << spec << ": " << what;
+    }
   }
 }
 
