@@ -789,9 +789,10 @@ bool GradientSpaceGather<Real>::project(size_t index, const Real* x, const Real*
   Real u[kMaxClippedPolygonVertices] = {}, v[kMaxClippedPolygonVertices] = {};
   for (int k = 0; k < nv; ++k) {
     // After the clip z > 0 up to rounding; never divide by z <= 0.
-    const Real z = poly3[k].z > std::numeric_limits<Real>::min() ? poly3[k].z
-                                                                 : std::numeric_limits<Real>::min();
-    const Real invZ = Real(1) / z;
+    const Real zk = poly3[k].z > std::numeric_limits<Real>::min()
+                        ? poly3[k].z
+                        : std::numeric_limits<Real>::min();
+    const Real invZ = Real(1) / zk;
     u[k] = clampTo(poly3[k].x * invZ, wide);
     v[k] = clampTo(poly3[k].y * invZ, wide);
   }

@@ -145,8 +145,8 @@ INSTANTIATE_TEST_SUITE_P(
         std::pair{"--k 100001", "--k: must be in 1..100000, got 100001"},
         std::pair{"--photons 17179869185",
                   "--photons: must be in 0..17179869184, got 17179869185"}),
-    [](const auto& info) {
-      std::string name = info.param.first;
+    [](const auto& param) {
+      std::string name = param.param.first;
       for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
@@ -191,8 +191,8 @@ TEST(Cli, MessagesSayWhatIsWrong) {
       {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
        "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
       {"bogus",
-       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables; see gspm "
-       "--help)\n"},
+       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables, bench; see "
+       "gspm --help)\n"},
       {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
        "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
       {"render scenes/cornell-box.json -q -o " + out + ".jpg",
