@@ -118,12 +118,7 @@ INSTANTIATE_TEST_SUITE_P(Spheres, ScaleSceneCulling,
 // (their boxes reach from below it to above it). They must be opened, never
 // culled: the wall covers about half the hemisphere there.
 TEST(Culling, NodesStraddlingTheHorizonAreOpened) {
-  Scene scene;
-  Material m;
-  m.name = "grey";
-  m.albedo = Color(0.5f);
-  scene.materials.push_back(m);
-  scene.shapeNames.push_back("room");
+  Scene scene = test::sceneWithOneMaterial("room");
   test::addQuad(scene, Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0);
   const int n = 24;  // the wall x = 0, y in [0, 5], z in [-5, 5], 2 n^2 triangles
   for (int i = 0; i < n; ++i)
@@ -161,16 +156,6 @@ TEST(Culling, NodesStraddlingTheHorizonAreOpened) {
   EXPECT_GT(ctx.work.nodesVisited, 0u);
 }
 
-Scene oneMaterialScene() {
-  Scene scene;
-  Material m;
-  m.name = "grey";
-  m.albedo = Color(0.5f);
-  scene.materials.push_back(m);
-  scene.shapeNames.push_back("test");
-  return scene;
-}
-
 // Hierarchies of the smallest and oddest scenes: one triangle; coplanar
 // triangles overlapping one another; a triangle through the gather origin.
 TEST(Culling, SmallAndDegenerateHierarchies) {
@@ -190,7 +175,7 @@ TEST(Culling, SmallAndDegenerateHierarchies) {
     above.push_back(GatherFrame::at(Vec3(0.1f * float(k), -2.0f, 0.05f * float(k)), Vec3(0, 1, 0),
                                     1e-4f, 0.9f * float(k)));
   {
-    Scene s = oneMaterialScene();
+    Scene s = test::sceneWithOneMaterial("test");
     s.addTriangle(glm::dvec3(-1, 0, -1), glm::dvec3(1, 0, -1), glm::dvec3(0, 0, 1), 0u, 0u);
     s.finalize();
     const GradientSpaceGather<float> g(s, set, Walk::Culled);
@@ -198,7 +183,7 @@ TEST(Culling, SmallAndDegenerateHierarchies) {
     check(s, above, true, "one triangle");
   }
   {
-    Scene s = oneMaterialScene();
+    Scene s = test::sceneWithOneMaterial("test");
     for (int k = 0; k < 40; ++k) {  // 40 coplanar triangles overlapping at the centre
       const double a = 0.157 * k;
       s.addTriangle(glm::dvec3(std::cos(a), 0, std::sin(a)),
@@ -210,7 +195,7 @@ TEST(Culling, SmallAndDegenerateHierarchies) {
     check(s, above, false, "coplanar overlapping triangles");
   }
   {
-    Scene s = oneMaterialScene();
+    Scene s = test::sceneWithOneMaterial("test");
     test::addQuad(s, Vec3(-3, -3, 3), Vec3(3, -3, 3), Vec3(3, 3, 3), Vec3(-3, 3, 3), 0);
     // A triangle through the origin of every frame below.
     s.addTriangle(glm::dvec3(-1, -1, 0), glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 0), 0u, 0u);

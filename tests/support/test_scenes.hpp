@@ -48,14 +48,20 @@ inline Scene makeFurnaceBox(float albedo, float Le, float size = 1.0f) {
   return s;
 }
 
-// `count` random triangles in the unit cube, one diffuse material.
-inline Scene makeTriangleSoup(int count, uint64_t seed) {
+// An empty scene with one grey diffuse material (0) and one shape name (0).
+inline Scene sceneWithOneMaterial(const char* shapeName) {
   Scene s;
   Material m;
   m.name = "grey";
   m.albedo = Color(0.5f);
   s.materials.push_back(m);
-  s.shapeNames.push_back("soup");
+  s.shapeNames.push_back(shapeName);
+  return s;
+}
+
+// `count` random triangles in the unit cube, one diffuse material.
+inline Scene makeTriangleSoup(int count, uint64_t seed) {
+  Scene s = sceneWithOneMaterial("soup");
   Rng rng(seed, RngDomain::Test, 0);
   auto point = [&] { return Vec3(rng.uniform(), rng.uniform(), rng.uniform()); };
   for (int i = 0; i < count; ++i) {
