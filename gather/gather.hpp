@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "engine/embree_scene.hpp"
@@ -34,6 +35,16 @@ struct GatherWork {
   uint64_t nodesVisited = 0, polygonsProjected = 0, samplesWritten = 0;
 };
 
+// Per-thread scratch of a hit radiance (HitRadiance::irradiance), of a type
+// gather/ does not know (photon/'s lookup keeps its per-chart views in one).
+// Held by the GatherContext, so that it lives and dies with the thread's
+// other gather state rather than in a hidden thread_local.
+class RadianceScratch {
+ public:
+  virtual ~RadianceScratch() = default;
+  virtual size_t bytes() const = 0;  // heap held, for memory checks
+};
+
 // Per-thread state of the gathers: the hits of the last gather plus scratch,
 // so that a gather allocates nothing after its first call on a context.
 // Never share one between threads.
@@ -53,11 +64,33 @@ class GatherContext {
   std::vector<Vec3>& rayDirections() { return rayDirs_; }
   std::vector<RayHit>& rayHits() { return rayHits_; }
 
+  // Scratch of the hit radiance summed over these hits: a T (derived from
+  // RadianceScratch), made on first use and kept for the next gathers;
+  // asking for a T while the slot holds another type replaces it.
+  template <typename T>
+  T& radianceScratch() {
+    static_assert(std::is_base_of_v<RadianceScratch, T>);
+    if (radianceType_ != typeKey<T>()) {  // a pointer compare: no dynamic_cast per gather
+      radiance_ = std::make_unique<T>();
+      radianceType_ = typeKey<T>();
+    }
+    return static_cast<T&>(*radiance_);
+  }
+  size_t radianceScratchBytes() const { return radiance_ ? radiance_->bytes() : 0; }
+
  private:
   std::vector<float> depthF_;
   std::vector<double> depthD_;
   std::vector<Vec3> rayDirs_;
   std::vector<RayHit> rayHits_;
+
+  template <typename T>
+  static const void* typeKey() {
+    static constexpr char key = 0;  // one address per type
+    return &key;
+  }
+  std::unique_ptr<RadianceScratch> radiance_;
+  const void* radianceType_ = nullptr;  // typeKey of *radiance_
 };
 
 class Gather {

@@ -111,16 +111,16 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
     }
     out.samplesCompared += set.size();
     Rng unused(options.seed, RngDomain::GatherPoints, i);
-    const Color ep = emission.irradiance(frames[i], set, pc.hits, unused);
-    const Color er = emission.irradiance(frames[i], set, rc.hits, unused);
+    const Color ep = emission.irradiance(frames[i], set, pc, unused);
+    const Color er = emission.irradiance(frames[i], set, rc, unused);
     out.nonFinite += !finite(ep) + !finite(er);
     emissionDiff.push_back(relativeDifference(ep, er));
     if (options.radiance) {
       // The same random numbers for both, so only visibility differs.
       Rng rp(options.seed + 1, RngDomain::GatherPoints, i),
           rr(options.seed + 1, RngDomain::GatherPoints, i);
-      const Color lp = radiance.irradiance(frames[i], set, pc.hits, rp);
-      const Color lr = radiance.irradiance(frames[i], set, rc.hits, rr);
+      const Color lp = radiance.irradiance(frames[i], set, pc, rp);
+      const Color lr = radiance.irradiance(frames[i], set, rc, rr);
       out.nonFinite += !finite(lp) + !finite(lr);
       radianceDiff.push_back(relativeDifference(lp, lr));
     }
@@ -139,7 +139,7 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
     return microsecondsPerPoint(points.size(), [&](size_t i) {
       Rng rng(options.seed + 1, RngDomain::GatherPoints, i);
       g.gather(frames[i], ctx);
-      sink += radiance.irradiance(frames[i], set, ctx.hits, rng);
+      sink += radiance.irradiance(frames[i], set, ctx, rng);
     });
   };
   out.usProjectionWithRadiance = withRadiance(*projection, pc);

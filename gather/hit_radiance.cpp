@@ -6,8 +6,8 @@
 namespace gspm {
 
 Color HitRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples,
-                              const GatherHits& hits, Rng& rng) const {
-  return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
+                              GatherContext& ctx, Rng& rng) const {
+  return sumWeightedRadiance(frame, samples, ctx.hits, [&](const GatherSampleHit& h) {
     return radiance(h.triangle, h.point, -glm::normalize(h.direction), rng);
   });
 }
@@ -24,8 +24,8 @@ Color EmissionOnlyRadiance::radiance(uint32_t triangle, const Vec3&, const Vec3&
 }
 
 Color EmissionOnlyRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples,
-                                       const GatherHits& hits, Rng&) const {
-  return sumWeightedRadiance(frame, samples, hits, [&](const GatherSampleHit& h) {
+                                       GatherContext& ctx, Rng&) const {
+  return sumWeightedRadiance(frame, samples, ctx.hits, [&](const GatherSampleHit& h) {
     return glm::dot(normal_[h.triangle], h.direction) < 0.0f ? emitted_[h.triangle] : Color(0.0f);
   });
 }

@@ -55,11 +55,13 @@ class HitRadiance {
   // (`towardOrigin` unit). Draws from rng if it needs random numbers.
   virtual Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
                          Rng& rng) const = 0;
-  // E = sum_i w_i L(y_i) over one gather's hits. The default calls radiance()
-  // per hit; implementations override it with sumWeightedRadiance and an
-  // inlined lookup so that a lookup costs no virtual call.
-  virtual Color irradiance(const GatherFrame& frame, const SampleSet& samples,
-                           const GatherHits& hits, Rng& rng) const;
+  // E = sum_i w_i L(y_i) over the hits of ctx's last gather (ctx.hits). ctx
+  // is the calling thread's: an implementation may keep per-thread scratch
+  // in ctx.radianceScratch<T>(). The default calls radiance() per hit;
+  // implementations override it with sumWeightedRadiance and an inlined
+  // lookup so that a lookup costs no virtual call.
+  virtual Color irradiance(const GatherFrame& frame, const SampleSet& samples, GatherContext& ctx,
+                           Rng& rng) const;
 };
 
 // Emitted radiance at the hit (front faces of emitters only).
@@ -68,7 +70,7 @@ class EmissionOnlyRadiance final : public HitRadiance {
   explicit EmissionOnlyRadiance(const Scene& scene);
   Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
                  Rng& rng) const override;
-  Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
+  Color irradiance(const GatherFrame& frame, const SampleSet& samples, GatherContext& ctx,
                    Rng& rng) const override;
 
  private:

@@ -1,7 +1,8 @@
 #include "photon/photon_gather_radiance.hpp"
 
 #include <algorithm>
-#include <vector>
+
+#include "photon/chart_table.hpp"
 
 #if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
@@ -157,30 +158,23 @@ Color toColor(const Color& c) {
 
 #endif
 
-// Per-thread views of the charts met in the current gather (indexed by the
-// chart's first triangle), stamped with a generation number so nothing is
-// cleared between gather points.
-struct ViewCache {
-  std::vector<View> views;
-  std::vector<uint32_t> stamp;
-  uint32_t generation = 0;
+// The views of the charts met in the current gather point, by chart (the
+// chart's first triangle): the thread's scratch, kept in its GatherContext.
+struct LookupScratch final : RadianceScratch {
+  ChartTable<View> views;
+  size_t bytes() const override { return views.bytes(); }
 };
 
 }  // namespace
 
 Color PhotonMapRadiance::irradiance(const GatherFrame& frame, const SampleSet& samples,
-                                    const GatherHits& hits, Rng&) const {
-  thread_local ViewCache cache;
-  const size_t triangles = lookup_.triangleCount();
-  if (cache.stamp.size() != triangles) {
-    cache.views.assign(triangles, View{});
-    cache.stamp.assign(triangles, 0);
-    cache.generation = 0;
-  }
-  if (++cache.generation == 0) {  // wrapped: forget every stamp
-    std::fill(cache.stamp.begin(), cache.stamp.end(), 0u);
-    cache.generation = 1;
-  }
+                                    GatherContext& ctx, Rng&) const {
+  ChartTable<View>& views = ctx.radianceScratch<LookupScratch>().views;
+  views.clear();
+  const GatherHits& hits = ctx.hits;
+  // A local reference: the loop then reads partner() with one load less
+  // than through this->lookup_ (reloaded after every out-of-line call).
+  const RadianceLookup& lookup = lookup_;
   const Vec2* uv = samples.positions().data();
   const float* weight = samples.weights().data();
   const uint32_t* hitTriangle = hits.triangle.data();
@@ -200,15 +194,13 @@ Color PhotonMapRadiance::irradiance(const GatherFrame& frame, const SampleSet& s
       a = pastMisses(hitTriangle, a, n);
       continue;
     }
-    // One view per chart: both halves of a parallelogram are stamped under the first.
-    const uint32_t partner = lookup_.partner(tri), chart = std::min(tri, partner);
-    if (cache.stamp[chart] != cache.generation) {
-      cache.views[chart] = makeView(lookup_.viewFrom(chart, frame.origin, frame.frame));
-      cache.stamp[chart] = cache.generation;
-    }
+    // One view per chart: both halves of a parallelogram are found under the first.
+    const uint32_t partner = lookup.partner(tri), chart = std::min(tri, partner);
+    const View* view = views.find(chart);
+    if (!view)
+      view = &(views.add(chart) = makeView(lookup.viewFrom(chart, frame.origin, frame.frame)));
     size_t end = a;
-    sum +=
-        runRadiance(cache.views[chart], tri, partner, hitTriangle, uv, weight, height, a, n, end);
+    sum += runRadiance(*view, tri, partner, hitTriangle, uv, weight, height, a, n, end);
     a = end;
   }
   return toColor(sum);

@@ -19,8 +19,10 @@ class PhotonMapRadiance final : public HitRadiance {
   }
   // Per sample only an affine map and a nearest-texel read: each chart's
   // mapping is set up once per gather point (RadianceLookup::GatherView), and
-  // runs of samples on one chart are summed eight at a time (AVX2).
-  Color irradiance(const GatherFrame& frame, const SampleSet& samples, const GatherHits& hits,
+  // runs of samples on one chart are summed eight at a time (AVX2). The
+  // mappings of the charts met live in ctx's radiance scratch, a hash table
+  // by chart sized by the charts one gather point touches (chart_table.hpp).
+  Color irradiance(const GatherFrame& frame, const SampleSet& samples, GatherContext& ctx,
                    Rng&) const override;
 
  private:

@@ -189,7 +189,7 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
     GatherContext& ctx = gatherContexts_.local();
     const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, rng);
     gather_->gather(frame, ctx);
-    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx.hits, rng);
+    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, rng);
     return s.material->albedo * kInvPi * E;
   }
   if (global_.empty() || plan_.finalGather.run) return Color(0.0f);

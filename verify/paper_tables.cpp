@@ -133,7 +133,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
         gather->gather(p.frame, ctx);
         Rng rng(opt.seed, RngDomain::GatherPoints, uint64_t(p.pixel));  // unused by emission
         const double intensity =
-            255.0 * channelMean(emission.irradiance(p.frame, *set, ctx.hits, rng)) / eMax;
+            255.0 * channelMean(emission.irradiance(p.frame, *set, ctx, rng)) / eMax;
         const double r = intensity - p.exact;
         sum += intensity;
         sumSq += intensity * intensity;

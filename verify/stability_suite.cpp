@@ -206,7 +206,7 @@ class Suite {
       r.nonFinite += nonFiniteHits(ctx.hits);
       // The same stream for every method, so only visibility differs.
       Rng rng(opt_.cases.seed, RngDomain::GatherPoints, p);
-      const Color e = radiance.irradiance(frames[p], set, ctx.hits, rng);
+      const Color e = radiance.irradiance(frames[p], set, ctx, rng);
       r.nonFinite += !finite(e);
       r.irradiance.push_back(e);
       r.hitIds.push_back(ctx.hits.triangle);

@@ -55,7 +55,7 @@ void runGather(benchmark::State& state, const char* method, bool withRadiance,
   for (auto _ : state) {
     const GatherFrame& frame = f.frames[i++ & 1023];
     gather->gather(frame, ctx);
-    if (withRadiance) sum += f.emission->irradiance(frame, *set, ctx.hits, rng);
+    if (withRadiance) sum += f.emission->irradiance(frame, *set, ctx, rng);
     benchmark::DoNotOptimize(ctx.hits.triangle.data());
   }
   benchmark::DoNotOptimize(sum);

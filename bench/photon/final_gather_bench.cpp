@@ -110,7 +110,7 @@ struct GatherThenLookup {
     gather->gather(f, ctx);
     return f;
   }
-  void lookup(const GatherFrame& f) { sum += radiance.irradiance(f, *set, ctx.hits, rng); }
+  void lookup(const GatherFrame& f) { sum += radiance.irradiance(f, *set, ctx, rng); }
 };
 
 // The lookup's cost is this minus the visibility alone.

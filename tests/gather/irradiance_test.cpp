@@ -59,7 +59,7 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
         GatherContext ctx;
         g->gather(f, ctx);
         Rng rng(0, RngDomain::Test, 0);
-        const Color c = emission.irradiance(f, *set, ctx.hits, rng);
+        const Color c = emission.irradiance(f, *set, ctx, rng);
         ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
         e[m] = double(c.r);
         if (reference >
@@ -145,7 +145,7 @@ TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
         const GatherFrame f = GatherFrame::at(p.x, p.n, s.surfaceEpsilon(), p.phi);
         g->gather(f, ctx);
         Rng rng(0, RngDomain::Test, 0);
-        EXPECT_NEAR(ones.irradiance(f, *set, ctx.hits, rng).r, kPi, 2e-5f) << method << " " << spec;
+        EXPECT_NEAR(ones.irradiance(f, *set, ctx, rng).r, kPi, 2e-5f) << method << " " << spec;
       }
     }
 }

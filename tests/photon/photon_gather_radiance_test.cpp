@@ -1,9 +1,15 @@
 // The final gather's photon radiance (PhotonMapRadiance::irradiance: runs of
 // samples on one chart, eight at a time) against the plain per-sample sum of
-// the same lookups, and the atlas's shared charts for split quads.
+// the same lookups, its chart views in the gather context (nothing carried
+// over between points, sized by the charts a point touches), and the atlas's
+// shared charts for split quads.
 #include "photon/photon_gather_radiance.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "engine/scene_loader.hpp"
 #include "engine/stats.hpp"
@@ -20,9 +26,33 @@ struct Prepared {
   std::unique_ptr<PhotonIntegrator> integrator;
 };
 
-Prepared cornell() {
+// The Cornell box, optionally with a tessellated white sphere (radius 100 at
+// (278, 120, 150), as issue 12's scaling scenes) of 2 slices (stacks - 1)
+// triangles: a gather point near it meets hundreds of charts.
+Prepared cornell(int stacks = 0, int slices = 0) {
   Prepared p;
-  p.t = testing::setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
+  Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json");
+  if (stacks > 0) {
+    uint32_t white = 0;
+    while (scene.materials[white].name != "white") ++white;
+    const uint32_t shape = uint32_t(scene.shapeNames.size());
+    scene.shapeNames.push_back("sphere");
+    const glm::dvec3 c(278.0, 120.0, 150.0);
+    auto at = [&](int i, int j) {
+      const double pi = 3.14159265358979323846;
+      const double th = pi * i / stacks, ph = 2.0 * pi * j / slices;
+      return c + 100.0 * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th),
+                                    std::sin(th) * std::sin(ph));
+    };
+    for (int i = 0; i < stacks; ++i)
+      for (int j = 0; j < slices; ++j) {
+        if (i > 0) scene.addTriangle(at(i, j), at(i, j + 1), at(i + 1, j + 1), white, shape);
+        if (i < stacks - 1)
+          scene.addTriangle(at(i, j), at(i + 1, j + 1), at(i + 1, j), white, shape);
+      }
+    scene.finalize();
+  }
+  p.t = testing::setUp(std::move(scene));
   RenderSettings rs = p.t->scene.settings;
   rs.photons = 40000;
   p.integrator =
@@ -30,6 +60,24 @@ Prepared cornell() {
   RenderStats stats;
   p.integrator->prepare(stats);
   return p;
+}
+
+// Checks `got` against the reference: one view and one nearest-texel read
+// per hit sample, summed in double.
+void expectNearPerSampleSum(const Color& got, const RadianceLookup& lookup, const GatherFrame& f,
+                            const SampleSet& set, const GatherHits& hits, const std::string& what) {
+  glm::dvec3 expected(0.0);
+  for (size_t i = 0; i < set.size(); ++i) {
+    const uint32_t tri = hits.triangle[i];
+    if (tri == kNoTriangle) continue;
+    const auto view = lookup.viewFrom(tri, f.origin, f.frame);
+    if (view.res == 0) continue;
+    expected += double(set.weights()[i]) *
+                glm::dvec3(RadianceLookup::outgoing(view, set.positions()[i].x,
+                                                    set.positions()[i].y, hits.height[i]));
+  }
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(double(got[c]), expected[c], 2e-3 * expected[c] + 1e-7) << what << " channel " << c;
 }
 
 TEST(PhotonMapRadiance, BatchSumMatchesPerSampleLookups) {
@@ -46,24 +94,61 @@ TEST(PhotonMapRadiance, BatchSumMatchesPerSampleLookups) {
       for (const GatherPoint& gp : randomSurfacePoints(p.t->scene, 60, 3)) {
         const GatherFrame f = GatherFrame::at(gp.x, gp.n, p.t->scene.surfaceEpsilon(), gp.phi);
         gather->gather(f, ctx);
-        // The reference: one view and one nearest-texel read per hit sample, in double.
-        glm::dvec3 expected(0.0);
-        for (size_t i = 0; i < set->size(); ++i) {
-          const uint32_t tri = ctx.hits.triangle[i];
-          if (tri == kNoTriangle) continue;
-          const auto view = lookup.viewFrom(tri, f.origin, f.frame);
-          if (view.res == 0) continue;
-          expected += double(set->weights()[i]) *
-                      glm::dvec3(RadianceLookup::outgoing(
-                          view, set->positions()[i].x, set->positions()[i].y, ctx.hits.height[i]));
-        }
-        const Color got = radiance.irradiance(f, *set, ctx.hits, rng);
-        for (int c = 0; c < 3; ++c)
-          EXPECT_NEAR(double(got[c]), expected[c], 2e-3 * expected[c] + 1e-7)
-              << spec << " " << method << " channel " << c;
+        expectNearPerSampleSum(radiance.irradiance(f, *set, ctx, rng), lookup, f, *set, ctx.hits,
+                               std::string(spec) + " " + method);
       }
     }
   }
+}
+
+// The chart views live in the context's radiance scratch, a table by chart
+// that grows with the charts a gather point meets and is reused, stale,
+// across points: the sum must not depend on what the context saw before
+// (bit for bit, against a fresh context), and the scratch must stay sized
+// by the charts of one point, not by the scene.
+TEST(PhotonMapRadiance, ScratchOfManyChartsIsSmallAndForgetsEarlierPoints) {
+  const Prepared p = cornell(60, 120);  // 14,160 triangles in the sphere
+  const Scene& s = p.t->scene;
+  const RadianceLookup& lookup = p.integrator->radianceLookup();
+  ASSERT_FALSE(lookup.empty());
+  const PhotonMapRadiance radiance(lookup);
+  const auto set = sampleSetFromSpec("geodesic:2113");
+  const auto gather = makeGather("projection", *p.t->embree, set);
+  // Random points, plus points on the floor under and beside the sphere.
+  std::vector<GatherFrame> frames;
+  for (const GatherPoint& gp : randomSurfacePoints(s, 40, 9))
+    frames.push_back(GatherFrame::at(gp.x, gp.n, s.surfaceEpsilon(), gp.phi));
+  for (double x : {190.0, 250.0, 300.0, 380.0})
+    frames.push_back(GatherFrame::at(s.frame.toLocal(glm::dvec3(x, 0.0, 150.0)), Vec3(0, 1, 0),
+                                     s.surfaceEpsilon(), 0.3f));
+  GatherContext ctx;
+  size_t mostCharts = 0, pointsOverMinCapacity = 0;
+  for (const GatherFrame& f : frames) {
+    gather->gather(f, ctx);
+    std::vector<uint32_t> charts;
+    for (uint32_t tri : ctx.hits.triangle)
+      if (tri != kNoTriangle) charts.push_back(std::min(tri, lookup.partner(tri)));
+    std::sort(charts.begin(), charts.end());
+    const size_t touched = size_t(std::unique(charts.begin(), charts.end()) - charts.begin());
+    mostCharts = std::max(mostCharts, touched);
+    pointsOverMinCapacity += 2 * touched > 64;
+    Rng r1(0, RngDomain::Test, 0), r2(0, RngDomain::Test, 0);
+    const Color reused = radiance.irradiance(f, *set, ctx, r1);
+    GatherContext fresh;
+    fresh.hits = ctx.hits;
+    EXPECT_EQ(reused, radiance.irradiance(f, *set, fresh, r2));
+    expectNearPerSampleSum(reused, lookup, f, *set, ctx.hits, "sphere scene");
+  }
+  // Points where the table grew within the point (more than 32 charts).
+  EXPECT_GE(pointsOverMinCapacity, 4u);
+  EXPECT_GT(mostCharts, 200u);
+  // A slot holds a view (~352 bytes) and its key; the table has at most 4
+  // slots per chart of the busiest point (load above 1/4 after a doubling),
+  // however many triangles the scene has. The thread_local cache it
+  // replaced held a view per triangle (~5 MB here, 350 MB at 1M triangles).
+  const size_t slots = std::max<size_t>(64, 4 * mostCharts);
+  EXPECT_LE(ctx.radianceScratchBytes(), slots * 400);
+  EXPECT_LT(ctx.radianceScratchBytes(), s.triangleCount() * 352 / 2);
 }
 
 // The loader splits every quad and box face into two triangles; the atlas
