@@ -93,7 +93,7 @@ PassTime timeWithLookup(Pass& p, const std::vector<GatherFrame>& frames,
   return timePass(frames.size(), [&](size_t i) {
     Rng rng(seed + 1, RngDomain::GatherPoints, i);
     p.gather->gather(frames[i], p.ctx);
-    sink += radiance.irradiance(frames[i], *p.set, p.ctx.hits, rng);
+    sink += radiance.irradiance(frames[i], *p.set, p.ctx, rng);
   });
 }
 
@@ -198,7 +198,7 @@ GatherBenchReport runGatherBench(const GatherBenchOptions& options) {
     for (Pass& p : passes) {
       Rng rng(options.seed + 1, RngDomain::GatherPoints, 0);
       p.gather->gather(frames[0], p.ctx);
-      sink += photons.radiance->irradiance(frames[0], *p.set, p.ctx.hits, rng);
+      sink += photons.radiance->irradiance(frames[0], *p.set, p.ctx, rng);
     }
     stage("points", t0);
 
