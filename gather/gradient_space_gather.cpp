@@ -100,7 +100,8 @@ struct GradientSpaceGather<Real>::Edges {
   }
 
   // Edge k from (a0[k], b0[k]) to (a1[k], b1[k]).
-  void set(const V& a0, const V& b0, const V& a1, const V& b1, const I& used, int nv) {
+  [[gnu::always_inline]] void set(const V& a0, const V& b0, const V& a1, const V& b1, const I& used,
+                                  int nv) {
     count = nv;
     const V ea = a0 < a1 ? a0 : a1, eb = a0 < a1 ? a1 : a0;
     const V fa = b0 < b1 ? b0 : b1, fb = b0 < b1 ? b1 : b0;
@@ -210,7 +211,7 @@ inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
 
 // The bounding rectangle of a projected polygon: min and max of a, then of b.
 template <typename Real>
-inline std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
+[[gnu::always_inline]] inline std::array<Real, 4> extent(const Real* a, const Real* b, int nv) {
   std::array<Real, 4> e = {a[0], a[0], b[0], b[0]};
   for (int k = 1; k < nv; ++k) {
     e[0] = std::min(e[0], a[k]);
@@ -720,8 +721,8 @@ void GradientSpaceGather<Real>::toFrame(size_t first, size_t count, const View& 
 }
 
 template <typename Real>
-bool GradientSpaceGather<Real>::project(size_t index, const Real* x, const Real* y, const Real* z,
-                                        View& view) const {
+inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, const Real* y,
+                                               const Real* z, View& view) const {
   const Polygon& poly = polygons_[index];
   const int count = int(poly.count);
   V3 p[4];

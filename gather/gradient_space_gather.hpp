@@ -131,7 +131,8 @@ class GradientSpaceGather final : public Gather {
   // Projects and rasterises polygon k, whose vertices in the frame are
   // (x, y, z)[0..count); false if nothing of it reached the sample
   // rasterisation (below the horizon, outside the window, edge-on).
-  bool project(size_t k, const Real* x, const Real* y, const Real* z, View& view) const;
+  [[gnu::always_inline]] bool project(size_t k, const Real* x, const Real* y, const Real* z,
+                                      View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen.
   void walk(View& view) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
