@@ -912,18 +912,19 @@ void GradientSpaceGather<Real>::walk(View& view) const {
     // Push far to near (by the distance from o to the box's centre), so the
     // nearest is on top.
     const V mx = dx + Real(0.5) * sx, my = dy + Real(0.5) * sy, mz = dz + Real(0.5) * sz;
-    const V distance = mx * mx + my * my + mz * mz;
+    // Only the children visited are sorted: a stable sort of a subset keeps
+    // their order in the sort of all, so the unculled walk's order is the
+    // culled one's with the culled children left out.
+    Real distance[WideNode::kWidth];
+    store(distance, mx * mx + my * my + mz * mz);
     int order[WideNode::kWidth], count = 0;
-    for (unsigned bits = laneBits(valid); bits != 0u; bits &= bits - 1u) {
+    for (unsigned bits = visit; bits != 0u; bits &= bits - 1u) {
       const int q = __builtin_ctz(bits);
       int k = count++;
       for (; k > 0 && distance[order[k - 1]] < distance[q]; --k) order[k] = order[k - 1];
       order[k] = q;
     }
-    for (int k = 0; k < count; ++k) {
-      const int q = order[k];
-      if (visit & (1u << q)) stack[top++] = {node.child[q], node.info[q]};
-    }
+    for (int k = 0; k < count; ++k) stack[top++] = {node.child[order[k]], node.info[order[k]]};
     ++view.work.nodesVisited;
   }
 }
