@@ -904,8 +904,10 @@ void GradientSpaceGather<Real>::walk(View& view) const {
     if (cull_) {
       for (unsigned test = laneBits(above & inWindow & ~open); test != 0u; test &= test - 1u) {
         const int q = __builtin_ctz(test);
-        if (!coverage_->mayBeSeen(view.coverage, std::max(u0[q], -wide), std::min(u1[q], wide),
-                                  std::max(v0[q], -wide), std::min(v1[q], wide), wNear[q]))
+        const Real a0 = std::max(u0[q], -wide), a1 = std::min(u1[q], wide),
+                   b0 = std::max(v0[q], -wide), b1 = std::min(v1[q], wide);
+        if (!coverage_->mayBeSeen(view.coverage, coverage_->cells(a0, a1, b0, b1), a0, a1, b0, b1,
+                                  wNear[q]))
           visit &= ~(1u << q);
       }
     }

@@ -43,11 +43,13 @@ class SampleCoverage {
     const size_t n = positions.size();
     size_ = std::max(1, int(std::ceil(std::sqrt(double(n) / double(kPerCell)))));
     halfBins_ = Real(size_) / Real(2);
-    const size_t cells = size_t(size_) * size_t(size_);
-    start_.assign(cells + 1, 0);
+    const size_t cellCount = size_t(size_) * size_t(size_);
+    start_.assign(cellCount + 1, 0);
     std::vector<int32_t> cellOf(n);
     for (size_t i = 0; i < n; ++i) {
-      cellOf[i] = binOf(Real(positions[i].y)) * size_ + binOf(Real(positions[i].x));
+      const Real u = Real(positions[i].x), v = Real(positions[i].y);
+      const CellRange at = cells(u, u, v, v);  // the same warp as every query's
+      cellOf[i] = at.r0 * size_ + at.c0;
       ++start_[size_t(cellOf[i]) + 1];
     }
     for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
@@ -63,8 +65,8 @@ class SampleCoverage {
     }
     padded_ = n + simd::kBlock;
     // Empty cells never need a look: their farthest depth is "nearest".
-    init_.assign(padded_ + cells, Real(0));
-    for (size_t c = 0; c < cells; ++c)
+    init_.assign(padded_ + cellCount, Real(0));
+    for (size_t c = 0; c < cellCount; ++c)
       if (start_[c] == start_[c + 1]) init_[padded_ + c] = std::numeric_limits<Real>::max();
   }
 
@@ -72,9 +74,6 @@ class SampleCoverage {
   size_t scratchSize() const { return init_.size(); }
   void clear(Real* scratch) const { std::copy(init_.begin(), init_.end(), scratch); }
 
-  bool mayBeSeen(const Real* scratch, Real u0, Real u1, Real v0, Real v1, Real wNear) const {
-    return mayBeSeen(scratch, cells(u0, u1, v0, v1), u0, u1, v0, v1, wNear);
-  }
   bool mayBeSeen(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0, Real v1,
                  Real wNear) const {
     using V = typename simd::Lanes<Real>::V;
@@ -98,6 +97,8 @@ class SampleCoverage {
     return false;
   }
 
+  // Monotone in u and v up to rounding, which the callers' widened
+  // rectangles absorb; the samples are binned by it too.
   CellRange cells(Real u0, Real u1, Real v0, Real v1) const {
     // One vector division for the four warps.
     typedef Real R4 __attribute__((vector_size(4 * sizeof(Real))));
@@ -183,18 +184,12 @@ class SampleCoverage {
     Real* depth = scratch;
     Real* farthest = scratch + padded_;
     const auto [c0, c1, r0, r1] = cells(u0, u1, v0, v1);
-    for (int r = r0; r <= r1; ++r)
-      for (int c = r * size_ + c0, cEnd = r * size_ + c1; c <= cEnd; ++c) {
-        const int end = start_[size_t(c) + 1];
-        if (start_[size_t(c)] == end) continue;
-        Real m = std::numeric_limits<Real>::max();
-        for (int i = start_[size_t(c)]; i < end; ++i) {
-          const Real w = zbuffer[sample_[size_t(i)]];
-          depth[i] = w;
-          m = w < m ? w : m;
-        }
-        farthest[c] = m;
-      }
+    for (int r = r0; r <= r1; ++r) {
+      const int cBegin = r * size_ + c0, cEnd = r * size_ + c1;
+      for (int i = start_[size_t(cBegin)], end = start_[size_t(cEnd) + 1]; i < end; ++i)
+        depth[i] = zbuffer[sample_[size_t(i)]];
+      updateFarthest(farthest, cBegin, cEnd, depth);
+    }
   }
 
   void updateFarthest(Real* farthest, int cBegin, int cEnd, const Real* depth) const {
@@ -205,11 +200,6 @@ class SampleCoverage {
       for (int i = start_[size_t(c)]; i < end; ++i) m = depth[i] < m ? depth[i] : m;
       farthest[c] = m;
     }
-  }
-
-  // Monotone in p up to rounding, which the callers' widened rectangles absorb.
-  int binOf(Real p) const {
-    return std::clamp(int((p / (Real(1) + std::abs(p)) + Real(1)) * halfBins_), 0, size_ - 1);
   }
 
  private:
