@@ -873,6 +873,7 @@ void GradientSpaceGather<Real>::walk(View& view) const {
     const V zx = sz * t.z, zy = sz * b.z, zz = sz * n.z;
     const V big = zero + std::numeric_limits<Real>::max();
     V zmin = big, zmax = -big, u0 = big, u1 = -big, v0 = big, v1 = -big;
+    V xmin = big, xmax = -big, ymin = big, ymax = -big;
     for (int corner = 0; corner < 8; ++corner) {
       V X = cx, Y = cy, Z = cz;
       if (corner & 1) X += xx, Y += xy, Z += xz;
@@ -880,6 +881,10 @@ void GradientSpaceGather<Real>::walk(View& view) const {
       if (corner & 4) X += zx, Y += zy, Z += zz;
       zmin = Z < zmin ? Z : zmin;
       zmax = Z > zmax ? Z : zmax;
+      xmin = X < xmin ? X : xmin;
+      xmax = X > xmax ? X : xmax;
+      ymin = Y < ymin ? Y : ymin;
+      ymax = Y > ymax ? Y : ymax;
       const V iz = Real(1) / Z;
       const V U = X * iz, W = Y * iz;
       u0 = U < u0 ? U : u0;
@@ -892,12 +897,35 @@ void GradientSpaceGather<Real>::walk(View& view) const {
                     sz * view.columnSum.z;
     const V rounding = reach * kBoxRounding<Real>;
     const I above = valid & (zmax > -rounding);
-    const I open = above & (zmin * kGrazing<Real> <= reach);  // at the horizon, or holding o
+    const I grazing = above & (zmin * kGrazing<Real> <= reach);  // at the horizon, or holding o
+    // Such a box is still bounded where it lies off the frame's z axis:
+    // inside the window |x|, |y| <= wide z, so its points there have
+    // z >= zLow; then it is projected as the box of its corners' frame
+    // ranges, x / z over [x0, x1] x [zLow, z1]. Only a box too close to o
+    // for that (zLow within the rounding of the horizon) is opened.
+    const auto vmin = [](const V& a, const V& b) { return a < b ? a : b; };
+    const auto vmax = [](const V& a, const V& b) { return a > b ? a : b; };
+    const V gapX = vmax(vmax(xmin, -xmax), zero), gapY = vmax(vmax(ymin, -ymax), zero);
+    const V zLow =
+        vmax(zmin, (vmax(gapX, gapY) - rounding) * ((Real(1) - kRectMargin<Real>) / wide)) -
+        rounding;
+    const V zHigh = zmax + rounding;
+    const I open = grazing & (zLow * kGrazing<Real> <= reach);
+    const I bounded = grazing & ~open;
+    I unseen = bounded & (zLow > zHigh);  // no point of it inside the window
+    if (laneBits(bounded) != 0u) {
+      const V izLow = Real(1) / zLow, izHigh = Real(1) / zHigh;
+      u0 = bounded ? vmin(xmin * izLow, xmin * izHigh) : u0;
+      u1 = bounded ? vmax(xmax * izLow, xmax * izHigh) : u1;
+      v0 = bounded ? vmin(ymin * izLow, ymin * izHigh) : v0;
+      v1 = bounded ? vmax(ymax * izLow, ymax * izHigh) : v1;
+      zmin = bounded ? zLow + rounding : zmin;  // (wNear takes the rounding off again)
+    }
     u0 -= kRectMargin<Real> * (Real(1) + absV(u0));
     u1 += kRectMargin<Real> * (Real(1) + absV(u1));
     v0 -= kRectMargin<Real> * (Real(1) + absV(v0));
     v1 += kRectMargin<Real> * (Real(1) + absV(v1));
-    const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide);
+    const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide) & ~unseen;
     const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
     // Without culling every child is visited, in the same order.
     unsigned visit = laneBits(cull_ ? (open | (above & inWindow)) : valid);

@@ -66,7 +66,8 @@ std::vector<GatherFrame> framesAt(const Scene& scene, const std::vector<GatherPo
 
 // Random points over every surface, plus points on the sphere (centre
 // (278, 120, 150), radius 100): at its silhouette from above (the equator,
-// normals along it), at its bottom, and on the floor under it and beside it.
+// normals along it), at its bottom, on the floor under it and beside it, and
+// inside it.
 std::vector<GatherFrame> sphereSceneFrames(const ScaleScene& s, size_t random) {
   std::vector<GatherPoint> points = randomSurfacePoints(s.scene, random, 11);
   const Vec3 c(278.0f, 120.0f, 150.0f);
@@ -81,6 +82,11 @@ std::vector<GatherFrame> sphereSceneFrames(const ScaleScene& s, size_t random) {
     // Near the sphere's bottom, gathering down towards the floor.
     const Vec3 low = glm::normalize(radial - Vec3(0.0f, 3.0f, 0.0f));
     points.push_back({c + 100.0f * low, low, 0.5f * float(k)});
+    // Inside the sphere (as on the box's blocks that it cuts): the horizon
+    // plane cuts the sphere along a great circle, where the nodes straddle
+    // it and are bounded by the window rather than opened.
+    const Vec3 along = glm::normalize(Vec3(-radial.z, 0.4f * std::sin(3.0f * a), radial.x));
+    points.push_back({c + 60.0f * radial, along, 0.9f * float(k)});
   }
   // The points on the generated sphere lie on its tessellation's chords
   // only approximately; lift them a hair off the surface along the normal.
