@@ -954,7 +954,21 @@ void GradientSpaceGather<Real>::walk(View& view) const {
       for (; k > 0 && distance[order[k - 1]] < distance[q]; --k) order[k] = order[k - 1];
       order[k] = q;
     }
-    for (int k = 0; k < count; ++k) stack[top++] = {node.child[order[k]], node.info[order[k]]};
+    for (int k = 0; k < count; ++k) {
+      const uint32_t child = node.child[order[k]], info = node.info[order[k]];
+      stack[top++] = {child, info};
+      // What each child will read, asked for now: at 1M triangles the walk
+      // waits on memory more than it computes.
+      if (info & WideNode::kLeaf) {
+        __builtin_prefetch(vx_.data() + 4 * size_t(child));
+        __builtin_prefetch(vy_.data() + 4 * size_t(child));
+        __builtin_prefetch(vz_.data() + 4 * size_t(child));
+        __builtin_prefetch(polygons_.data() + child);
+      } else {
+        const char* at = reinterpret_cast<const char*>(nodes.data() + child);
+        for (size_t line = 0; line < sizeof(WideNode); line += 64) __builtin_prefetch(at + line);
+      }
+    }
     ++view.work.nodesVisited;
   }
 }
