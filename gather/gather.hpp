@@ -63,6 +63,8 @@ class GatherContext {
   }
   std::vector<Vec3>& rayDirections() { return rayDirs_; }
   std::vector<RayHit>& rayHits() { return rayHits_; }
+  // The projection walk's lists of samples per pending node.
+  std::vector<int32_t>& sampleLists() { return sampleLists_; }
 
   // Scratch of the hit radiance summed over these hits: a T (derived from
   // RadianceScratch), made on first use and kept for the next gathers;
@@ -83,6 +85,7 @@ class GatherContext {
   std::vector<double> depthD_;
   std::vector<Vec3> rayDirs_;
   std::vector<RayHit> rayHits_;
+  std::vector<int32_t> sampleLists_;
 
   template <typename T>
   static const void* typeKey() {

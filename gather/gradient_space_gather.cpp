@@ -651,6 +651,10 @@ struct GradientSpaceGather<Real>::View {
   Real* depth;
   uint32_t* ids;
   Real* coverage;  // SampleCoverage's scratch, or null without one
+  // The samples that the leaf being projected may still win (SampleCoverage
+  // cell-ordered indices), or null: then the grid is asked.
+  const int32_t* list = nullptr;
+  int listCount = 0;
   GatherWork work;
 };
 
@@ -679,6 +683,10 @@ constexpr Real kDepthMargin = Real(1.0 / 4096);
 // cells of the coverage grid is rasterised through the grid's few samples
 // rather than by lines.
 constexpr int kSmallPolygonCells = 4;
+// A node whose rectangle holds at most this many samples that it may still
+// win carries them as a list to its children and leaves, which then test
+// those samples instead of asking the grid.
+constexpr int kListMax = 32;
 
 }  // namespace
 
@@ -762,15 +770,29 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
       // nearer than its nearest vertex.
       Real zmin = p[0].z;
       for (int k = 1; k < count; ++k) zmin = std::min(zmin, p[k].z);
-      if (!coverage_->mayBeSeen(view.coverage, range, box[0], box[1], box[2], box[3],
-                                (Real(1) + kDepthMargin<Real>) / zmin))
+      const Real wNear = (Real(1) + kDepthMargin<Real>) / zmin;
+      if (view.list) {
+        int32_t chosen[kListMax];
+        const int m = coverage_->select(view.coverage, view.list, view.listCount, box.data(), wNear,
+                                        chosen);
+        if (m == 0) return true;
+        const Plane pl = planeOf(index, p, view);
+        if (!pl.ok) return false;
+        const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
+        view.work.samplesWritten +=
+            coverage_->rasterizeList(view.coverage, chosen, m, u, v, count, box.data(), pl.aU,
+                                     pl.aV, pl.aC, wNear, side, poly.id, kEdgeSlack<Real>, view.depth,
+                                     view.ids);
+        return true;
+      }
+      if (!coverage_->mayBeSeen(view.coverage, range, box[0], box[1], box[2], box[3], wNear))
         return true;
       const Plane pl = planeOf(index, p, view);
       if (!pl.ok) return false;
       const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
       view.work.samplesWritten +=
           coverage_->rasterizeSmall(view.coverage, range, u, v, count, box.data(), pl.aU, pl.aV,
-                                    pl.aC, side, poly.id, kEdgeSlack<Real>, view.depth, view.ids);
+                                    pl.aC, wNear, side, poly.id, kEdgeSlack<Real>, view.depth, view.ids);
       return true;
     }
   }
@@ -827,7 +849,7 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
 }
 
 template <typename Real>
-void GradientSpaceGather<Real>::walk(View& view) const {
+void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   static_assert(WideNode::kWidth == kBlock);
@@ -835,21 +857,32 @@ void GradientSpaceGather<Real>::walk(View& view) const {
   const V3 t = view.t, b = view.b, n = view.n, o = view.o;
   const Real wide = wide_;
   const V zero = V{} * Real(0);
-  // Children waiting, nearest on top: the node's index and its info.
+  // Children waiting, nearest on top: the node's index and its info, and
+  // its list of samples (count < 0: none, ask the grid), which lives in
+  // `lists` at [list, list + count), the lists in push order.
   struct Entry {
     uint32_t index, info;
+    int32_t list, count;
   };
-  Entry stack[WideNode::kWidth * 128];
+  constexpr int kStack = WideNode::kWidth * 128;
+  Entry stack[kStack];
+  lists.resize(size_t(kStack) * kListMax);
+  int32_t* const arena = lists.data();
   int top = 0;
-  stack[top++] = {0u, WideNode::kInner};
+  stack[top++] = {0u, WideNode::kInner, 0, -1};
   while (top > 0) {
     const Entry e = stack[--top];
+    // Every list above e's belonged to entries already walked.
+    const int32_t* list = e.count >= 0 ? arena + e.list : nullptr;
     if (e.info & WideNode::kLeaf) {
       const uint32_t count = e.info & ~WideNode::kLeaf;
       Real x[4 * PolygonHierarchy::kLeafPolygons + kBlock], y[std::size(x)], z[std::size(x)];
       toFrame(e.index, count, view, x, y, z);
+      view.list = list;
+      view.listCount = e.count;
       for (uint32_t k = 0; k < count; ++k)
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
+      view.list = nullptr;
       view.work.polygonsProjected += count;
       continue;
     }
@@ -903,8 +936,8 @@ void GradientSpaceGather<Real>::walk(View& view) const {
     // z >= zLow; then it is projected as the box of its corners' frame
     // ranges, x / z over [x0, x1] x [zLow, z1]. Only a box too close to o
     // for that (zLow within the rounding of the horizon) is opened.
-    const auto vmin = [](const V& a, const V& b) { return a < b ? a : b; };
-    const auto vmax = [](const V& a, const V& b) { return a > b ? a : b; };
+    const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
+    const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
     const V gapX = vmax(vmax(xmin, -xmax), zero), gapY = vmax(vmax(ymin, -ymax), zero);
     const V zLow =
         vmax(zmin, (vmax(gapX, gapY) - rounding) * ((Real(1) - kRectMargin<Real>) / wide)) -
@@ -927,16 +960,45 @@ void GradientSpaceGather<Real>::walk(View& view) const {
     v1 += kRectMargin<Real> * (Real(1) + absV(v1));
     const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide) & ~unseen;
     const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
-    // Without culling every child is visited, in the same order.
+    // Without culling every child is visited, in the same order. The
+    // children that may be seen, and their lists: the samples of the
+    // parent's list inside their rectangles, or from the grid.
     unsigned visit = laneBits(cull_ ? (open | (above & inWindow)) : valid);
+    int32_t childList[WideNode::kWidth][kListMax];
+    int childCount[WideNode::kWidth];
+    std::fill(std::begin(childCount), std::end(childCount), -1);
     if (cull_) {
-      for (unsigned test = laneBits(above & inWindow & ~open); test != 0u; test &= test - 1u) {
-        const int q = __builtin_ctz(test);
-        const Real a0 = std::max(u0[q], -wide), a1 = std::min(u1[q], wide),
-                   b0 = std::max(v0[q], -wide), b1 = std::min(v1[q], wide);
-        if (!coverage_->mayBeSeen(view.coverage, coverage_->cells(a0, a1, b0, b1), a0, a1, b0, b1,
-                                  wNear[q]))
-          visit &= ~(1u << q);
+      const I tested = above & inWindow & ~open;
+      if (list) {
+        std::fill(std::begin(childCount), std::end(childCount), 0);
+        for (int k = 0; k < e.count; ++k) {
+          const int32_t j = list[k];
+          const V U = zero + coverage_->u(j), W = zero + coverage_->v(j),
+                  D = zero + view.coverage[j];
+          for (unsigned bits = laneBits(tested & (U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) &
+                                        (D <= wNear));
+               bits != 0u; bits &= bits - 1u) {
+            const int q = __builtin_ctz(bits);
+            childList[q][childCount[q]++] = j;
+          }
+        }
+        for (unsigned bits = laneBits(tested); bits != 0u; bits &= bits - 1u)
+          if (childCount[__builtin_ctz(bits)] == 0) visit &= ~(1u << __builtin_ctz(bits));
+        // An open child may be seen at any sample of the parent's.
+        for (unsigned bits = laneBits(open); bits != 0u; bits &= bits - 1u) {
+          const int q = __builtin_ctz(bits);
+          std::copy(list, list + e.count, childList[q]);
+          childCount[q] = e.count;
+        }
+      } else {
+        for (unsigned test = laneBits(tested); test != 0u; test &= test - 1u) {
+          const int q = __builtin_ctz(test);
+          const Real a0 = std::max(u0[q], -wide), a1 = std::min(u1[q], wide),
+                     b0 = std::max(v0[q], -wide), b1 = std::min(v1[q], wide);
+          childCount[q] = coverage_->collect(view.coverage, coverage_->cells(a0, a1, b0, b1), a0,
+                                             a1, b0, b1, wNear[q], childList[q], kListMax);
+          if (childCount[q] == 0) visit &= ~(1u << q);
+        }
       }
     }
     // Push far to near (by the distance from o to the box's centre), so the
@@ -954,9 +1016,15 @@ void GradientSpaceGather<Real>::walk(View& view) const {
       for (; k > 0 && distance[order[k - 1]] < distance[q]; --k) order[k] = order[k - 1];
       order[k] = q;
     }
+    int32_t at = e.list;  // e's list is spent: its children's go there
     for (int k = 0; k < count; ++k) {
-      const uint32_t child = node.child[order[k]], info = node.info[order[k]];
-      stack[top++] = {child, info};
+      const int q = order[k];
+      const uint32_t child = node.child[q], info = node.info[q];
+      stack[top++] = {child, info, at, childCount[q]};
+      if (childCount[q] > 0) {
+        std::copy(childList[q], childList[q] + childCount[q], arena + at);
+        at += childCount[q];
+      }
       // What each child will read, asked for now: at 1M triangles the walk
       // waits on memory more than it computes.
       if (info & WideNode::kLeaf) {
@@ -965,8 +1033,8 @@ void GradientSpaceGather<Real>::walk(View& view) const {
         __builtin_prefetch(vz_.data() + 4 * size_t(child));
         __builtin_prefetch(polygons_.data() + child);
       } else {
-        const char* at = reinterpret_cast<const char*>(nodes.data() + child);
-        for (size_t line = 0; line < sizeof(WideNode); line += 64) __builtin_prefetch(at + line);
+        const char* bytes = reinterpret_cast<const char*>(nodes.data() + child);
+        for (size_t line = 0; line < sizeof(WideNode); line += 64) __builtin_prefetch(bytes + line);
       }
     }
     ++view.work.nodesVisited;
@@ -1019,7 +1087,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     for (size_t k = 0; k < polygons_.size(); ++k) project(k, x + 4 * k, y + 4 * k, z + 4 * k, view);
     view.work.polygonsProjected = polygons_.size();
   } else {
-    walk(view);
+    walk(view, ctx.sampleLists());
   }
   ctx.work = view.work;
   Real* depth = view.depth;

@@ -133,8 +133,9 @@ class GradientSpaceGather final : public Gather {
   // rasterisation (below the horizon, outside the window, edge-on).
   [[gnu::always_inline]] bool project(size_t k, const Real* x, const Real* y, const Real* z,
                                       View& view) const;
-  // Walks the hierarchy near to far, projecting the leaves that may be seen.
-  void walk(View& view) const;
+  // Walks the hierarchy near to far, projecting the leaves that may be seen
+  // (lists: room for the nodes' sample lists).
+  void walk(View& view, std::vector<int32_t>& lists) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
   void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
                  int j1, const Affine& depthPlane, const Affine& side, const uint32_t* id,

@@ -56,12 +56,14 @@ class SampleCoverage {
     u_.assign(n + simd::kBlock, Real(0));
     v_.assign(n + simd::kBlock, Real(0));
     sample_.assign(n + simd::kBlock, 0);
+    cell_.assign(n + simd::kBlock, 0);
     std::vector<int32_t> fill(start_.begin(), start_.end() - 1);
     for (size_t i = 0; i < n; ++i) {
       const size_t j = size_t(fill[size_t(cellOf[i])]++);
       u_[j] = Real(positions[i].x);
       v_[j] = Real(positions[i].y);
       sample_[j] = int32_t(i);
+      cell_[j] = cellOf[i];
     }
     padded_ = n + simd::kBlock;
     // Empty cells never need a look: their farthest depth is "nearest".
@@ -97,6 +99,56 @@ class SampleCoverage {
     return false;
   }
 
+  // The samples (cell-ordered indices) inside the rectangle whose copy is
+  // no nearer than wNear, into out; their count, or -1 as soon as there are
+  // more than max (then the rectangle may be seen, and a list would cost
+  // more than the grid).
+  int collect(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0, Real v1,
+              Real wNear, int32_t* out, int max) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    const Real* depth = scratch;
+    const Real* farthest = scratch + padded_;
+    int count = 0;
+    for (int r = range.r0; r <= range.r1; ++r)
+      for (int c = r * size_ + range.c0, cEnd = r * size_ + range.c1; c <= cEnd; ++c) {
+        if (farthest[c] > wNear) continue;
+        const int end = start_[size_t(c) + 1];
+        for (int i = start_[size_t(c)]; i < end; i += simd::kBlock) {
+          const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
+          const V d = simd::load<V>(depth + i);
+          const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
+                       (lanes < typename simd::Lanes<Real>::I{} + (end - i));
+          for (unsigned bits = simd::laneBits(in); bits != 0u; bits &= bits - 1u) {
+            if (count == max) return -1;
+            out[count++] = i + __builtin_ctz(bits);
+          }
+        }
+      }
+    return count;
+  }
+
+  // Of a list from collect(), those inside box (u0, u1, v0, v1) whose copy is
+  // no nearer than wNear, into out (which may be list); their count.
+  int select(const Real* scratch, const int32_t* list, int n, const Real* box, Real wNear,
+             int32_t* out) const {
+    int count = 0;
+    for (int k = 0; k < n; ++k) {
+      const int32_t j = list[k];
+      const Real u = u_[size_t(j)], v = v_[size_t(j)];
+      const bool in = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3]) &
+                      (scratch[j] <= wNear);
+      out[count] = j;
+      count += int(in);
+    }
+    return count;
+  }
+
+  // A sample's position (its cell-ordered index j, as in the lists).
+  Real u(int32_t j) const { return u_[size_t(j)]; }
+  Real v(int32_t j) const { return v_[size_t(j)]; }
+
   // Monotone in u and v up to rounding, which the callers' widened
   // rectangles absorb; the samples are binned by it too.
   CellRange cells(Real u0, Real u1, Real v0, Real v1) const {
@@ -115,34 +167,18 @@ class SampleCoverage {
 
   // Rasterises the convex polygon (u, v)[0..nv) (nv <= 4, inside the
   // window; box: its rectangle, widened by the slack) with depth
-  // w = aU u + aV v + aC, id[0] where side . (u, v, 1) >= 0 else id[1], into
+  // w = aU u + aV v + aC (at most wCap, its nearest vertex's), id[0] where side . (u, v, 1) >= 0 else id[1], into
   // the z-buffer (depth, ids: its order) and the copies, over the cells
   // `range`. Edges are inclusive within the slack, as the line rasteriser's;
   // the rectangle keeps a sliver seen edge-on from taking samples along its
   // line far beyond its ends. Returns the samples written.
   unsigned rasterizeSmall(Real* scratch, const CellRange& range, const Real* u, const Real* v,
-                          int nv, const Real* box, Real aU, Real aV, Real aC, const Real* side,
+                          int nv, const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
                           const uint32_t* id, Real slackScale, Real* zbuffer, uint32_t* ids) const {
     using V = typename simd::Lanes<Real>::V;
     using I = typename simd::Lanes<Real>::I;
-    // Edge functions e_k = a u + b v + c, >= -tol inside (either winding).
-    Real area = Real(0);
-    for (int k = 0; k < nv; ++k) {
-      const int j = k + 1 == nv ? 0 : k + 1;
-      area += u[k] * v[j] - u[j] * v[k];
-    }
-    if (area == Real(0)) return 0u;
-    const Real orient = area > Real(0) ? Real(1) : Real(-1);
-    Real ea[4], eb[4], ec[4], tol[4];
-    for (int k = 0; k < 4; ++k) {
-      const int kk = k < nv ? k : nv - 1;  // a repeated last edge for triangles
-      const int j = kk + 1 == nv ? 0 : kk + 1;
-      ea[k] = orient * (v[kk] - v[j]);
-      eb[k] = orient * (u[j] - u[kk]);
-      ec[k] = -(ea[k] * u[kk] + eb[k] * v[kk]);
-      tol[k] = slackScale * (std::abs(ea[k]) + std::abs(eb[k])) *
-               (Real(1) + std::abs(u[kk]) + std::abs(v[kk]));
-    }
+    SmallEdges e;
+    if (!e.set(u, v, nv, slackScale)) return 0u;
     const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
     Real* depth = scratch;
     Real* farthest = scratch + padded_;
@@ -153,11 +189,9 @@ class SampleCoverage {
       bool wrote = false;
       for (int i = start_[size_t(cBegin)]; i < end; i += simd::kBlock) {
         const V U = simd::load<V>(u_.data() + i), W = simd::load<V>(v_.data() + i);
-        I in = (lanes < typename simd::Lanes<Real>::I{} + (end - i)) & (U >= box[0]) &
-               (U <= box[1]) & (W >= box[2]) & (W <= box[3]);
-        for (int k = 0; k < 4; ++k) in &= (ea[k] * U + eb[k] * W + ec[k]) >= -tol[k];
+        const I in = (lanes < typename simd::Lanes<Real>::I{} + (end - i)) & e.inside(U, W, box);
         if (simd::laneBits(in) == 0u) continue;
-        const V w = (aU * U + aC) + aV * W;
+        const V w = nearest((aU * U + aC) + aV * W, wCap);
         const V d = simd::load<V>(depth + i);
         const I nearer = in & (w > d);
         unsigned bits = simd::laneBits(nearer);
@@ -175,6 +209,49 @@ class SampleCoverage {
         }
       }
       if (wrote) updateFarthest(farthest, cBegin, cEnd, depth);
+    }
+    return written;
+  }
+
+  // rasterizeSmall over the samples of a list (from select()) instead of
+  // the cells: the same edge functions, rectangle and depth, so the same
+  // samples are won.
+  unsigned rasterizeList(Real* scratch, const int32_t* list, int n, const Real* u, const Real* v,
+                         int nv, const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
+                         const uint32_t* id, Real slackScale, Real* zbuffer, uint32_t* ids) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    SmallEdges e;
+    if (!e.set(u, v, nv, slackScale)) return 0u;
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    Real* depth = scratch;
+    Real* farthest = scratch + padded_;
+    unsigned written = 0u;
+    for (int b = 0; b < n; b += simd::kBlock) {
+      alignas(64) Real uu[simd::kBlock], vv[simd::kBlock], dd[simd::kBlock];
+      for (int q = 0; q < simd::kBlock; ++q) {
+        const size_t j = size_t(list[b + q < n ? b + q : n - 1]);
+        uu[q] = u_[j];
+        vv[q] = v_[j];
+        dd[q] = depth[j];
+      }
+      const V U = simd::load<V>(uu), W = simd::load<V>(vv), d = simd::load<V>(dd);
+      const V w = nearest((aU * U + aC) + aV * W, wCap);
+      const I nearer = (lanes < typename simd::Lanes<Real>::I{} + (n - b)) &
+                       e.inside(U, W, box) & (w > d);
+      unsigned bits = simd::laneBits(nearer);
+      if (bits == 0u) continue;
+      const I sideA = (side[0] * U + side[1] * W + side[2]) >= Real(0);
+      for (; bits != 0u; bits &= bits - 1u) {
+        const int q = __builtin_ctz(bits);
+        const int32_t j = list[b + q], at = sample_[size_t(j)];
+        depth[j] = w[q];
+        zbuffer[at] = w[q];
+        const uint32_t seen = sideA[q] ? id[0] : id[1];
+        std::memcpy(ids + at, &seen, sizeof seen);
+        updateFarthest(farthest, cell_[size_t(j)], cell_[size_t(j)], depth);
+        ++written;
+      }
     }
     return written;
   }
@@ -203,12 +280,51 @@ class SampleCoverage {
   }
 
  private:
+  // The plane's w, at most wCap: within the edge slack of a polygon seen
+  // nearly edge-on the plane runs far nearer than any point of the polygon.
+  template <typename V>
+  static V nearest(const V& w, Real wCap) {
+    return w < wCap ? w : V{} + wCap;
+  }
+  // A small polygon's edge functions e_k = a u + b v + c, >= -tol inside
+  // (either winding); a triangle repeats its last edge.
+  struct SmallEdges {
+    Real ea[4], eb[4], ec[4], tol[4];
+    bool set(const Real* u, const Real* v, int nv, Real slackScale) {
+      Real area = Real(0);
+      for (int k = 0; k < nv; ++k) {
+        const int j = k + 1 == nv ? 0 : k + 1;
+        area += u[k] * v[j] - u[j] * v[k];
+      }
+      if (area == Real(0)) return false;
+      const Real orient = area > Real(0) ? Real(1) : Real(-1);
+      for (int k = 0; k < 4; ++k) {
+        const int kk = k < nv ? k : nv - 1;
+        const int j = kk + 1 == nv ? 0 : kk + 1;
+        ea[k] = orient * (v[kk] - v[j]);
+        eb[k] = orient * (u[j] - u[kk]);
+        ec[k] = -(ea[k] * u[kk] + eb[k] * v[kk]);
+        tol[k] = slackScale * (std::abs(ea[k]) + std::abs(eb[k])) *
+                 (Real(1) + std::abs(u[kk]) + std::abs(v[kk]));
+      }
+      return true;
+    }
+    // Inside the edges and the rectangle box (u0, u1, v0, v1).
+    template <typename V>
+    auto inside(const V& U, const V& W, const Real* box) const {
+      auto in = (U >= box[0]) & (U <= box[1]) & (W >= box[2]) & (W <= box[3]);
+      for (int k = 0; k < 4; ++k) in &= (ea[k] * U + eb[k] * W + ec[k]) >= -tol[k];
+      return in;
+    }
+  };
+
   int size_ = 1;
   Real halfBins_ = Real(0.5);
   size_t padded_ = simd::kBlock;
   std::vector<int32_t> start_;   // size * size + 1: first cell-ordered index of each cell
   std::vector<Real> u_, v_;      // per cell-ordered sample (padded)
   std::vector<int32_t> sample_;  // cell-ordered index -> z-buffer index
+  std::vector<int32_t> cell_;    // cell-ordered index -> its cell
   std::vector<Real> init_;       // scratch with nothing seen
 };
 
