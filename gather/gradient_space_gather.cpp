@@ -159,7 +159,8 @@ namespace {
 // w = base + bCoef * along, nearer if w > depth; the triangle is idA where
 // sBase + sB * along >= 0 (its side of a quad's diagonal), else idB.
 template <typename Real, typename Int>
-inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Real sB, uint32_t idA,
+inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real wCap, Real sBase, Real sB,
+                         uint32_t idA,
                          uint32_t idB, const Real* along, Real* depth, uint32_t* ids,
                          uint64_t& written) {
   using V = typename Lanes<Real>::V;
@@ -168,7 +169,8 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
   const U32 a = U32{} + idA, b = U32{} + idB;
   for (; i <= iEnd; i += kBlock) {
     const V al = load<V>(along + i);
-    const V w = base + bCoef * al;
+    const V w0 = base + bCoef * al;
+    const V w = w0 < wCap ? w0 : V{} + wCap;
     const V d = load<V>(depth + i);
     const I nearer = (w > d) & (lanes <= iEnd - i);
     written += unsigned(__builtin_popcount(laneBits(nearer)));
@@ -186,7 +188,7 @@ inline void depthTestRun(Int i, Int iEnd, Real base, Real bCoef, Real sBase, Rea
 template <typename Real, typename Int>
 inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
                           typename Lanes<Real>::V h, typename Lanes<Real>::V base, Real bCoef,
-                          typename Lanes<Real>::V sBase, Real sB, uint32_t idA, uint32_t idB,
+                          Real wCap, typename Lanes<Real>::V sBase, Real sB, uint32_t idA, uint32_t idB,
                           const Real* along, const int32_t* lineOf, Real* depth, uint32_t* ids,
                           uint64_t& written) {
   using V = typename Lanes<Real>::V;
@@ -197,7 +199,8 @@ inline void depthTestSpan(Int i, Int iEnd, int jb, typename Lanes<Real>::V l,
     // Lane indices wrap modulo kBlock in the shuffle (past iEnd: masked).
     const I lane = __builtin_convertvector(load<I32>(lineOf + i) - jb, I);
     const V al = load<V>(along + i);
-    const V w = __builtin_shuffle(base, lane) + bCoef * al;
+    const V w0 = __builtin_shuffle(base, lane) + bCoef * al;
+    const V w = w0 < wCap ? w0 : V{} + wCap;
     const V d = load<V>(depth + i);
     const I nearer = (al >= __builtin_shuffle(l, lane)) & (al <= __builtin_shuffle(h, lane)) &
                      (w > d) & (lanes <= iEnd - i);
@@ -506,8 +509,9 @@ inline bool GradientSpaceGather<Real>::Family::linesCrossed(const Real* a, const
 template <typename Real>
 inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges& edges,
                                                  const std::array<Real, 4>& box, int j0, int j1,
-                                                 const Affine& depthPlane, const Affine& side,
-                                                 const uint32_t* id, Real* depth, uint32_t* ids,
+                                                 const Affine& depthPlane, Real wCap,
+                                                 const Affine& side, const uint32_t* id,
+                                                 Real* depth, uint32_t* ids,
                                                  uint64_t& written) const {
   const Real* pos = fam.position.data();
   const int lines = fam.lines;
@@ -558,7 +562,8 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
         const int jLast = std::min(jb + kBlock, range[1]) - 1;
         depthTestSpan<Real, Int>(fam.start[size_t(jb)],
                                  fam.start[size_t(jLast)] + Int(fam.last[size_t(jLast)]), jb, l, h,
-                                 depthPlane.a * p + depthPlane.c, depthPlane.b, side.a * p + side.c,
+                                 depthPlane.a * p + depthPlane.c, depthPlane.b, wCap,
+                                 side.a * p + side.c,
                                  side.b, id[0], id[1], along, lineOf_.data(), depth, ids, written);
         continue;
       }
@@ -595,7 +600,7 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
         }
         if (i > iEnd) continue;
         const Real pq = p[q];
-        depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b,
+        depthTestRun<Real, Int>(i, iEnd, depthPlane.a * pq + depthPlane.c, depthPlane.b, wCap,
                                 side.a * pq + side.c, side.b, id[0], id[1], along, depth, ids,
                                 written);
       }
@@ -609,9 +614,9 @@ inline void GradientSpaceGather<Real>::rasterize(const Family& fam, const Edges&
 // interval in v at the sample's u, edges inclusive within the slack).
 template <typename Real>
 void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int nv,
-                                              const Affine& depthPlane, const Affine& side,
-                                              const uint32_t* id, Real* depth, uint32_t* ids,
-                                              uint64_t& written) const {
+                                              const Affine& depthPlane, Real wCap,
+                                              const Affine& side, const uint32_t* id, Real* depth,
+                                              uint32_t* ids, uint64_t& written) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const BinGrid& g = bins_;
@@ -631,7 +636,8 @@ void GradientSpaceGather<Real>::rasterizeBins(const Real* u, const Real* v, int 
       V l, h;
       I ok;
       edges.interval(pu, l, h, ok);
-      const V w = (depthPlane.a * pu + depthPlane.c) + depthPlane.b * pv;
+      const V w0 = (depthPlane.a * pu + depthPlane.c) + depthPlane.b * pv;
+      const V w = w0 < wCap ? w0 : V{} + wCap;
       const V d = load<V>(depth + i);
       const I nearer = ok & (pv >= l) & (pv <= h) & (w > d) & (lanes < Int(end - i));
       written += unsigned(__builtin_popcount(laneBits(nearer)));
@@ -753,51 +759,64 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   }
   if (all) return false;
 
-  // A small polygon inside the window: its few samples through the grid.
+  // A small polygon inside the window: its few samples through the grid,
+  // or those of the leaf's list.
+  enum class Small { No, Grid, List } small = Small::No;
+  typename SampleCoverage<Real>::CellRange range{};
+  int32_t chosen[kListMax];
+  int chosenCount = 0;
+  Real su[4], sv[4], wNear = Real(0);
+  std::array<Real, 4> sbox{};
   if (any == 0u && view.coverage) {
-    Real u[4], v[4];
     bool positive = true;
     for (int k = 0; k < count; ++k) {
       positive &= p[k].z > Real(0);
       const Real invZ = Real(1) / p[k].z;
-      u[k] = p[k].x * invZ;
-      v[k] = p[k].y * invZ;
+      su[k] = p[k].x * invZ;
+      sv[k] = p[k].y * invZ;
     }
-    const std::array<Real, 4> box = widened(extent(u, v, count));
-    const auto range = coverage_->cells(box[0], box[1], box[2], box[3]);
-    if (positive && range.count() <= kSmallPolygonCells) {
+    sbox = widened(extent(su, sv, count));
+    if (positive) {
       // Nothing to do unless a sample inside its rectangle is not already
-      // nearer than its nearest vertex.
+      // nearer than its nearest vertex (every path caps w there).
       Real zmin = p[0].z;
       for (int k = 1; k < count; ++k) zmin = std::min(zmin, p[k].z);
-      const Real wNear = (Real(1) + kDepthMargin<Real>) / zmin;
+      wNear = (Real(1) + kDepthMargin<Real>) / zmin;
       if (view.list) {
-        int32_t chosen[kListMax];
-        const int m = coverage_->select(view.coverage, view.list, view.listCount, box.data(), wNear,
-                                        chosen);
-        if (m == 0) return true;
-        const Plane pl = planeOf(index, p, view);
-        if (!pl.ok) return false;
-        const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
-        view.work.samplesWritten +=
-            coverage_->rasterizeList(view.coverage, chosen, m, u, v, count, box.data(), pl.aU,
-                                     pl.aV, pl.aC, wNear, side, poly.id, kEdgeSlack<Real>, view.depth,
-                                     view.ids);
-        return true;
+        // Only the leaf's samples can be won, by whichever path.
+        chosenCount = coverage_->select(view.coverage, view.list, view.listCount, sbox.data(),
+                                        wNear, chosen);
+        if (chosenCount == 0) return true;
+        if (coverage_->cells(sbox[0], sbox[1], sbox[2], sbox[3]).count() <= kSmallPolygonCells)
+          small = Small::List;
+      } else {
+        range = coverage_->cells(sbox[0], sbox[1], sbox[2], sbox[3]);
+        if (range.count() <= kSmallPolygonCells) {
+          if (!coverage_->mayBeSeen(view.coverage, range, sbox[0], sbox[1], sbox[2], sbox[3],
+                                    wNear))
+            return true;
+          small = Small::Grid;
+        }
       }
-      if (!coverage_->mayBeSeen(view.coverage, range, box[0], box[1], box[2], box[3], wNear))
-        return true;
-      const Plane pl = planeOf(index, p, view);
-      if (!pl.ok) return false;
-      const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
-      view.work.samplesWritten +=
-          coverage_->rasterizeSmall(view.coverage, range, u, v, count, box.data(), pl.aU, pl.aV,
-                                    pl.aC, wNear, side, poly.id, kEdgeSlack<Real>, view.depth, view.ids);
-      return true;
     }
   }
+  // (One call for every path: the same polygon's plane must round the same
+  // way whichever path rasterises it.)
   const Plane pl = planeOf(index, p, view);
   if (!pl.ok) return false;
+  if (small != Small::No) {
+    typename SampleCoverage<Real>::SmallEdges edges;
+    if (!edges.set(su, sv, count, kEdgeSlack<Real>)) return true;
+    const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
+    view.work.samplesWritten +=
+        small == Small::List
+            ? coverage_->rasterizeList(view.coverage, chosen, chosenCount, edges, sbox.data(),
+                                       pl.aU, pl.aV, pl.aC, wNear, side, poly.id, view.depth,
+                                       view.ids)
+            : coverage_->rasterizeSmall(view.coverage, range, edges, sbox.data(), pl.aU, pl.aV,
+                                        pl.aC, wNear, side, poly.id, view.depth, view.ids);
+    return true;
+  }
   const Real aU = pl.aU, aV = pl.aV, aC = pl.aC;
   const V3 diag = pl.diag;
 
@@ -809,6 +828,13 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
     if (nv < 3) return false;
     poly3 = clipped;
   }
+  // No point of it is nearer than its nearest (clipped) vertex; the plane
+  // within the edge slack of a polygon seen edge-on may be (and culling
+  // counts on the cap: a node nearer than its nearest corner is never won).
+  Real zNear = poly3[0].z;
+  for (int k = 1; k < nv; ++k) zNear = std::min(zNear, poly3[k].z);
+  const Real wCap = zNear > Real(0) ? (Real(1) + kDepthMargin<Real>) / zNear
+                                    : std::numeric_limits<Real>::max();
   Real u[kMaxClippedPolygonVertices] = {}, v[kMaxClippedPolygonVertices] = {};
   for (int k = 0; k < nv; ++k) {
     // After the clip z > 0 up to rounding; never divide by z <= 0.
@@ -831,14 +857,14 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
     Edges uv, vu;  // both families' edges in one pass
     Edges::build(u, v, nv, cross0 ? &uv : nullptr, cross1 ? &vu : nullptr);
     if (cross0)
-      rasterize(families_[0], uv, box, j[0][0], j[0][1], Affine{aU, aV, aC},
+      rasterize(families_[0], uv, box, j[0][0], j[0][1], Affine{aU, aV, aC}, wCap,
                 Affine{diag.x, diag.y, diag.z}, poly.id, view.depth, view.ids, written);
     if (cross1)
-      rasterize(families_[1], vu, boxVU, j[1][0], j[1][1], Affine{aV, aU, aC},
+      rasterize(families_[1], vu, boxVU, j[1][0], j[1][1], Affine{aV, aU, aC}, wCap,
                 Affine{diag.y, diag.x, diag.z}, poly.id, view.depth, view.ids, written);
   } else {
-    rasterizeBins(u, v, nv, Affine{aU, aV, aC}, Affine{diag.x, diag.y, diag.z}, poly.id, view.depth,
-                  view.ids, written);
+    rasterizeBins(u, v, nv, Affine{aU, aV, aC}, wCap, Affine{diag.x, diag.y, diag.z}, poly.id,
+                  view.depth, view.ids, written);
   }
   // The grid's copies stay those of the z-buffer (small polygons read them).
   if (view.coverage && written != before) {

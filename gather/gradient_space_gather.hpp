@@ -137,10 +137,11 @@ class GradientSpaceGather final : public Gather {
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
+  // Depths are w = depthPlane, at most wCap.
   void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
-                 int j1, const Affine& depthPlane, const Affine& side, const uint32_t* id,
-                 Real* depth, uint32_t* ids, uint64_t& written) const;
-  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane,
+                 int j1, const Affine& depthPlane, Real wCap, const Affine& side,
+                 const uint32_t* id, Real* depth, uint32_t* ids, uint64_t& written) const;
+  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane, Real wCap,
                      const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids,
                      uint64_t& written) const;
 

@@ -165,20 +165,51 @@ class SampleCoverage {
     return {int(b[0]), int(b[1]), int(b[2]), int(b[3])};
   }
 
-  // Rasterises the convex polygon (u, v)[0..nv) (nv <= 4, inside the
-  // window; box: its rectangle, widened by the slack) with depth
-  // w = aU u + aV v + aC (at most wCap, its nearest vertex's), id[0] where side . (u, v, 1) >= 0 else id[1], into
-  // the z-buffer (depth, ids: its order) and the copies, over the cells
-  // `range`. Edges are inclusive within the slack, as the line rasteriser's;
-  // the rectangle keeps a sliver seen edge-on from taking samples along its
-  // line far beyond its ends. Returns the samples written.
-  unsigned rasterizeSmall(Real* scratch, const CellRange& range, const Real* u, const Real* v,
-                          int nv, const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
-                          const uint32_t* id, Real slackScale, Real* zbuffer, uint32_t* ids) const {
+  // A small polygon's edge functions e_k = a u + b v + c, >= -tol inside
+  // (either winding); a triangle repeats its last edge.
+  struct SmallEdges {
+    Real ea[4], eb[4], ec[4], tol[4];
+    bool set(const Real* u, const Real* v, int nv, Real slackScale) {
+      Real area = Real(0);
+      for (int k = 0; k < nv; ++k) {
+        const int j = k + 1 == nv ? 0 : k + 1;
+        area += u[k] * v[j] - u[j] * v[k];
+      }
+      if (area == Real(0)) return false;
+      const Real orient = area > Real(0) ? Real(1) : Real(-1);
+      for (int k = 0; k < 4; ++k) {
+        const int kk = k < nv ? k : nv - 1;
+        const int j = kk + 1 == nv ? 0 : kk + 1;
+        ea[k] = orient * (v[kk] - v[j]);
+        eb[k] = orient * (u[j] - u[kk]);
+        ec[k] = -(ea[k] * u[kk] + eb[k] * v[kk]);
+        tol[k] = slackScale * (std::abs(ea[k]) + std::abs(eb[k])) *
+                 (Real(1) + std::abs(u[kk]) + std::abs(v[kk]));
+      }
+      return true;
+    }
+    // Inside the edges and the rectangle box (u0, u1, v0, v1).
+    template <typename V>
+    auto inside(const V& U, const V& W, const Real* box) const {
+      auto in = (U >= box[0]) & (U <= box[1]) & (W >= box[2]) & (W <= box[3]);
+      for (int k = 0; k < 4; ++k) in &= planeAt(ea[k], eb[k], ec[k], U, W) >= -tol[k];
+      return in;
+    }
+  };
+
+
+  // Rasterises the convex polygon of edges e (inside the window; box: its
+  // rectangle, widened by the slack) with depth w = aU u + aV v + aC (at
+  // most wCap, its nearest vertex's), id[0] where side . (u, v, 1) >= 0 else
+  // id[1], into the z-buffer (depth, ids: its order) and the copies, over
+  // the cells `range`. Edges are inclusive within the slack, as the line
+  // rasteriser's; the rectangle keeps a sliver seen edge-on from taking
+  // samples along its line far beyond its ends. Returns the samples written.
+  unsigned rasterizeSmall(Real* scratch, const CellRange& range, const SmallEdges& e,
+                          const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
+                          const uint32_t* id, Real* zbuffer, uint32_t* ids) const {
     using V = typename simd::Lanes<Real>::V;
     using I = typename simd::Lanes<Real>::I;
-    SmallEdges e;
-    if (!e.set(u, v, nv, slackScale)) return 0u;
     const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
     Real* depth = scratch;
     Real* farthest = scratch + padded_;
@@ -191,12 +222,12 @@ class SampleCoverage {
         const V U = simd::load<V>(u_.data() + i), W = simd::load<V>(v_.data() + i);
         const I in = (lanes < typename simd::Lanes<Real>::I{} + (end - i)) & e.inside(U, W, box);
         if (simd::laneBits(in) == 0u) continue;
-        const V w = nearest((aU * U + aC) + aV * W, wCap);
+        const V w = nearest(planeAt(aU, aV, aC, U, W), wCap);
         const V d = simd::load<V>(depth + i);
         const I nearer = in & (w > d);
         unsigned bits = simd::laneBits(nearer);
         if (bits == 0u) continue;
-        const I sideA = (side[0] * U + side[1] * W + side[2]) >= Real(0);
+        const I sideA = planeAt(side[0], side[1], side[2], U, W) >= Real(0);
         simd::store(depth + i, nearer ? w : d);
         wrote = true;
         for (; bits != 0u; bits &= bits - 1u) {
@@ -216,13 +247,11 @@ class SampleCoverage {
   // rasterizeSmall over the samples of a list (from select()) instead of
   // the cells: the same edge functions, rectangle and depth, so the same
   // samples are won.
-  unsigned rasterizeList(Real* scratch, const int32_t* list, int n, const Real* u, const Real* v,
-                         int nv, const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
-                         const uint32_t* id, Real slackScale, Real* zbuffer, uint32_t* ids) const {
+  unsigned rasterizeList(Real* scratch, const int32_t* list, int n, const SmallEdges& e,
+                         const Real* box, Real aU, Real aV, Real aC, Real wCap, const Real* side,
+                         const uint32_t* id, Real* zbuffer, uint32_t* ids) const {
     using V = typename simd::Lanes<Real>::V;
     using I = typename simd::Lanes<Real>::I;
-    SmallEdges e;
-    if (!e.set(u, v, nv, slackScale)) return 0u;
     const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
     Real* depth = scratch;
     Real* farthest = scratch + padded_;
@@ -236,12 +265,12 @@ class SampleCoverage {
         dd[q] = depth[j];
       }
       const V U = simd::load<V>(uu), W = simd::load<V>(vv), d = simd::load<V>(dd);
-      const V w = nearest((aU * U + aC) + aV * W, wCap);
+      const V w = nearest(planeAt(aU, aV, aC, U, W), wCap);
       const I nearer = (lanes < typename simd::Lanes<Real>::I{} + (n - b)) &
                        e.inside(U, W, box) & (w > d);
       unsigned bits = simd::laneBits(nearer);
       if (bits == 0u) continue;
-      const I sideA = (side[0] * U + side[1] * W + side[2]) >= Real(0);
+      const I sideA = planeAt(side[0], side[1], side[2], U, W) >= Real(0);
       for (; bits != 0u; bits &= bits - 1u) {
         const int q = __builtin_ctz(bits);
         const int32_t j = list[b + q], at = sample_[size_t(j)];
@@ -280,44 +309,18 @@ class SampleCoverage {
   }
 
  private:
+  // a u + b v + c, rounded the same in every caller (rasterizeSmall and
+  // rasterizeList must take the same samples).
+  template <typename V>
+  static V planeAt(Real a, Real b, Real c, const V& U, const V& W) {
+    return simd::fmadd(b, W, simd::fmadd(a, U, V{} + c));
+  }
   // The plane's w, at most wCap: within the edge slack of a polygon seen
   // nearly edge-on the plane runs far nearer than any point of the polygon.
   template <typename V>
   static V nearest(const V& w, Real wCap) {
     return w < wCap ? w : V{} + wCap;
   }
-  // A small polygon's edge functions e_k = a u + b v + c, >= -tol inside
-  // (either winding); a triangle repeats its last edge.
-  struct SmallEdges {
-    Real ea[4], eb[4], ec[4], tol[4];
-    bool set(const Real* u, const Real* v, int nv, Real slackScale) {
-      Real area = Real(0);
-      for (int k = 0; k < nv; ++k) {
-        const int j = k + 1 == nv ? 0 : k + 1;
-        area += u[k] * v[j] - u[j] * v[k];
-      }
-      if (area == Real(0)) return false;
-      const Real orient = area > Real(0) ? Real(1) : Real(-1);
-      for (int k = 0; k < 4; ++k) {
-        const int kk = k < nv ? k : nv - 1;
-        const int j = kk + 1 == nv ? 0 : kk + 1;
-        ea[k] = orient * (v[kk] - v[j]);
-        eb[k] = orient * (u[j] - u[kk]);
-        ec[k] = -(ea[k] * u[kk] + eb[k] * v[kk]);
-        tol[k] = slackScale * (std::abs(ea[k]) + std::abs(eb[k])) *
-                 (Real(1) + std::abs(u[kk]) + std::abs(v[kk]));
-      }
-      return true;
-    }
-    // Inside the edges and the rectangle box (u0, u1, v0, v1).
-    template <typename V>
-    auto inside(const V& U, const V& W, const Real* box) const {
-      auto in = (U >= box[0]) & (U <= box[1]) & (W >= box[2]) & (W <= box[3]);
-      for (int k = 0; k < 4; ++k) in &= (ea[k] * U + eb[k] * W + ec[k]) >= -tol[k];
-      return in;
-    }
-  };
-
   int size_ = 1;
   Real halfBins_ = Real(0.5);
   size_t padded_ = simd::kBlock;

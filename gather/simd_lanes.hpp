@@ -52,6 +52,38 @@ inline I32 mask32(const I& m) {
     return __builtin_convertvector(m, I32);
 }
 
+// a * x + b rounded once where the CPU has FMA, else twice; the same
+// wherever it is inlined (the compiler's own contraction of a * x + b
+// depends on the context, and two copies of one formula must agree to the
+// bit).
+template <typename V, typename Real>
+inline V fmadd(Real a, const V& x, const V& b) {
+#if defined(__FMA__)
+  if constexpr (sizeof(V) == 32 && sizeof(x[0]) == 4) {
+    __m256 xv, bv;
+    std::memcpy(&xv, &x, sizeof xv);
+    std::memcpy(&bv, &b, sizeof bv);
+    const __m256 r = _mm256_fmadd_ps(_mm256_set1_ps(float(a)), xv, bv);
+    V out;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+  } else if constexpr (sizeof(V) == 64 && sizeof(x[0]) == 8) {
+    __m256d xv[2], bv[2], r[2];
+    std::memcpy(xv, &x, sizeof xv);
+    std::memcpy(bv, &b, sizeof bv);
+    const __m256d av = _mm256_set1_pd(double(a));
+    r[0] = _mm256_fmadd_pd(av, xv[0], bv[0]);
+    r[1] = _mm256_fmadd_pd(av, xv[1], bv[1]);
+    V out;
+    std::memcpy(&out, r, sizeof out);
+    return out;
+  } else
+#endif
+  {
+    return a * x + b;
+  }
+}
+
 // Bit q set where lane q of the mask is true (one instruction with AVX;
 // without it a loop over the lanes).
 template <typename I>
