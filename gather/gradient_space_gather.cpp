@@ -688,11 +688,14 @@ constexpr Real kDepthMargin = Real(1.0 / 4096);
 // A polygon inside the window whose rectangle touches at most this many
 // cells of the coverage grid is rasterised through the grid's few samples
 // rather than by lines.
-constexpr int kSmallPolygonCells = 4;
+constexpr int kSmallPolygonCells = 16;
 // A node whose rectangle holds at most this many samples that it may still
 // win carries them as a list to its children and leaves, which then test
 // those samples instead of asking the grid.
 constexpr int kListMax = 32;
+// Rectangles of more cells than this are not listed (kListMax samples
+// fill about kListMax / SampleCoverage::kPerCell cells).
+constexpr int kListCells = 8;
 
 }  // namespace
 
@@ -1021,8 +1024,16 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
           const int q = __builtin_ctz(test);
           const Real a0 = std::max(u0[q], -wide), a1 = std::min(u1[q], wide),
                      b0 = std::max(v0[q], -wide), b1 = std::min(v1[q], wide);
-          childCount[q] = coverage_->collect(view.coverage, coverage_->cells(a0, a1, b0, b1), a0,
-                                             a1, b0, b1, wNear[q], childList[q], kListMax);
+          const auto range = coverage_->cells(a0, a1, b0, b1);
+          // A rectangle of many cells is likely to hold more samples than
+          // a list takes: the grid's first one decides.
+          if (range.count() > kListCells) {
+            if (!coverage_->mayBeSeen(view.coverage, range, a0, a1, b0, b1, wNear[q]))
+              visit &= ~(1u << q);
+            continue;
+          }
+          childCount[q] = coverage_->collect(view.coverage, range, a0, a1, b0, b1, wNear[q],
+                                             childList[q], kListMax);
           if (childCount[q] == 0) visit &= ~(1u << q);
         }
       }
