@@ -29,8 +29,13 @@ constexpr Real kTinyOffset = Real(1e-30);
 // edge tests are inclusive too): without it a sample exactly on a silhouette
 // edge, such as the apex under the ceiling's edge at a floor point touching a
 // wall, is seen or not by chance. Relative to the coordinate, absolute near 0.
+// No wider than that: near the horizon a face seen edge-on projects to a
+// sliver not much wider than the slack, and 16 eps took samples that pass
+// beside a box's silhouette (0.2 of a dark point's irradiance on the
+// occlusion box, against rays); 2 eps agrees with rays better on every scale
+// scene (docs/gather.md).
 template <typename Real>
-constexpr Real kEdgeSlack = Real(16) * std::numeric_limits<Real>::epsilon();
+constexpr Real kEdgeSlack = Real(2) * std::numeric_limits<Real>::epsilon();
 
 using simd::F32;
 using simd::I32;
@@ -688,7 +693,7 @@ constexpr Real kDepthMargin = Real(1.0 / 4096);
 // A polygon inside the window whose rectangle touches at most this many
 // cells of the coverage grid is rasterised through the grid's few samples
 // rather than by lines.
-constexpr int kSmallPolygonCells = 16;
+constexpr int kSmallPolygonCells = 4;
 // A node whose rectangle holds at most this many samples that it may still
 // win carries them as a list to its children and leaves, which then test
 // those samples instead of asking the grid.
