@@ -4,6 +4,7 @@ add_executable(gspm
   bench_command.cpp
   integrators.cpp
   compare_command.cpp
+  diff_command.cpp
   render_command.cpp
   output_checks.cpp
   scene_flags.cpp

@@ -14,6 +14,7 @@ struct Command {
 
 Command addRenderCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
+Command addDiffCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);  // gspm bench gather

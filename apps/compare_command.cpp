@@ -13,6 +13,7 @@
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_integrator.hpp"
 #include "photon/photon_radiance_source.hpp"
+#include "verify/image_metrics.hpp"
 
 namespace gspm::app {
 
@@ -105,7 +106,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     shown.pixels[p] = diff.pixels[p] / std::max(peak, 1e-30f);
   writeExr(stem + "-diff.exr", diff, {{"what", "|projection - rays|"}});
   writePng(stem + "-diff.png", shown);
-  const ImageError e = compareImages(images[0], images[1]);
+  const ErrorMetrics e = measureError(images[0], images[1], nullptr, {"projection", "rays"}).full;
   std::printf(
       "images       %s-{projection,rays,diff}.{exr,png}: mean relative difference %.3g, "
       "rmse %.3g, peak |difference| %.3g\n",

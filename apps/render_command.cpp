@@ -14,6 +14,8 @@
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "engine/renderer.hpp"
+#include "verify/emitter_mask.hpp"
+#include "verify/image_metrics.hpp"
 
 namespace gspm::app {
 
@@ -67,6 +69,7 @@ int runRender(RenderArgs& a) {
                        a.reference + " is " + std::to_string(reference->width) + "x" +
                            std::to_string(reference->height) + ", the render is " +
                            std::to_string(width) + "x" + std::to_string(height));
+    checkFinite(*reference, a.reference);
   }
   const bool log = !a.flags.quiet;
   if (!scene.hasEmitters())
@@ -121,6 +124,12 @@ int runRender(RenderArgs& a) {
     StageTimer t(stats, "write");
     written = writeExrAndPng(a.output, result.image, meta);
   }
+  // Scored as gspm diff --scene scores (verify/image_metrics.hpp).
+  std::optional<ImageMetrics> error;
+  if (reference) {
+    const PixelMask seesLight = emitterMask(scene, *embree, width, height);
+    error = measureError(result.image, *reference, &seesLight, {"the render", a.reference});
+  }
   stats.addTime("total",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (!a.statsPath.empty()) {
@@ -136,21 +145,18 @@ int runRender(RenderArgs& a) {
     j["seed"] = opt.seed;
     j["complete"] = !result.cancelled;
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
-    if (reference) {
-      const ImageError e = compareImages(result.image, *reference);
-      j["error"] = {{"reference", a.reference},
-                    {"rmse", e.rmse},
-                    {"rel_mse", e.relMse},
-                    {"mean_rel_diff", e.meanRelDiff}};
+    if (error) {
+      j["error"] = toJson(*error);
+      j["error"]["reference"] = a.reference;
     }
     writeTextAtomically(a.statsPath, j.dump(2) + "\n");
   }
-  if (log && reference) {
-    const ImageError e = compareImages(result.image, *reference);
+  if (log && error)
     std::fprintf(stderr,
-                 "gspm: against %s: rmse %.4g, relative mse %.4g, mean relative difference %.4g\n",
-                 a.reference.c_str(), e.rmse, e.relMse, e.meanRelDiff);
-  }
+                 "gspm: against %s: rmse %.4g (%.4g without the %zu pixels that see a light), "
+                 "relative mse %.4g, mean absolute error %.4g, mean relative difference %.4g\n",
+                 a.reference.c_str(), error->full.rmse, error->masked.rmse, error->maskedOutPixels,
+                 error->full.relMse, error->full.mae, error->full.meanRelDiff);
   if (log)
     std::fprintf(stderr, "gspm: wrote %s and %s (%dx%d, %d spp, %.2f s)\n", written.first.c_str(),
                  written.second.c_str(), width, height, opt.spp, stats.time("total"));
@@ -176,7 +182,8 @@ Command addRenderCommand(CLI::App& app) {
                   "write run statistics (times, passes, settings) as JSON");
   cmd->add_option("--reference", args->reference,
                   "score the render against this image (EXR of the same size, e.g. a path-traced "
-                  "render): errors go to the log and to --stats under \"error\"");
+                  "render): errors go to the log and to --stats under \"error\" (gspm diff's "
+                  "keys; \"masked\": without the pixels that see a light)");
   addSceneFlags(*cmd, args->flags, /*renderOnly=*/true);
   return {cmd, [args] { return runRender(*args); }};
 }

@@ -5,7 +5,6 @@ add_library(gspm_engine
   camera.cpp
   direct_light.cpp
   embree_scene.cpp
-  film.cpp
   image_io.cpp
   json_reader.cpp
   light_sampler.cpp

@@ -18,12 +18,4 @@ struct Image {
   const Color& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
 };
 
-// Error of `image` against `reference`: the scores the sweeps and A/B tools report.
-struct ImageError {
-  double rmse = 0.0;         // root mean square over pixels and channels
-  double relMse = 0.0;       // mean of (a-b)^2 / (b^2 + 1e-2), channels averaged
-  double meanRelDiff = 0.0;  // mean |a-b| / (|b| + 1e-3) of pixel luminance
-};
-ImageError compareImages(const Image& image, const Image& reference);
-
 }  // namespace gspm

@@ -51,11 +51,12 @@ void writeExr(const std::string& path, const Image& image, const ImageMetadata& 
   });
 }
 
-void writePng(const std::string& path, const Image& image) {
+void writePng(const std::string& path, const Image& image, const ImageMetadata& metadata) {
   std::vector<uint8_t> bytes(image.pixels.size() * 3);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) bytes[3 * i + c] = toSrgb8(image.pixels[i][c]);
   OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  for (const auto& [key, value] : metadata) spec.attribute("gspm:" + key, value);
   writeAtomically(path, [&](const std::string& tmp) {
     writeWithOiio(tmp, spec, bytes.data(), OIIO::TypeDesc::UINT8);
   });

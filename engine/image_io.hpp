@@ -13,8 +13,8 @@ using ImageMetadata = std::map<std::string, std::string>;
 
 // Linear float EXR with `metadata` as string attributes.
 void writeExr(const std::string& path, const Image& image, const ImageMetadata& metadata);
-// Tonemapped (exposure 1, clamp) sRGB 8-bit PNG.
-void writePng(const std::string& path, const Image& image);
+// Tonemapped (exposure 1, clamp) sRGB 8-bit PNG, `metadata` as text chunks.
+void writePng(const std::string& path, const Image& image, const ImageMetadata& metadata = {});
 // Both: `path` names either; the other gets the same stem. Returns the two paths written.
 std::pair<std::string, std::string> writeExrAndPng(const std::string& path, const Image& image,
                                                    const ImageMetadata& metadata);

@@ -1,9 +1,13 @@
 # verify: checks that compare gspm's methods with each other and with
 # analytic answers -- the numerical stability suite behind `gspm stability`
 # and the paper's tables behind `gspm tables` -- and the generated scale
-# scenes and the timing loop behind `gspm bench gather`.
+# scenes and the timing loop behind `gspm bench gather`; the error metrics,
+# emitter mask and difference image behind `gspm diff` and `render --reference`.
 add_library(gspm_verify
+  difference_image.cpp
+  emitter_mask.cpp
   gather_bench.cpp
+  image_metrics.cpp
   paper_tables.cpp
   scale_scenes.cpp
   stability_cases.cpp
@@ -11,6 +15,6 @@ add_library(gspm_verify
 )
 target_link_libraries(gspm_verify
   PUBLIC gspm_engine gspm_gather gspm_photon
-  PRIVATE gspm_options)
+  PRIVATE OpenImageIO::OpenImageIO gspm_options)
 # The repository's scenes/, where the cases find cornell-box.json and extreme/.
 target_compile_definitions(gspm_verify PRIVATE GSPM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
