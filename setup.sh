@@ -14,9 +14,10 @@ case "$mode" in render|test|packages) ;; *) echo "usage: $0 render|test|packages
 # openimageio-tools: Debian's OpenImageIO CMake config checks that its programs
 # (/usr/bin/iconvert, oiiotool, ...) exist, and libopenimageio-dev does not
 # depend on it. .ci/check-packages catches the next such miss.
+# fonts-dejavu-core: the numbers on gspm diff's colour bar (OIIO's render_text).
 packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
           openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
-          libgtest-dev libbenchmark-dev)
+          libgtest-dev libbenchmark-dev fonts-dejavu-core)
 if [ "$mode" = packages ]; then
   printf '%s\n' "${packages[@]}"
   exit 0

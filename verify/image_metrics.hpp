@@ -87,6 +87,8 @@ nlohmann::json toJson(const ImageMetrics& m);
 //   variance = mean s^2, s^2 = sum_i (x_i - m)^2 / (n - 1) (unbiased)
 //   meanMse  = mean over runs of each run's mean (x_i - r)^2
 // and exactly (up to rounding) meanMse = bias2 + variance * (n - 1) / n.
+// bias2 still holds the noise of the mean of n runs, about variance / n:
+// bias2 - variance / n estimates the true squared bias without it.
 struct BiasVariance {
   int runs = 0;
   size_t pixels = 0;  // pixels scored (those `leaveOut` keeps)

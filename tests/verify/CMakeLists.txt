@@ -8,3 +8,8 @@ add_dependencies(stability_cli_test gspm)
 gspm_test(paper_tables_test paper_tables_test.cpp LIBS gspm_verify)
 # The generated scale scenes of `gspm bench gather` (their counts, their files).
 gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
+# The error metrics of `gspm diff` and `render --reference` (issue 13), the
+# emitter mask on the Cornell box, the false-colour difference image.
+gspm_test(image_metrics_test image_metrics_test.cpp LIBS gspm_verify)
+gspm_test(emitter_mask_test emitter_mask_test.cpp LIBS gspm_verify)
+gspm_test(difference_image_test difference_image_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
