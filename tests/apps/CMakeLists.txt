@@ -1,6 +1,9 @@
 # The gspm command line, run as a user runs it.
-gspm_test(cli_test cli_test.cpp LIBS gspm_engine)
+gspm_test(cli_test cli_test.cpp LIBS gspm_verify)
 add_dependencies(cli_test gspm)
 # `gspm bench gather` on two small scenes (a quick run, not a timing).
 gspm_test(bench_command_test bench_command_test.cpp LIBS gspm_engine)
 add_dependencies(bench_command_test gspm)
+# `gspm diff` and render --reference (issue 13), run as a user runs them.
+gspm_test(diff_command_test diff_command_test.cpp LIBS gspm_engine)
+add_dependencies(diff_command_test gspm)

@@ -16,6 +16,7 @@
 #include "engine/film.hpp"
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "verify/image_metrics.hpp"
 
 namespace gspm {
 namespace {
@@ -191,7 +192,7 @@ TEST(Cli, MessagesSayWhatIsWrong) {
       {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
        "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
       {"bogus",
-       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables, bench; see "
+       "gspm: unknown command 'bogus' (commands: render, compare, diff, stability, tables, bench; see "
        "gspm --help)\n"},
       {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
        "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},
@@ -276,7 +277,7 @@ TEST(Cli, ScaledAndTranslatedCornellBoxRenderTheSameImage) {
       const CommandRun r =
           gspm("render " + (d / "moved.json").string() + flags + " -o " + (d / "b.exr").string());
       ASSERT_EQ(r.exitCode, 0) << r.err;
-      const ImageError e = compareImages(readImage((d / "b.exr").string()), original);
+      const ErrorMetrics e = measureError(readImage((d / "b.exr").string()), original).full;
       EXPECT_LE(e.meanRelDiff, 1e-3) << gather << " " << transform;
     }
   }
