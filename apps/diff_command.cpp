@@ -70,8 +70,9 @@ int runDiff(const DiffArgs& a) {
   // Every check before any output, so bad input leaves no file behind.
   if (!a.pngPath.empty()) {
     if (std::filesystem::path(a.pngPath).extension() != ".png")
-      throw InputError("-o", "", "the difference image is a PNG: the name must end in .png, got '" +
-                                     a.pngPath + "'");
+      throw InputError(
+          "-o", "",
+          "the difference image is a PNG: the name must end in .png, got '" + a.pngPath + "'");
     checkOutputDirectory(a.pngPath, "-o");
   }
   if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
@@ -98,11 +99,13 @@ int runDiff(const DiffArgs& a) {
   printTable(m, a, reference.width, reference.height);
   if (picture) {
     writeDifferencePng(a.pngPath, *picture);
-    std::printf("wrote %s: per-pixel RMS of the difference over RGB, viridis, %s scale %.3g to "
-                "%.3g%s\n",
-                a.pngPath.c_str(), a.scale.c_str(), picture->low, picture->high,
-                picture->labelled ? "" : " (no font for the bar's labels: the scale is in the "
-                                         "PNG's metadata, gspm:scale_low and gspm:scale_high)");
+    std::printf(
+        "wrote %s: per-pixel RMS of the difference over RGB, viridis, %s scale %.3g to "
+        "%.3g%s\n",
+        a.pngPath.c_str(), a.scale.c_str(), picture->low, picture->high,
+        picture->labelled ? ""
+                          : " (no font for the bar's labels: the scale is in the "
+                            "PNG's metadata, gspm:scale_low and gspm:scale_high)");
   }
   if (!a.jsonPath.empty()) {
     nlohmann::json j = toJson(m);
@@ -128,8 +131,9 @@ int runDiff(const DiffArgs& a) {
 Command addDiffCommand(CLI::App& app) {
   auto args = std::make_shared<DiffArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "diff", "the error of image A against reference B: RMSE, relative MSE, mean absolute error, "
-              "largest pixel error; a false-colour difference image");
+      "diff",
+      "the error of image A against reference B: RMSE, relative MSE, mean absolute error, "
+      "largest pixel error; a false-colour difference image");
   cmd->add_option("image", args->image, "A: the image to score (EXR, or any format OIIO reads)")
       ->required()
       ->check(CLI::ExistingFile);

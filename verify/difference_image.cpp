@@ -94,7 +94,7 @@ std::string label(double v) {
 // its right and (with a font) their values. Returns whether labels were drawn.
 bool drawColourBar(DifferenceImage& out, int pictureWidth) {
   Image& img = out.image;
-  const int pad = std::min(8, img.height / 4);  // room for the top and bottom labels
+  const int pad = std::min(8, img.height / 4);     // room for the top and bottom labels
   const int top = pad, bottom = img.height - pad;  // the bar's rows [top, bottom)
   const int barHeight = bottom - top;
   const int x0 = pictureWidth + 6, x1 = x0 + 12;  // the gradient's columns
@@ -106,7 +106,8 @@ bool drawColourBar(DifferenceImage& out, int pictureWidth) {
   const Color white(1.0f);
   std::vector<std::pair<int, double>> ticks;
   for (double v : tickValues(out, barHeight)) {
-    const int y = bottom - 1 - static_cast<int>(std::lround(scalePosition(v, out) * (barHeight - 1)));
+    const int y =
+        bottom - 1 - static_cast<int>(std::lround(scalePosition(v, out) * (barHeight - 1)));
     ticks.emplace_back(y, v);
     for (int x = x1; x < x1 + 4; ++x) img.at(x, y) = white;
   }

@@ -84,11 +84,11 @@ void checkFinite(const Image& image, const std::string& name) {
     for (int x = 0; x < image.width; ++x) {
       const Color& c = image.at(x, y);
       if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b))
-        throw InputError(name, "",
-                         "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is " +
-                             (std::isnan(c.r) || std::isnan(c.g) || std::isnan(c.b) ? "NaN"
-                                                                                     : "infinite") +
-                             " (x from the left, y from the top)");
+        throw InputError(
+            name, "",
+            "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is " +
+                (std::isnan(c.r) || std::isnan(c.g) || std::isnan(c.b) ? "NaN" : "infinite") +
+                " (x from the left, y from the top)");
     }
 }
 

@@ -5,10 +5,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/film.hpp"
 
@@ -32,10 +31,10 @@ struct PixelMask {
 
 // The scores over one set of pixels.
 struct ErrorMetrics {
-  size_t pixels = 0;   // pixels scored
-  double rmse = 0.0;   // sqrt(mean (a-b)^2)
-  double relMse = 0.0; // mean (a-b)^2 / (b^2 + kRelMseEpsilon)
-  double mae = 0.0;    // mean |a-b|
+  size_t pixels = 0;    // pixels scored
+  double rmse = 0.0;    // sqrt(mean (a-b)^2)
+  double relMse = 0.0;  // mean (a-b)^2 / (b^2 + kRelMseEpsilon)
+  double mae = 0.0;     // mean |a-b|
   // Largest per-pixel error, the RMS of (a-b) over the pixel's channels, and
   // where it is (x, y; -1 when no pixel was scored; the first such pixel in
   // row-major order on ties).
@@ -47,9 +46,9 @@ struct ErrorMetrics {
 };
 
 struct ImageMetrics {
-  ErrorMetrics full;          // every pixel
-  ErrorMetrics masked;        // the pixels the mask keeps (all of them without a mask)
-  size_t maskedOutPixels = 0; // pixels the mask leaves out
+  ErrorMetrics full;           // every pixel
+  ErrorMetrics masked;         // the pixels the mask keeps (all of them without a mask)
+  size_t maskedOutPixels = 0;  // pixels the mask leaves out
 };
 
 // Names for the messages of the checks below: file names, or "image" and

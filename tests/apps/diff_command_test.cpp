@@ -29,8 +29,9 @@ class DiffCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     root_ = fs::temp_directory_path() /
-            ("gspm-diff-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-             "-" + std::to_string(::getpid()));
+            ("gspm-diff-" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "in");
     fs::create_directories(root_ / "out");
@@ -82,9 +83,9 @@ TEST_F(DiffCommand, SceneMasksTheLightAndOutputWritesThePng) {
   img.at(5, 40) = Color(0.625f);
   writeExr(in("a.exr"), img, {});
   writeExr(in("b.exr"), ref, {});
-  const CommandRun r = gspm("diff " + in("a.exr") + " " + in("b.exr") +
-                            " --scene scenes/cornell-box.json -o " + out("d.png") + " --json " +
-                            out("m.json"));
+  const CommandRun r =
+      gspm("diff " + in("a.exr") + " " + in("b.exr") + " --scene scenes/cornell-box.json -o " +
+           out("d.png") + " --json " + out("m.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("without pixels that see a light"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(32, 9)"), std::string::npos) << r.out;
@@ -162,8 +163,8 @@ TEST_F(DiffCommand, RenderReferenceScoresAsDiffDoes) {
                 .exitCode,
             0);
   const auto d = nlohmann::json::parse(slurp(in("d.json")));
-  for (const char* key : {"rmse", "rel_mse", "mae", "max_error", "max_error_x", "mean_rel_diff",
-                          "masked_pixels"})
+  for (const char* key :
+       {"rmse", "rel_mse", "mae", "max_error", "max_error_x", "mean_rel_diff", "masked_pixels"})
     EXPECT_EQ(e[key], d[key]) << key;
   EXPECT_EQ(e["masked"], d["masked"]);
   EXPECT_GT(e["masked_pixels"].get<int>(), 0);

@@ -76,7 +76,7 @@ TEST_F(DifferenceImageTest, LogScaleMapsTheDecadesOntoViridis) {
   const Png p = readPng(path("d.png"));
   ASSERT_EQ(p.width, w + kColourBarStrip);
   expectColour(p, 3, 5, 253, 231, 37);
-  expectColour(p, 0, 0, 68, 1, 84);         // no difference: the bottom, dark purple
+  expectColour(p, 0, 0, 68, 1, 84);          // no difference: the bottom, dark purple
   expectColour(p, 10, 20, 33, 144, 140, 2);  // halfway between entries 7 and 8
   EXPECT_EQ(p.spec.get_string_attribute("gspm:scale"), "log");
   EXPECT_NEAR(std::stod(p.spec.get_string_attribute("gspm:scale_high")), 1.0, 1e-6);

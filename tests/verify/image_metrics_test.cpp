@@ -208,8 +208,9 @@ TEST(BiasVariance, MaskLeavesPixelsOut) {
 TEST(BiasVariance, NeedsTwoRunsOfTheReferenceSize) {
   const Image ref = constant(4, 4, 0.5f);
   EXPECT_THROW(splitBiasVariance({ref}, ref), std::invalid_argument);
-  const std::string e =
-      inputErrorOf([&] { splitBiasVariance({ref, constant(4, 3, 0.5f)}, ref, nullptr, "r.exr"); });
+  const std::string e = inputErrorOf([&] {
+    splitBiasVariance({ref, constant(4, 3, 0.5f)}, ref, nullptr, "r.exr");
+  });
   EXPECT_NE(e.find("run 1"), std::string::npos) << e;
   EXPECT_NE(e.find("4x3"), std::string::npos) << e;
 }
