@@ -1005,19 +1005,20 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
       const I tested = above & inWindow & ~open;
       if (list) {
         std::fill(std::begin(childCount), std::end(childCount), 0);
+        unsigned seen = 0u;  // children with a sample of the list
         for (int k = 0; k < e.count; ++k) {
           const int32_t j = list[k];
           const V U = zero + coverage_->u(j), W = zero + coverage_->v(j),
                   D = zero + view.coverage[j];
-          for (unsigned bits = laneBits(tested & (U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) &
-                                        (D <= wNear));
-               bits != 0u; bits &= bits - 1u) {
+          unsigned bits = laneBits(tested & (U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) &
+                                   (D <= wNear));
+          seen |= bits;
+          for (; bits != 0u; bits &= bits - 1u) {
             const int q = __builtin_ctz(bits);
             childList[q][childCount[q]++] = j;
           }
         }
-        for (unsigned bits = laneBits(tested); bits != 0u; bits &= bits - 1u)
-          if (childCount[__builtin_ctz(bits)] == 0) visit &= ~(1u << __builtin_ctz(bits));
+        visit &= ~(laneBits(tested) & ~seen);
         // An open child may be seen at any sample of the parent's.
         for (unsigned bits = laneBits(open); bits != 0u; bits &= bits - 1u) {
           const int q = __builtin_ctz(bits);
