@@ -693,7 +693,7 @@ constexpr Real kDepthMargin = Real(1.0 / 4096);
 // A polygon inside the window whose rectangle touches at most this many
 // cells of the coverage grid is rasterised through the grid's few samples
 // rather than by lines.
-constexpr int kSmallPolygonCells = 4;
+constexpr int kSmallPolygonCells = 16;
 // A node whose rectangle holds at most this many samples that it may still
 // win carries them as a list to its children and leaves, which then test
 // those samples instead of asking the grid.
