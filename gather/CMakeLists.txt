@@ -3,6 +3,7 @@
 # the gradient-space projection gather, the ray gather, the radiance gathered
 # at the hits, and the A/B comparison behind `gspm compare`.
 add_library(gspm_gather
+  bin_grid.cpp
   gather.cpp
   gather_comparison.cpp
   geodesic_dome.cpp
@@ -11,6 +12,7 @@ add_library(gspm_gather
   polygon_soup.cpp
   hit_radiance.cpp
   lambert.cpp
+  line_tables.cpp
   random_sets.cpp
   ray_gather.cpp
   sample_set.cpp

@@ -6,14 +6,15 @@
 // entirely below o's horizon, clipped in 3D to the frustum of the sample
 // window, projected to the gradient plane and rasterised into a per-sample
 // z-buffer of w = 1/h (affine in u, v) and triangle id: line by line for a
-// line-ordered set (3.1), through a 2D bin grid for a set without order (3.3).
+// line-ordered set (3.1, line_tables.hpp), through a 2D bin grid for a set
+// without order (3.3, bin_grid.hpp), small polygons through the coverage
+// grid (sample_coverage.hpp).
 // Culling only removes work: the hits are those of projecting everything.
 //
 // The polygons are the scene's triangles, with each pair of coplanar
 // triangles that share an edge and form a convex quad merged into that quad
 // at construction (polygon_soup.hpp: a mesh of quads costs half as many
-// polygons). A sample
-// inside a quad gets the triangle on its side of the shared diagonal: in
+// polygons). A sample inside a quad gets the triangle on its side of the shared diagonal: in
 // gradient space the diagonal is a line, so that is one sign test per covered
 // sample, and the ids are those of the triangles except at float noise on the
 // diagonal. Visibility stays two-sided: nothing is culled for facing away.
@@ -27,7 +28,9 @@
 #include <vector>
 
 #include "engine/scene.hpp"
+#include "gather/bin_grid.hpp"
 #include "gather/gather.hpp"
+#include "gather/line_tables.hpp"
 #include "gather/polygon_hierarchy.hpp"
 #include "gather/polygon_soup.hpp"
 
@@ -62,7 +65,7 @@ class GradientSpaceGather final : public Gather {
   size_t quadCount() const;
   // Lines of the vertical (0) and horizontal (1) family as rasterised: the
   // set's own, or one regrouped vertical family (and none horizontal).
-  int lineCount(int family) const { return families_[family].lines; }
+  int lineCount(int family) const { return lines_.lineCount(family); }
   // The hierarchy walked (empty where the scene is too small to gain from one).
   const PolygonHierarchy& hierarchy() const { return hierarchy_; }
   // Bytes of the polygons and the hierarchy (not of the per-thread scratch).
@@ -89,44 +92,6 @@ class GradientSpaceGather final : public Gather {
   // Polygons [first, first + count)'s vertices in the frame, into x, y, z
   // (4 a polygon; kBlock at a time, so room for kBlock - 1 more).
   void toFrame(size_t first, size_t count, const View& view, Real* x, Real* y, Real* z) const;
-  // One line family as flat tables, plus an O(1) position -> line lookup
-  // through a bin table over s = p / (warp + |p|).
-  struct Family {
-    // Per line, padded to whole blocks: position, along-coordinate of its
-    // first sample, 1/step (0: uneven), count - 1, first sample index.
-    std::vector<Real> position, first, invStep, last;
-    std::vector<Int> start;
-    std::vector<int32_t> binFirst;  // first line with s >= the bin's start
-    Real warp = 1, halfBins = 1;
-    int lines = 0;
-    bool alongWithinPosition = false;  // every sample has |along| <= |position| (the dome)
-    bool anyUneven = false;
-    bool oneLinePerBin = false;  // then lineAtOrAbove needs one comparison, no loop
-    // Lines of at most kShortLine samples: a block of lines is depth-tested
-    // as one span of all their samples, each compared with its own line's
-    // interval, instead of one run per line (whose fixed cost dominates
-    // short runs).
-    bool shortLines = false;
-    int lineAtOrAbove(Real p) const;  // first line with position >= p
-    // The lines [j0, j1) that may hold samples of the polygon with this
-    // bounding box (min and max of a, then of b); false if there are none.
-    bool linesCrossed(const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0,
-                      int& j1) const;
-  };
-  // A set without order: the samples sorted into a size x size grid over
-  // s = p / (warp + |p|) in u and v, row by row (rows: v), and within a row
-  // by column, so that a run of bins of one row is one index range.
-  struct BinGrid {
-    int size = 0;
-    Real warp = 1, halfBins = 1;
-    std::vector<int32_t> start;  // size * size + 1: first internal index of each bin
-    std::vector<Real> u, v;      // per internal index (padded)
-    int binOf(Real p) const;
-  };
-  struct Edges;    // a projected polygon's edges, in one family's coordinates
-  struct Affine {  // value = a * A + b * B + c in a family's (across, along) coordinates
-    Real a, b, c;
-  };
 
   // Projects and rasterises polygon k, whose vertices in the frame are
   // (x, y, z)[0..count); false if nothing of it reached the sample
@@ -137,23 +102,13 @@ class GradientSpaceGather final : public Gather {
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;
   // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
-  // Depths are w = depthPlane, at most wCap.
-  void rasterize(const Family& fam, const Edges& edges, const std::array<Real, 4>& box, int j0,
-                 int j1, const Affine& depthPlane, Real wCap, const Affine& side,
-                 const uint32_t* id, Real* depth, uint32_t* ids, uint64_t& written) const;
-  void rasterizeBins(const Real* u, const Real* v, int nv, const Affine& depthPlane, Real wCap,
-                     const Affine& side, const uint32_t* id, Real* depth, uint32_t* ids,
-                     uint64_t& written) const;
-
   std::vector<Polygon> polygons_;   // in the hierarchy's leaf order
   std::vector<Real> vx_, vy_, vz_;  // their vertices, 4 a polygon (padded to whole blocks)
   PolygonHierarchy hierarchy_;
   // Of the z-buffer, in the gather's sample order (with a hierarchy only).
   std::unique_ptr<SampleCoverage<Real>> coverage_;
-  Family families_[2];
-  std::vector<Real> along_;      // per sample: its coordinate along its line (v or u), padded
-  std::vector<int32_t> lineOf_;  // per sample: its line's index in its family, padded
-  BinGrid bins_;                 // sets without order only
+  LineTables<Real> lines_;  // line-ordered sets
+  BinGrid<Real> bins_;      // sets without order
   // The set's index -> the gather's own sample order (padded); empty if they
   // are the same (line-ordered sets, unless regrouped into one family).
   std::vector<int32_t> inverse_;
