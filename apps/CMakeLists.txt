@@ -6,6 +6,7 @@ add_executable(gspm
   compare_command.cpp
   render_command.cpp
   output_checks.cpp
+  reference_command.cpp
   scene_flags.cpp
   stability_command.cpp
   tables_command.cpp

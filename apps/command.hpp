@@ -17,5 +17,6 @@ Command addCompareCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);  // gspm bench gather
+Command addReferenceCommand(CLI::App& app);
 
 }  // namespace gspm::app

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   std::vector<gspm::app::Command> commands = {
       gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
       gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app),
-      gspm::app::addBenchCommand(app)};
+      gspm::app::addBenchCommand(app), gspm::app::addReferenceCommand(app)};
 
   // The first argument that is not a flag names the command; CLI11 would
   // report an unknown one as "A subcommand is required".

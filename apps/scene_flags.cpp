@@ -107,25 +107,26 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   return scene;
 }
 
-std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
-  if (f.resolution) {
-    // The form first, then the size: 100000x100000 is WxH, only too large.
-    static const std::regex wxh(R"(^\s*(\d+)\s*[xX]\s*(\d+)\s*$)");
-    std::smatch m;
-    if (!std::regex_match(*f.resolution, m, wxh))
+std::pair<int, int> parseResolution(const std::string& text) {
+  // The form first, then the size: 100000x100000 is WxH, only too large.
+  static const std::regex wxh(R"(^\s*(\d+)\s*[xX]\s*(\d+)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, wxh))
+    throw InputError("--resolution", "", "expected WxH such as 512x512, got '" + text + "'");
+  int64_t size[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const std::string digits = m[i + 1];
+    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), size[i]);
+    if (r.ec != std::errc() || !settings::kResolution.contains(size[i]))
       throw InputError("--resolution", "",
-                       "expected WxH such as 512x512, got '" + *f.resolution + "'");
-    int64_t size[2] = {0, 0};
-    for (int i = 0; i < 2; ++i) {
-      const std::string digits = m[i + 1];
-      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), size[i]);
-      if (r.ec != std::errc() || !settings::kResolution.contains(size[i]))
-        throw InputError("--resolution", "",
-                         "width and height must each be in " + settings::kResolution.text() +
-                             ", got " + *f.resolution);
-    }
-    return {int(size[0]), int(size[1])};
+                       "width and height must each be in " + settings::kResolution.text() +
+                           ", got " + text);
   }
+  return {int(size[0]), int(size[1])};
+}
+
+std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& f) {
+  if (f.resolution) return parseResolution(*f.resolution);
   return {scene.camera->width, scene.camera->height};
 }
 

@@ -34,6 +34,8 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& flags, bool renderOnly);
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& flags);
 // Resolution from the scene's camera, or the --resolution flag.
 std::pair<int, int> imageSize(const Scene& scene, const SceneFlags& flags);
+// "WxH" as --resolution takes it; throws InputError naming --resolution.
+std::pair<int, int> parseResolution(const std::string& text);
 // The number of threads that will actually run (resolves 0 to the core count).
 int effectiveThreads(int requested);
 

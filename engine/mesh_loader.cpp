@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "engine/error.hpp"
@@ -105,6 +106,36 @@ Material convertMaterial(const tinyobj::material_t& m, const std::string& objPat
   return out;
 }
 
+// tinyobjloader's MaterialFileReader for one search folder (the OBJ's, as
+// ObjReader::ParseFromFile gives it), which also records the files it read:
+// whoever caches a render of the scene needs them (verify/reference_cache.hpp).
+class RecordingMaterialReader : public tinyobj::MaterialReader {
+ public:
+  explicit RecordingMaterialReader(std::string folder) : folder_(std::move(folder)) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* nameToIndex, std::string* warning,
+                  std::string* error) override {
+    // Joined as tinyobjloader's JoinPath joins them.
+    const std::string path =
+        folder_.empty() ? name : folder_ + (folder_.back() == '/' ? "" : "/") + name;
+    std::ifstream in(path);
+    if (!in) {
+      // The wording the missing-MTL check in loadObj looks for.
+      *warning += "Material file [ " + name + " ] not found in a path : " + folder_ + "\n";
+      return false;
+    }
+    tinyobj::LoadMtl(nameToIndex, materials, &in, warning, error);
+    files.push_back(path);
+    return true;
+  }
+
+  std::vector<std::string> files;
+
+ private:
+  std::string folder_;
+};
+
 }  // namespace
 
 TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
@@ -117,20 +148,23 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
   const std::string context = ref.sceneFile + " " + ref.jsonPointer;
   checkVertexLines(buffer.str(), objPath, context);
 
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(objPath, config))
-    throw InputError(objPath, "", "cannot read OBJ: " + reader.Error());
+  // tinyobjloader's own reader, except that it records the MTL files it reads.
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, error;
+  RecordingMaterialReader mtlReader(std::filesystem::path(objPath).parent_path().string());
+  std::istringstream objText(buffer.str());
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &objText, &mtlReader,
+                        /*triangulate=*/true, /*default_vcols_fallback=*/false))
+    throw InputError(objPath, "", "cannot read OBJ: " + error);
   // A named MTL that cannot be found would leave every face without material.
-  const std::string& warning = reader.Warning();
   const size_t missing = warning.find("Material file [");
   if (missing != std::string::npos)
     throw InputError(objPath, "", warning.substr(missing, warning.find('\n', missing) - missing));
 
   TriangleMesh mesh;
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  mesh.mtlFiles = mtlReader.files;
   const size_t vertexCount = attrib.vertices.size() / 3;
   mesh.vertices.reserve(vertexCount);
   for (size_t i = 0; i < vertexCount; ++i) {
@@ -141,10 +175,10 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
                        "vertex " + std::to_string(i + 1) + " overflows single precision");
     mesh.vertices.push_back(v);
   }
-  for (const tinyobj::material_t& m : reader.GetMaterials())
+  for (const tinyobj::material_t& m : materials)
     mesh.materials.push_back(convertMaterial(m, objPath));
 
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  for (const tinyobj::shape_t& shape : shapes) {
     const tinyobj::mesh_t& m = shape.mesh;
     size_t offset = 0;
     for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {

@@ -25,6 +25,7 @@ struct TriangleMesh {
   std::vector<glm::ivec3> faces;    // triangulated, indices into vertices
   std::vector<int> faceMaterial;    // index into materials, -1 where no usemtl applies
   std::vector<Material> materials;  // from the MTL, named as in the MTL
+  std::vector<std::string> mtlFiles;  // the MTL files read, in reading order
 };
 
 // Loads `objPath` (and the MTL files it names, searched beside it).

@@ -99,6 +99,9 @@ struct SceneFrame {
 class Scene {
  public:
   std::string sourcePath;       // file it was loaded from, for messages and stats
+  // Every other file the loader read (each OBJ, then the MTLs it named), in
+  // reading order: with sourcePath, all that the scene's content comes from.
+  std::vector<std::string> meshFiles;
   SceneFrame frame;             // chosen by finalize() from the geometry's bounds
   std::vector<Vec3> positions;  // local coordinates (see SceneFrame), set by finalize()
   std::vector<glm::uvec3> triangles;

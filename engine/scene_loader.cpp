@@ -312,6 +312,8 @@ class SceneReader {
     if (path.is_relative()) path = (std::filesystem::path(baseDir_) / path).lexically_normal();
     const TriangleMesh mesh =
         loadObj(path.string(), {doc_.fileName(), fileValue.pointer(), fileValue.line()});
+    scene_.meshFiles.push_back(path.string());
+    scene_.meshFiles.insert(scene_.meshFiles.end(), mesh.mtlFiles.begin(), mesh.mtlFiles.end());
 
     std::optional<uint32_t> override;
     if (auto m = o.find("material")) override = materialReference(*m);

@@ -1,10 +1,12 @@
 # verify: checks that compare gspm's methods with each other and with
 # analytic answers -- the numerical stability suite behind `gspm stability`
 # and the paper's tables behind `gspm tables` -- and the generated scale
-# scenes and the timing loop behind `gspm bench gather`.
+# scenes and the timing loop behind `gspm bench gather`, and the cache of
+# path-traced references behind `gspm reference`.
 add_library(gspm_verify
   gather_bench.cpp
   paper_tables.cpp
+  reference_cache.cpp
   scale_scenes.cpp
   stability_cases.cpp
   stability_suite.cpp

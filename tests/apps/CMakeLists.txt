@@ -4,3 +4,6 @@ add_dependencies(cli_test gspm)
 # `gspm bench gather` on two small scenes (a quick run, not a timing).
 gspm_test(bench_command_test bench_command_test.cpp LIBS gspm_engine)
 add_dependencies(bench_command_test gspm)
+# `gspm reference`: bad input, a render then a cache hit, -o.
+gspm_test(reference_command_test reference_command_test.cpp LIBS gspm_engine)
+add_dependencies(reference_command_test gspm)

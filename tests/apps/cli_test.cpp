@@ -191,7 +191,7 @@ TEST(Cli, MessagesSayWhatIsWrong) {
       {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
        "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
       {"bogus",
-       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables, bench; see "
+       "gspm: unknown command 'bogus' (commands: render, compare, stability, tables, bench, reference; see "
        "gspm --help)\n"},
       {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
        "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},

@@ -152,6 +152,16 @@ TEST(SceneLoaderMesh, ObjAndMtl) {
   EXPECT_EQ(s.shapeNames[1], "obj1");
 }
 
+// What a cache of renders must hash besides the scene file: each OBJ, then the
+// MTL it named; no-material.obj names none.
+TEST(SceneLoaderMesh, RecordsEveryMeshFileItRead) {
+  const Scene s = loadScene(kData + "mesh-scene.json");
+  const std::vector<std::string> expected = {kData + "tiny.obj", kData + "tiny.mtl",
+                                             kData + "no-material.obj"};
+  EXPECT_EQ(s.meshFiles, expected);
+  EXPECT_TRUE(loadScene(kSourceDir + "/scenes/cornell-box.json").meshFiles.empty());
+}
+
 TEST(SceneLoaderDefaults, NoEmittersLoadsAndRenderDefaultsApply) {
   const Scene s = loadScene(kData + "no-emitters.json");
   EXPECT_FALSE(s.hasEmitters());

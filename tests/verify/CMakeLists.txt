@@ -8,3 +8,5 @@ add_dependencies(stability_cli_test gspm)
 gspm_test(paper_tables_test paper_tables_test.cpp LIBS gspm_verify)
 # The generated scale scenes of `gspm bench gather` (their counts, their files).
 gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
+# The reference cache (issue 13): keys, cache hits, corrupt files, the cache folder.
+gspm_test(reference_cache_test reference_cache_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)

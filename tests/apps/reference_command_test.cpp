@@ -1,0 +1,121 @@
+// `gspm reference` as a user runs it: bad input gives one line naming the
+// file or flag, exit code 2 and nothing written (no cache entry, no -o file);
+// the first run renders, the second finds the cached file; -o copies it;
+// --help explains every flag. GSPM_CACHE_DIR points at a scratch folder.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/run_gspm.hpp"
+
+namespace gspm {
+namespace {
+
+namespace fs = std::filesystem;
+
+using test::CommandRun;
+using test::lineCount;
+using test::slurp;
+constexpr auto& gspm = test::runGspm;
+
+// A scratch folder with out/ and cache/, the gspm runs' GSPM_CACHE_DIR.
+class ReferenceCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() /
+            ("gspm-reference-cli-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "out");
+    ::setenv("GSPM_CACHE_DIR", cache().c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("GSPM_CACHE_DIR");
+    fs::remove_all(root_);
+  }
+  std::string out(const std::string& name) const { return (root_ / "out" / name).string(); }
+  std::string cache() const { return (root_ / "cache").string(); }
+  bool nothingWritten() const {
+    return fs::is_empty(root_ / "out") && (!fs::exists(cache()) || fs::is_empty(cache()));
+  }
+
+  fs::path root_;
+};
+
+TEST_F(ReferenceCommand, BadInputIsOneLineNamingItExitTwoNothingWritten) {
+  const std::string o = " -q -o " + out("ref.exr");
+  const std::pair<std::string, std::string> cases[] = {
+      {"reference scenes/missing.json" + o, "missing.json"},
+      {"reference tests/data/bad-nan-obj.json" + o, "nan-vertex.obj"},
+      {"reference tests/data/bad-misspelled-key.json" + o, "bad-misspelled-key.json"},
+      {"reference scenes/cornell-box.json --spp 0" + o, "--spp"},
+      {"reference scenes/cornell-box.json --spp abc" + o, "--spp"},
+      {"reference scenes/cornell-box.json --resolution 16" + o, "--resolution"},
+      {"reference scenes/cornell-box.json --resolution 0x16" + o, "--resolution"},
+      {"reference scenes/cornell-box.json --seed -1" + o, "--seed"},
+      {"reference scenes/cornell-box.json --threads x" + o, "--threads"},
+      {"reference scenes/cornell-box.json -q -o " + out("ref.png"), "-o"},
+      {"reference scenes/cornell-box.json -q -o " + out("no/such/dir/ref.exr"), "-o"},
+  };
+  for (const auto& [args, named] : cases) {
+    const CommandRun r = gspm(args);
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << args << " names " << named << ": " << r.err;
+    EXPECT_TRUE(nothingWritten()) << args;
+  }
+}
+
+TEST_F(ReferenceCommand, UnwritableCacheFolderIsAnErrorNamingTheVariable) {
+  const fs::path file = root_ / "a-file";
+  { std::ofstream(file) << "x"; }
+  ::setenv("GSPM_CACHE_DIR", (file / "sub").c_str(), 1);
+  const CommandRun r = gspm("reference scenes/cornell-box.json -q --spp 1 --resolution 4x4");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("GSPM_CACHE_DIR"), std::string::npos) << r.err;
+}
+
+TEST_F(ReferenceCommand, RendersOnceThenFindsTheCachedFileAndCopiesIt) {
+  const std::string args = "reference scenes/cornell-box.json -q --spp 2 --resolution 16x16 -o ";
+  const CommandRun first = gspm(args + out("a.exr") + " --threads 2");
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  EXPECT_EQ(first.out.rfind("rendered " + cache() + "/cornell-box-", 0), 0u) << first.out;
+  EXPECT_NE(first.out.find("16x16, 2 spp"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("copied to " + out("a.exr")), std::string::npos) << first.out;
+
+  const CommandRun second = gspm(args + out("b.exr") + " --threads 1");
+  ASSERT_EQ(second.exitCode, 0) << second.err;
+  EXPECT_EQ(second.out.rfind("cached " + cache() + "/cornell-box-", 0), 0u)
+      << "another thread count finds the same file: " << second.out;
+
+  // One cached file; both copies are it, byte for byte.
+  std::vector<fs::path> cached;
+  for (const auto& e : fs::directory_iterator(cache())) cached.push_back(e.path());
+  ASSERT_EQ(cached.size(), 1u);
+  const std::string bytes = slurp(cached[0]);
+  EXPECT_FALSE(bytes.empty());
+  EXPECT_EQ(slurp(out("a.exr")), bytes);
+  EXPECT_EQ(slurp(out("b.exr")), bytes);
+
+  // Another spp is another reference.
+  const CommandRun third = gspm("reference scenes/cornell-box.json -q --spp 3 --resolution 16x16");
+  ASSERT_EQ(third.exitCode, 0) << third.err;
+  EXPECT_EQ(third.out.rfind("rendered ", 0), 0u) << third.out;
+}
+
+TEST_F(ReferenceCommand, HelpExplainsEveryFlag) {
+  const CommandRun top = gspm("--help");
+  EXPECT_NE(top.out.find("reference"), std::string::npos) << top.out;
+  const CommandRun r = gspm("reference --help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* flag : {"--spp", "--resolution", "--seed", "--threads", "--output", "--quiet",
+                           "GSPM_CACHE_DIR", "XDG_CACHE_HOME"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag << "\n" << r.out;
+}
+
+}  // namespace
+}  // namespace gspm
