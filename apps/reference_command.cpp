@@ -55,7 +55,8 @@ Command addReferenceCommand(CLI::App& app) {
       "reference",
       "the converged path-traced image of a scene, rendered once and then read from the cache "
       "($GSPM_CACHE_DIR, else $XDG_CACHE_HOME/gspm/references, else ~/.cache/gspm/references), "
-      "keyed by the scene file's and its meshes' contents and the settings below");
+      "keyed by the contents of the scene file and its meshes and by spp, resolution, seed and "
+      "max depth");
   cmd->add_option("scene", args->scene, "scene file (JSON), e.g. scenes/cornell-box.json")
       ->required()
       ->check(CLI::ExistingFile);

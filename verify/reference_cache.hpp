@@ -8,9 +8,11 @@
 // and tests/engine/path_tracer_test.cpp and tests/apps/cli_test.cpp check
 // that 1, 2 and 3 threads give the same image bit for bit.
 //
-// kDefaultReferenceSpp: scenes/cornell-box.json at 256x256 takes about 2.5
-// minutes on 2 threads at 1024 spp (README.md, "References", has the
-// measurement and how far from converged that is).
+// kDefaultReferenceSpp = 4096: scenes/cornell-box.json at 256x256 on 2 threads
+// took 275 s (about 200 s of CPU, on 2 cores shared with other work) at
+// 13b1de7, with a per-pixel RMS noise of about 0.0035 (0.00075 away from the
+// light, 1.7% of the mean there); 1024 spp took 52-78 s at twice the noise.
+// README.md, "References", says how that was measured.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +26,7 @@
 
 namespace gspm {
 
-inline constexpr int kDefaultReferenceSpp = 1024;
+inline constexpr int kDefaultReferenceSpp = 4096;
 
 struct ReferenceSettings {
   int spp = kDefaultReferenceSpp;
