@@ -1,7 +1,7 @@
 // `gspm reference` as a user runs it: bad input gives one line naming the
 // file or flag, exit code 2 and nothing written (no cache entry, no -o file);
 // the first run renders, the second finds the cached file; -o copies it;
-// --help explains every flag. GSPM_CACHE_DIR points at a scratch folder.
+// the image is the path tracer's render; --help explains every flag. GSPM_CACHE_DIR points at a scratch folder.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
 
 namespace gspm {
@@ -105,6 +106,21 @@ TEST_F(ReferenceCommand, RendersOnceThenFindsTheCachedFileAndCopiesIt) {
   const CommandRun third = gspm("reference scenes/cornell-box.json -q --spp 3 --resolution 16x16");
   ASSERT_EQ(third.exitCode, 0) << third.err;
   EXPECT_EQ(third.out.rfind("rendered ", 0), 0u) << third.out;
+}
+
+// A reference is what `gspm render --integrator path` renders with the same
+// spp, seed and size: the cache adds nothing to the pixels.
+TEST_F(ReferenceCommand, IsThePathTracersRender) {
+  const std::string size = " -q --spp 3 --seed 7 --resolution 16x12";
+  ASSERT_EQ(gspm("reference scenes/cornell-box.json -o " + out("ref.exr") + size).exitCode, 0);
+  ASSERT_EQ(gspm("render scenes/cornell-box.json --integrator path -o " + out("pt.exr") + size)
+                .exitCode,
+            0);
+  const Image ref = readImage(out("ref.exr")), pt = readImage(out("pt.exr"));
+  ASSERT_EQ(ref.width, 16);
+  ASSERT_EQ(ref.height, 12);
+  ASSERT_EQ(ref.pixels.size(), pt.pixels.size());
+  for (size_t i = 0; i < ref.pixels.size(); ++i) ASSERT_EQ(ref.pixels[i], pt.pixels[i]) << i;
 }
 
 TEST_F(ReferenceCommand, HelpExplainsEveryFlag) {
