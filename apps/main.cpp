@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "gspm 0.1.0");
   std::vector<gspm::app::Command> commands = {
-      gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
+      gspm::app::addRenderCommand(app),    gspm::app::addCompareCommand(app),
       gspm::app::addStabilityCommand(app), gspm::app::addTablesCommand(app),
-      gspm::app::addBenchCommand(app), gspm::app::addReferenceCommand(app)};
+      gspm::app::addBenchCommand(app),     gspm::app::addReferenceCommand(app)};
 
   // The first argument that is not a flag names the command; CLI11 would
   // report an unknown one as "A subcommand is required".

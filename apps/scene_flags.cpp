@@ -118,9 +118,9 @@ std::pair<int, int> parseResolution(const std::string& text) {
     const std::string digits = m[i + 1];
     const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), size[i]);
     if (r.ec != std::errc() || !settings::kResolution.contains(size[i]))
-      throw InputError("--resolution", "",
-                       "width and height must each be in " + settings::kResolution.text() +
-                           ", got " + text);
+      throw InputError(
+          "--resolution", "",
+          "width and height must each be in " + settings::kResolution.text() + ", got " + text);
   }
   return {int(size[0]), int(size[1])};
 }

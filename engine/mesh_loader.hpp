@@ -22,9 +22,9 @@ struct MeshReference {
 
 struct TriangleMesh {
   std::vector<glm::dvec3> vertices;
-  std::vector<glm::ivec3> faces;    // triangulated, indices into vertices
-  std::vector<int> faceMaterial;    // index into materials, -1 where no usemtl applies
-  std::vector<Material> materials;  // from the MTL, named as in the MTL
+  std::vector<glm::ivec3> faces;      // triangulated, indices into vertices
+  std::vector<int> faceMaterial;      // index into materials, -1 where no usemtl applies
+  std::vector<Material> materials;    // from the MTL, named as in the MTL
   std::vector<std::string> mtlFiles;  // the MTL files read, in reading order
 };
 

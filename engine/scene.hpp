@@ -98,7 +98,7 @@ struct SceneFrame {
 
 class Scene {
  public:
-  std::string sourcePath;       // file it was loaded from, for messages and stats
+  std::string sourcePath;  // file it was loaded from, for messages and stats
   // Every other file the loader read (each OBJ, then the MTLs it named), in
   // reading order: with sourcePath, all that the scene's content comes from.
   std::vector<std::string> meshFiles;

@@ -14,6 +14,7 @@
 #include "engine/camera.hpp"
 #include "engine/embree_scene.hpp"
 #include "engine/error.hpp"
+#include "engine/image_io.hpp"
 #include "engine/light_sampler.hpp"
 #include "engine/path_tracer.hpp"
 #include "engine/renderer.hpp"
@@ -49,8 +50,8 @@ void checkSettings(const ReferenceSettings& s) {
   if (!settings::kSpp.contains(s.spp))
     fail("spp must be in " + settings::kSpp.text() + ", got " + std::to_string(s.spp));
   const bool cameraSize = s.width == 0 && s.height == 0;
-  if (!cameraSize && (!settings::kResolution.contains(s.width) ||
-                      !settings::kResolution.contains(s.height)))
+  if (!cameraSize &&
+      (!settings::kResolution.contains(s.width) || !settings::kResolution.contains(s.height)))
     fail("width and height must each be in " + settings::kResolution.text() +
          " (or both 0: the camera's), got " + std::to_string(s.width) + "x" +
          std::to_string(s.height));
@@ -218,23 +219,25 @@ Reference loadOrRenderReference(const std::string& scenePath, const ReferenceSet
     ref.path = (fs::path(dir) / (readableStem(scenePath) + "-" + key.key + ".exr")).string();
   }
 
-  if (!scene.hasEmitters()) warn(scenePath + " has no light (no emissive material): the reference is black");
+  if (!scene.hasEmitters())
+    warn(scenePath + " has no light (no emissive material): the reference is black");
   ref.image = renderReference(scene, s, threads, options.quiet);
   const double renderSeconds = elapsed();
   std::string files;
   for (const std::string& f : key.files) files += (files.empty() ? "" : "\n") + f;
   // Everything the key was made of, so `oiiotool --info -v` says what a file is of.
-  const ImageMetadata meta = {{"key", key.key},
-                              {"key_inputs", key.inputs},
-                              {"scene", scenePath},
-                              {"files", files},
-                              {"integrator", "path"},
-                              {"spp", std::to_string(s.spp)},
-                              {"resolution", std::to_string(s.width) + "x" + std::to_string(s.height)},
-                              {"seed", std::to_string(s.seed)},
-                              {"max_depth", std::to_string(s.maxDepth)},
-                              {"threads", std::to_string(threads) + " (not in the key)"},
-                              {"render_time_s", std::to_string(renderSeconds)}};
+  const ImageMetadata meta = {
+      {"key", key.key},
+      {"key_inputs", key.inputs},
+      {"scene", scenePath},
+      {"files", files},
+      {"integrator", "path"},
+      {"spp", std::to_string(s.spp)},
+      {"resolution", std::to_string(s.width) + "x" + std::to_string(s.height)},
+      {"seed", std::to_string(s.seed)},
+      {"max_depth", std::to_string(s.maxDepth)},
+      {"threads", std::to_string(threads) + " (not in the key)"},
+      {"render_time_s", std::to_string(renderSeconds)}};
   writeExr(ref.path, ref.image, meta);
   ref.cached = false;
   ref.seconds = elapsed();

@@ -22,7 +22,6 @@
 #include <vector>
 
 #include "engine/film.hpp"
-#include "engine/image_io.hpp"
 
 namespace gspm {
 
@@ -38,9 +37,9 @@ struct ReferenceSettings {
 // What the key is computed from, resolved against the scene (the camera's
 // resolution, the scene's max depth filled in).
 struct ReferenceKey {
-  std::string key;         // 16 hex digits: FNV-1a 64 of `inputs`
-  std::string inputs;      // one line per input: settings, then each file's hash and size
-  ReferenceSettings settings;  // resolved: no zeros left
+  std::string key;                 // 16 hex digits: FNV-1a 64 of `inputs`
+  std::string inputs;              // one line per input: settings, then each file's hash and size
+  ReferenceSettings settings;      // resolved: no zeros left
   std::vector<std::string> files;  // the scene file, then its mesh files, in reading order
 };
 

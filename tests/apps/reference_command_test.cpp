@@ -1,7 +1,8 @@
 // `gspm reference` as a user runs it: bad input gives one line naming the
 // file or flag, exit code 2 and nothing written (no cache entry, no -o file);
 // the first run renders, the second finds the cached file; -o copies it;
-// the image is the path tracer's render; --help explains every flag. GSPM_CACHE_DIR points at a scratch folder.
+// the image is the path tracer's render; --help explains every flag. GSPM_CACHE_DIR points at a
+// scratch folder.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -113,9 +114,9 @@ TEST_F(ReferenceCommand, RendersOnceThenFindsTheCachedFileAndCopiesIt) {
 TEST_F(ReferenceCommand, IsThePathTracersRender) {
   const std::string size = " -q --spp 3 --seed 7 --resolution 16x12";
   ASSERT_EQ(gspm("reference scenes/cornell-box.json -o " + out("ref.exr") + size).exitCode, 0);
-  ASSERT_EQ(gspm("render scenes/cornell-box.json --integrator path -o " + out("pt.exr") + size)
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      gspm("render scenes/cornell-box.json --integrator path -o " + out("pt.exr") + size).exitCode,
+      0);
   const Image ref = readImage(out("ref.exr")), pt = readImage(out("pt.exr"));
   ASSERT_EQ(ref.width, 16);
   ASSERT_EQ(ref.height, 12);

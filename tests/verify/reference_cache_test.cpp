@@ -265,8 +265,7 @@ TEST_F(ReferenceCacheTest, MetadataSaysWhatTheFileIsOf) {
     EXPECT_NE(files.find(f), std::string::npos) << files;
   // The key is the hash of the inputs stored beside it: anyone can check it.
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(fnv1a64(key.inputs)));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(key.inputs)));
   EXPECT_EQ(ref.key, hex);
 }
 
@@ -291,7 +290,8 @@ TEST(Fnv1a64, KnownValues) {
 }
 
 TEST(ReferenceCacheDir, GspmCacheDirThenXdgThenHome) {
-  const fs::path root = fs::temp_directory_path() / ("gspm-cache-dir-" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("gspm-cache-dir-" + std::to_string(::getpid()));
   fs::remove_all(root);
   {
     ScopedEnv gspm("GSPM_CACHE_DIR", (root / "gspm").c_str());
