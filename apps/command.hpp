@@ -18,5 +18,6 @@ Command addDiffCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);  // gspm bench gather
+Command addReferenceCommand(CLI::App& app);
 
 }  // namespace gspm::app

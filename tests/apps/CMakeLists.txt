@@ -7,3 +7,6 @@ add_dependencies(bench_command_test gspm)
 # `gspm diff` and render --reference (issue 13), run as a user runs them.
 gspm_test(diff_command_test diff_command_test.cpp LIBS gspm_engine)
 add_dependencies(diff_command_test gspm)
+# `gspm reference`: bad input, a render then a cache hit, -o.
+gspm_test(reference_command_test reference_command_test.cpp LIBS gspm_engine)
+add_dependencies(reference_command_test gspm)

@@ -13,3 +13,5 @@ gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
 gspm_test(image_metrics_test image_metrics_test.cpp LIBS gspm_verify)
 gspm_test(emitter_mask_test emitter_mask_test.cpp LIBS gspm_verify)
 gspm_test(difference_image_test difference_image_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
+# The reference cache (issue 13): keys, cache hits, corrupt files, the cache folder.
+gspm_test(reference_cache_test reference_cache_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
