@@ -3,6 +3,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "engine/error.hpp"
 
@@ -17,42 +19,128 @@ namespace gspm {
 
 namespace {
 
-// tinyobjloader reads a coordinate it cannot parse ("nan", "inf", "1,5") as 0
-// and an overflowing one as inf, silently. Scan the vertex lines ourselves so
-// such input is rejected with the vertex number and line.
-void checkVertexLines(const std::string& text, const std::string& objPath,
-                      const std::string& context) {
+// What is wrong with one number token of an OBJ or MTL line: "" if
+// tinyobjloader reads it as written, else the phrase after "has" that says
+// why. tinyobjloader reads a number it cannot parse ("nan", "abc", "1,5") as
+// 0 and an overflowing one as inf, silently; strtod also takes hex floats,
+// which it would read as 0.
+std::string badNumber(const std::string& token, const char* what) {
+  if (token.empty()) return std::string("fewer ") + what + "s than it needs";
+  char* end = nullptr;
+  const double x = std::strtod(token.c_str(), &end);
+  if (end != token.c_str() + token.size())
+    return std::string("a ") + what + " '" + token + "' that is not a number";
+  if (!std::isfinite(x)) return std::string("a non-finite ") + what + " '" + token + "'";
+  if (token.find_first_not_of("0123456789+-.eE") != std::string::npos)
+    return std::string("a ") + what + " '" + token + "' in a form OBJ readers do not accept";
+  return "";
+}
+
+// The whitespace-separated tokens after a line's keyword.
+std::vector<std::string> tokensAfterKeyword(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> tokens;
+  std::string t;
+  in >> t;  // the keyword
+  while (in >> t) tokens.push_back(t);
+  return tokens;
+}
+
+// A face's vertex reference "v", "v/t", "v//n" or "v/t/n": each index an
+// integer (negative: relative) that fits an int and is not 0;
+// tinyobjloader wraps an overflowing index into one that may be in range.
+std::string badFaceIndex(const std::string& token) {
+  size_t from = 0;
+  for (int part = 0; part < 3 && from <= token.size(); ++part) {
+    const size_t slash = std::min(token.find('/', from), token.size());
+    const std::string index = token.substr(from, slash - from);
+    from = slash + 1;
+    if (index.empty() && part > 0) continue;  // "v//n", "v/t"
+    const size_t digits = index[0] == '-' ? 1 : 0;
+    if (index.size() == digits ||
+        index.find_first_not_of("0123456789", digits) != std::string::npos)
+      return "'" + token + "' is not a vertex reference (v, v/t, v//n or v/t/n)";
+    if (index.size() - digits > 10 || std::strtoll(index.c_str(), nullptr, 10) > INT_MAX ||
+        std::strtoll(index.c_str(), nullptr, 10) < -INT_MAX)
+      return "'" + token + "' has an index beyond " + std::to_string(INT_MAX);
+    if (std::strtoll(index.c_str(), nullptr, 10) == 0) return "'" + token + "' has index 0";
+  }
+  return "";
+}
+
+// The vertex and face lines, checked before tinyobjloader reads them, so
+// bad input is rejected with its line rather than read as something else.
+void checkObjLines(const std::string& text, const std::string& objPath,
+                   const std::string& context) {
   std::istringstream in(text);
   std::string line;
-  int lineNo = 0;
-  int vertex = 0;
+  int lineNo = 0, vertex = 0, face = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    const char* p = line.c_str();
-    p += std::strspn(p, " \t");
-    if (p[0] != 'v' || (p[1] != ' ' && p[1] != '\t')) continue;
-    ++vertex;
-    p += 1;
-    for (int k = 0; k < 3; ++k) {
-      p += std::strspn(p, " \t");
-      const size_t len = std::strcspn(p, " \t\r");
-      const std::string token(p, len);
-      auto fail = [&](const std::string& what) {
-        throw InputError(
-            objPath, "",
-            "vertex " + std::to_string(vertex) + " " + what + " (mesh of " + context + ")", lineNo);
-      };
-      if (token.empty()) fail("has fewer than 3 coordinates");
-      char* end = nullptr;
-      const double x = std::strtod(token.c_str(), &end);
-      if (end != token.c_str() + token.size())
-        fail("has a coordinate '" + token + "' that is not a number");
-      if (!std::isfinite(x)) fail("has a non-finite coordinate '" + token + "'");
-      // strtod also takes hex floats, which tinyobjloader would read as 0.
-      if (token.find_first_not_of("0123456789+-.eE") != std::string::npos)
-        fail("has a coordinate '" + token + "' in a form OBJ readers do not accept");
-      p += len;
+    const char* p = line.c_str() + std::strspn(line.c_str(), " \t");
+    const bool isVertex = p[0] == 'v' && (p[1] == ' ' || p[1] == '\t');
+    const bool isFace = p[0] == 'f' && (p[1] == ' ' || p[1] == '\t');
+    if (!isVertex && !isFace) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string> tokens = tokensAfterKeyword(line);
+    if (isVertex) {
+      ++vertex;
+      for (size_t k = 0; k < 3; ++k) {
+        const std::string bad =
+            k < tokens.size() ? badNumber(tokens[k], "coordinate") : "fewer than 3 coordinates";
+        if (!bad.empty())
+          throw InputError(
+              objPath, "",
+              "vertex " + std::to_string(vertex) + " has " + bad + " (mesh of " + context + ")",
+              lineNo);
+      }
+    } else {
+      ++face;
+      if (tokens.size() < 3)
+        throw InputError(objPath, "",
+                         "face " + std::to_string(face) + " has " + std::to_string(tokens.size()) +
+                             " vertices, at least 3 needed (mesh of " + context + ")",
+                         lineNo);
+      for (const std::string& t : tokens)
+        if (const std::string bad = badFaceIndex(t); !bad.empty())
+          throw InputError(
+              objPath, "",
+              "face " + std::to_string(face) + ": " + bad + " (mesh of " + context + ")", lineNo);
     }
+  }
+}
+
+// The numbers of an MTL file's colour and scalar lines, checked the same way.
+void checkMtlLines(const std::string& text, const std::string& mtlPath) {
+  std::istringstream in(text);
+  std::string line, material;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key;
+    if (!(words >> key)) continue;
+    if (key == "newmtl") {
+      words >> material;
+      continue;
+    }
+    const bool colour = key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Tf";
+    const bool scalar = key == "Ns" || key == "Ni" || key == "d" || key == "Tr";
+    if (!colour && !scalar) continue;
+    const std::vector<std::string> tokens = tokensAfterKeyword(line);
+    // "Kd r g b", or "Kd r" for grey; a scalar is one number.
+    const bool countOk = scalar ? tokens.size() == 1 : (tokens.size() == 1 || tokens.size() == 3);
+    if (!countOk || (colour && tokens[0] == "spectral") || (colour && tokens[0] == "xyz"))
+      throw InputError(mtlPath, "",
+                       "material '" + material + "': " + key + " needs " +
+                           (scalar ? "one number" : "one or three numbers") + ", got '" +
+                           line.substr(line.find(key) + key.size()) + "'",
+                       lineNo);
+    for (const std::string& t : tokens)
+      if (const std::string bad = badNumber(t, "number"); !bad.empty())
+        throw InputError(mtlPath, "", "material '" + material + "': " + key + " has " + bad,
+                         lineNo);
   }
 }
 
@@ -119,13 +207,16 @@ class RecordingMaterialReader : public tinyobj::MaterialReader {
     // Joined as tinyobjloader's JoinPath joins them.
     const std::string path =
         folder_.empty() ? name : folder_ + (folder_.back() == '/' ? "" : "/") + name;
-    std::ifstream in(path);
-    if (!in) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in || std::filesystem::is_directory(path)) {
       // The wording the missing-MTL check in loadObj looks for.
       *warning += "Material file [ " + name + " ] not found in a path : " + folder_ + "\n";
       return false;
     }
-    tinyobj::LoadMtl(nameToIndex, materials, &in, warning, error);
+    std::stringstream text;
+    text << in.rdbuf();
+    checkMtlLines(text.str(), path);
+    tinyobj::LoadMtl(nameToIndex, materials, &text, warning, error);
     files.push_back(path);
     return true;
   }
@@ -146,7 +237,7 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
   std::stringstream buffer;
   buffer << file.rdbuf();
   const std::string context = ref.sceneFile + " " + ref.jsonPointer;
-  checkVertexLines(buffer.str(), objPath, context);
+  checkObjLines(buffer.str(), objPath, context);
 
   // tinyobjloader's own reader, except that it records the MTL files it reads.
   tinyobj::attrib_t attrib;
@@ -203,6 +294,9 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
       mesh.faceMaterial.push_back(mat >= 0 && size_t(mat) < mesh.materials.size() ? mat : -1);
     }
   }
+  // A file without faces (empty, not an OBJ, every face line misspelt) is
+  // a mistake, not an empty shape.
+  if (mesh.faces.empty()) throw InputError(objPath, "", "has no faces (mesh of " + context + ")");
   return mesh;
 }
 

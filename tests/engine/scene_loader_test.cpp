@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -487,6 +488,71 @@ TEST(JsonReader, ClosestMatch) {
   EXPECT_EQ(closestMatch("albeod", {"albedo", "type"}), "albedo");  // swapped neighbours
   EXPECT_EQ(closestMatch("colour", {"albedo", "type"}), "");
   EXPECT_EQ(closestMatch("x", {"k"}), "");
+}
+
+
+// ---- OBJ/MTL input that tinyobjloader reads as something else ----------------
+
+// What loading a scene of one OBJ (and its MTL, if any) throws, written to a
+// fresh folder; fails the test if it loads.
+std::string objError(const std::string& name, const std::string& obj, const std::string& mtl = "") {
+  const std::string dir = ::testing::TempDir() + "/obj-" + name + "/";
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  std::ofstream(dir + name + ".obj") << (mtl.empty() ? "" : "mtllib " + name + ".mtl\n") << obj;
+  if (!mtl.empty()) std::ofstream(dir + name + ".mtl") << mtl;
+  std::ofstream(dir + "scene.json")
+      << "{" << kCamera
+      << R"(, "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+  "shapes": [{"type": "obj", "file": ")"
+      << name << R"(.obj", "material": "grey"}]})";
+  return loadError(dir + "scene.json");
+}
+
+const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+TEST(SceneLoaderObjErrors, OverflowingFaceIndexIsRejected) {
+  // (20 digits: tinyobjloader wraps it into some index, maybe in range.)
+  const std::string e = objError("overflow", std::string(kTriangle) + "f 1 2 99999999999999999999\n");
+  EXPECT_NE(e.find("overflow.obj:4: face 1: '99999999999999999999' has an index beyond 2147483647"),
+            std::string::npos)
+      << e;
+  const std::string word = objError("word", std::string(kTriangle) + "f 1 2 x\n");
+  EXPECT_NE(word.find("word.obj:4: face 1: 'x' is not a vertex reference"), std::string::npos)
+      << word;
+  const std::string zero = objError("zero", std::string(kTriangle) + "f 0 1 2\n");
+  EXPECT_NE(zero.find("zero.obj:4: face 1: '0' has index 0"), std::string::npos) << zero;
+  // v/t/n, v//n and relative indices stay valid.
+  const std::string dir = ::testing::TempDir() + "/obj-forms/";
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  std::ofstream(dir + "forms.obj") << kTriangle << "vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 -1\n";
+  std::ofstream(dir + "scene.json")
+      << "{" << kCamera
+      << R"(, "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+  "shapes": [{"type": "obj", "file": "forms.obj", "material": "grey"}]})";
+  EXPECT_EQ(loadScene(dir + "scene.json").triangleCount(), 1u);
+}
+
+TEST(SceneLoaderObjErrors, MtlNumbersThatAreNotNumbersAreRejected) {
+  const std::string obj = std::string(kTriangle) + "usemtl m\nf 1 2 3\n";
+  const std::string nan = objError("ke-nan", obj, "newmtl m\nKd 0.5 0.5 0.5\nKe nan 1 1\n");
+  EXPECT_NE(nan.find("ke-nan.mtl:3: material 'm': Ke has a non-finite number 'nan'"),
+            std::string::npos)
+      << nan;
+  const std::string abc = objError("kd-abc", obj, "newmtl m\nKd abc def ghi\n");
+  EXPECT_NE(abc.find("kd-abc.mtl:2: material 'm': Kd has a number 'abc' that is not a number"),
+            std::string::npos)
+      << abc;
+  const std::string two = objError("kd-two", obj, "newmtl m\nKd 0.5 0.5\n");
+  EXPECT_NE(two.find("kd-two.mtl:2: material 'm': Kd needs one or three numbers"),
+            std::string::npos)
+      << two;
+}
+
+TEST(SceneLoaderObjErrors, ObjWithoutFacesIsAnError) {
+  const std::string none = objError("no-faces", kTriangle);
+  EXPECT_NE(none.find("no-faces.obj: has no faces (mesh of"), std::string::npos) << none;
+  const std::string garbage = objError("garbage", "this is not an OBJ file\n\x01\x02\x03\n");
+  EXPECT_NE(garbage.find("garbage.obj: has no faces"), std::string::npos) << garbage;
 }
 
 }  // namespace
