@@ -33,6 +33,11 @@ void writeWithOiio(const std::string& path, const OIIO::ImageSpec& spec, const v
   if (!out->close()) throw std::runtime_error(path + ": " + out->geterror());
 }
 
+// The sRGB transfer function's inverse, for values in [0, 1].
+float fromSrgb(float s) {
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+
 uint8_t toSrgb8(float linear) {
   const float c = std::clamp(std::isfinite(linear) ? linear : 0.0f, 0.0f, 1.0f);
   const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
@@ -81,9 +86,17 @@ Image readImage(const std::string& path) {
   std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
     throw std::runtime_error(path + ": " + in->geterror());
+  // Integer images (PNG, JPEG, 8- or 16-bit TIFF) hold sRGB-encoded values,
+  // as writePng writes them, unless they say they are linear; floats (EXR,
+  // HDR) are linear. Scoring an sRGB PNG as linear would count its encoding
+  // as error.
+  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+  const bool srgb = !spec.format.is_floating_point() && space != "Linear" && space != "linear";
   for (size_t i = 0; i < image.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c)
-      image.pixels[i][c] = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+    for (int c = 0; c < 3; ++c) {
+      const float v = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+      image.pixels[i][c] = srgb ? fromSrgb(v) : v;
+    }
   return image;
 }
 

@@ -18,7 +18,8 @@ void writePng(const std::string& path, const Image& image, const ImageMetadata& 
 // Both: `path` names either; the other gets the same stem. Returns the two paths written.
 std::pair<std::string, std::string> writeExrAndPng(const std::string& path, const Image& image,
                                                    const ImageMetadata& metadata);
-// Reads any image OIIO can read (first three channels) as linear float.
+// Reads any image OIIO can read (first three channels) as linear float:
+// integer formats (PNG, JPEG) are decoded from sRGB unless marked linear.
 Image readImage(const std::string& path);
 
 // Writes through a temporary file beside `path`, then renames it into place.

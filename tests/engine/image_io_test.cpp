@@ -44,6 +44,22 @@ TEST(ImageIo, ExrRoundTripsLinearValuesAndPngIsWritten) {
   EXPECT_EQ(filesIn(d), 2u) << "no temporary files are left behind";
 }
 
+// writePng stores sRGB; reading it back (as a --reference, say) gives the
+// linear values again, to 8-bit quantisation, not the encoded ones.
+TEST(ImageIo, EightBitPngReadsBackLinear) {
+  const fs::path d = freshDir("srgb");
+  Image img(3, 1);
+  img.at(0, 0) = Color(0.0f);
+  img.at(1, 0) = Color(0.214f);  // sRGB 0.5
+  img.at(2, 0) = Color(0.75f);
+  writePng((d / "a.png").string(), img);
+  const Image back = readImage((d / "a.png").string());
+  EXPECT_NEAR(back.at(0, 0).g, 0.0f, 1e-6f);
+  // One step of 8-bit sRGB near 0.5 is about 0.4% of the value.
+  EXPECT_NEAR(back.at(1, 0).g, 0.214f, 0.003f);
+  EXPECT_NEAR(back.at(2, 0).g, 0.75f, 0.004f);
+}
+
 TEST(ImageIo, FailedWriteLeavesNoFileAndOldFileSurvives) {
   const fs::path d = freshDir("atomic");
   const std::string path = (d / "keep.txt").string();
