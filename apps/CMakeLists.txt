@@ -9,7 +9,11 @@ add_executable(gspm
   output_checks.cpp
   scene_flags.cpp
   stability_command.cpp
+  sweep_command.cpp
   tables_command.cpp
 )
 target_include_directories(gspm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(gspm PRIVATE gspm_engine gspm_photon gspm_gather gspm_verify CLI11::CLI11 TBB::tbb gspm_options)
+# gspm sweep finds verify/plot_sweep.py in the source tree (--plot-script overrides):
+# gspm runs from its build tree and has no install step.
+target_compile_definitions(gspm PRIVATE GSPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

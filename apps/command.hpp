@@ -18,5 +18,6 @@ Command addDiffCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);  // gspm bench gather
+Command addSweepCommand(CLI::App& app);  // error against time over settings
 
 }  // namespace gspm::app

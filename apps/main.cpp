@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   std::vector<gspm::app::Command> commands = {
       gspm::app::addRenderCommand(app), gspm::app::addCompareCommand(app),
       gspm::app::addDiffCommand(app),   gspm::app::addStabilityCommand(app),
-      gspm::app::addTablesCommand(app), gspm::app::addBenchCommand(app)};
+      gspm::app::addTablesCommand(app), gspm::app::addBenchCommand(app),
+      gspm::app::addSweepCommand(app)};
 
   // The first argument that is not a flag names the command; CLI11 would
   // report an unknown one as "A subcommand is required".

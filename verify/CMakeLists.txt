@@ -12,6 +12,7 @@ add_library(gspm_verify
   scale_scenes.cpp
   stability_cases.cpp
   stability_suite.cpp
+  sweep_report.cpp
 )
 target_link_libraries(gspm_verify
   PUBLIC gspm_engine gspm_gather gspm_photon

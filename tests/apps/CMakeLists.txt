@@ -7,3 +7,6 @@ add_dependencies(bench_command_test gspm)
 # `gspm diff` and render --reference (issue 13), run as a user runs them.
 gspm_test(diff_command_test diff_command_test.cpp LIBS gspm_engine)
 add_dependencies(diff_command_test gspm)
+# `gspm sweep` (issue 13) on a 32x32 case: files, --resume, a failing run, seeds, bad flags, the page.
+gspm_test(sweep_command_test sweep_command_test.cpp LIBS gspm_engine)
+add_dependencies(sweep_command_test gspm)

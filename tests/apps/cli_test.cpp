@@ -192,7 +192,7 @@ TEST(Cli, MessagesSayWhatIsWrong) {
       {"render scenes/cornell-box.json -q --spp abc -o " + out + ".exr",
        "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
       {"bogus",
-       "gspm: unknown command 'bogus' (commands: render, compare, diff, stability, tables, bench; "
+       "gspm: unknown command 'bogus' (commands: render, compare, diff, stability, tables, bench, sweep; "
        "see "
        "gspm --help)\n"},
       {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",

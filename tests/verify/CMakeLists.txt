@@ -13,3 +13,5 @@ gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
 gspm_test(image_metrics_test image_metrics_test.cpp LIBS gspm_verify)
 gspm_test(emitter_mask_test emitter_mask_test.cpp LIBS gspm_verify)
 gspm_test(difference_image_test difference_image_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
+# gspm sweep's rows, Pareto front, recommendation and files on hand-made rows (issue 13).
+gspm_test(sweep_report_test sweep_report_test.cpp LIBS gspm_verify)

@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Plot of a `gspm sweep`: error against total seconds, log-log.
+
+    /usr/bin/python3 verify/plot_sweep.py DIR/sweep.json DIR/error-vs-time
+
+writes DIR/error-vs-time.png and .svg: one curve per gather method x sample
+count (the photon count labelled on its points), the path tracer as its own
+curve, and the Pareto front over every point. gspm sweep runs it after the
+runs; it can be run again by hand on a sweep.json. Exit code 3: no matplotlib
+(Debian: apt-get install python3-matplotlib; the pyenv python3 has none).
+"""
+import json
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: no display on a server or in CI
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.stderr.write("plot_sweep: matplotlib is missing (apt-get install python3-matplotlib)\n")
+    sys.exit(3)
+
+
+def short_count(n):
+    for div, suffix in ((1e6, "M"), (1e3, "k")):
+        if n >= div:
+            v = n / div
+            return ("%g" % v) + suffix
+    return str(n)
+
+
+def points_of(sweep):
+    """(curve, photons, seconds, error, id) per setting: the seed means when
+    the sweep ran several seeds, else each run."""
+    metric = sweep["metric"]
+    out = []
+    if sweep.get("aggregates"):
+        for a in sweep["aggregates"]:
+            s = a["setting"]
+            out.append((s["curve"], s.get("photons"), s["spp"], a["mean_total_s"],
+                        a["mean_" + metric], a["id"]))
+    else:
+        for r in sweep["runs"]:
+            if not r["ok"]:
+                continue
+            s = r["setting"]
+            m = r["metrics"]
+            value = m["masked"][metric[7:]] if metric.startswith("masked_") else m[metric]
+            out.append((s["curve"], s.get("photons"), s["spp"], r["seconds"]["total"], value,
+                        r["id"]))
+    return [p for p in out if p[3] > 0 and p[4] > 0]
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.stderr.write("usage: plot_sweep.py SWEEP.json OUT_STEM\n")
+        return 2
+    with open(sys.argv[1]) as f:
+        sweep = json.load(f)
+    metric = sweep["metric"]
+    points = points_of(sweep)
+    fig, ax = plt.subplots(figsize=(9, 6.5), dpi=100)
+    curves = sorted({p[0] for p in points}, key=lambda c: (c == "path tracer", c))
+    markers = {"projection": "o", "rays": "s"}
+    for curve in curves:
+        pts = sorted((p for p in points if p[0] == curve), key=lambda p: (p[1] or 0, p[2]))
+        xs = [p[3] for p in pts]
+        ys = [p[4] for p in pts]
+        if curve == "path tracer":
+            ax.plot(xs, ys, "k--^", lw=1.5, ms=6, label="path tracer (labels: spp)")
+            for p in pts:
+                ax.annotate("%d" % p[2], (p[3], p[4]), textcoords="offset points",
+                            xytext=(4, -10), fontsize=7, color="k")
+            continue
+        gather = curve.split()[0]
+        line, = ax.plot(xs, ys, "-" if gather == "projection" else ":",
+                        marker=markers.get(gather, "d"), ms=5, lw=1.2, label=curve)
+        for p in pts:
+            ax.annotate(short_count(p[1]), (p[3], p[4]), textcoords="offset points",
+                        xytext=(4, 3), fontsize=7, color=line.get_color())
+    front = sorted(((f["seconds"], f[metric]) for f in sweep.get("pareto_front", [])
+                    if f["seconds"] > 0 and f[metric] > 0))
+    if front:
+        ax.step([f[0] for f in front], [f[1] for f in front], where="post", color="red",
+                lw=2.5, alpha=0.35, label="Pareto front (all runs)", zorder=0)
+    rec = sweep.get("recommendation")
+    if rec and rec.get("found"):
+        ax.plot([rec["seconds"]], [rec[metric]], "*", color="red", ms=16, zorder=5,
+                label="recommended (%s)" % rec["asked"])
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    w, h = sweep["resolution"]
+    ax.set_xlabel("total time per run [s] (photon trace + kd-tree + precompute + render, "
+                  "%d threads)" % sweep["threads"])
+    unit = "relative" if "rel_mse" in metric else "linear radiance"
+    ax.set_ylabel("%s against the reference [%s]" % (metric, unit))
+    ax.set_title("%s, %dx%d: error against time (labels: photons)" % (sweep["scene"], w, h))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="best", ncol=2)
+    fig.tight_layout()
+    # Atomic, as every gspm output: a temporary beside the file, then a rename.
+    for ext in ("png", "svg"):
+        tmp = "%s.tmp-%d.%s" % (sys.argv[2], os.getpid(), ext)
+        fig.savefig(tmp, format=ext)
+        os.replace(tmp, sys.argv[2] + "." + ext)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
