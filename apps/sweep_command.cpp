@@ -380,8 +380,13 @@ std::vector<int64_t> pathLevels(double secondsPerSpp, double lo, double hi) {
     return n;
   };
   while (count() > kPathLevels) step *= 2;
+  // Stop at the first level that reaches the slowest photon run: a coarse
+  // step would otherwise overshoot it by up to `step` times.
   std::vector<int64_t> levels;
-  for (int64_t s = first; s <= last; s *= step) levels.push_back(s);
+  for (int64_t s = first; s <= last * step; s *= step) {
+    levels.push_back(s);
+    if (double(s) * secondsPerSpp >= hi || s >= kMaxPathSpp) break;
+  }
   return levels;
 }
 

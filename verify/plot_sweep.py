@@ -62,24 +62,47 @@ def main():
     metric = sweep["metric"]
     points = points_of(sweep)
     fig, ax = plt.subplots(figsize=(9, 6.5), dpi=100)
-    curves = sorted({p[0] for p in points}, key=lambda c: (c == "path tracer", c))
+    def sample_count(curve):
+        digits = "".join(ch for ch in curve.split()[-1] if ch.isdigit())
+        return int(digits) if digits else 0
+
+    # One colour per sample set, one line style per gather: projection and
+    # rays of the same samples sit side by side in the same colour.
+    photon_curves = sorted({p[0] for p in points if p[0] != "path tracer"},
+                           key=lambda c: (sample_count(c), c))
+    sample_sets = sorted({c.split()[-1] for c in photon_curves}, key=lambda c: sample_count(c))
+    colours = {s: plt.cm.viridis(i / max(1, len(sample_sets) - 1) * 0.85)
+               for i, s in enumerate(sample_sets)}
     markers = {"projection": "o", "rays": "s"}
-    for curve in curves:
+    for curve in photon_curves + ["path tracer"]:
         pts = sorted((p for p in points if p[0] == curve), key=lambda p: (p[1] or 0, p[2]))
+        if not pts:
+            continue
         xs = [p[3] for p in pts]
         ys = [p[4] for p in pts]
         if curve == "path tracer":
             ax.plot(xs, ys, "k--^", lw=1.5, ms=6, label="path tracer (labels: spp)")
             for p in pts:
-                ax.annotate("%d" % p[2], (p[3], p[4]), textcoords="offset points",
-                            xytext=(4, -10), fontsize=7, color="k")
+                ax.annotate("%d spp" % p[2], (p[3], p[4]), textcoords="offset points",
+                            xytext=(4, -11), fontsize=7, color="k")
             continue
-        gather = curve.split()[0]
-        line, = ax.plot(xs, ys, "-" if gather == "projection" else ":",
-                        marker=markers.get(gather, "d"), ms=5, lw=1.2, label=curve)
+        gather, samples = curve.split()[0], curve.split()[-1]
+        ax.plot(xs, ys, "-" if gather == "projection" else ":", marker=markers.get(gather, "d"),
+                ms=5, lw=1.2, color=colours[samples], label=curve)
         for p in pts:
             ax.annotate(short_count(p[1]), (p[3], p[4]), textcoords="offset points",
-                        xytext=(4, 3), fontsize=7, color=line.get_color())
+                        xytext=(3, 3), fontsize=6, color=colours[samples])
+    # The y range of the photon runs and the path tracer near them: a 1-spp
+    # probe far above would squeeze every photon curve into one line.
+    photon_errors = [p[4] for p in points if p[0] != "path tracer"]
+    if photon_errors:
+        top = max(photon_errors) * 1.6
+        clipped = [p for p in points if p[4] > top]
+        ax.set_ylim(min(p[4] for p in points) / 1.3, top)
+        if clipped:
+            ax.text(0.01, 0.99, "off the top: " + ", ".join(
+                "%s %d spp (%.3g s, %.3g)" % (p[0], p[2], p[3], p[4]) for p in clipped),
+                transform=ax.transAxes, va="top", fontsize=7)
     front = sorted(((f["seconds"], f[metric]) for f in sweep.get("pareto_front", [])
                     if f["seconds"] > 0 and f[metric] > 0))
     if front:

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "engine/image_io.hpp"
@@ -34,6 +35,19 @@ const std::string& reference() {
     const std::string path = (root() / "ref.exr").string();
     const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 64 "
                               "--resolution 32x32 -q -o " + path);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return path;
+  }();
+  return ref;
+}
+
+// The same at 64x64, for a sweep slow enough to interrupt.
+const std::string& reference64() {
+  static const std::string ref = [] {
+    fs::create_directories(root());
+    const std::string path = (root() / "ref64.exr").string();
+    const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 16 "
+                              "--resolution 64x64 -q -o " + path);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return path;
   }();
@@ -118,6 +132,34 @@ TEST_F(SweepCommand, ResumeRendersOnlyWhatIsMissing) {
   r = gspm(smallSweep(d.string()));
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+}
+
+// Ctrl-C once the first run is in the tables: the sweep stops (exit 130),
+// keeps what it finished, and --resume renders only the rest.
+TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
+  const fs::path d = root() / "interrupted";
+  fs::remove_all(d);
+  const std::string args =
+      "sweep scenes/cornell-box.json --photons 1e3,2e3,3e3,4e3,5e3,6e3,7e3,8e3 "
+      "--samples geodesic:2113 --gather rays --spp 4 --resolution 64x64 --threads 1 "
+      "--path-spp 1 -q --reference " + reference64() + " --out " + d.string();
+  const fs::path rc = root() / "interrupted.rc";
+  std::ostringstream sh;
+  sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << args
+     << " >/dev/null 2>&1 & p=$!; while [ ! -s " << (d / "sweep.json").string()
+     << " ]; do sleep 0.02; done; kill -INT $p; wait $p; echo $? >" << rc.string() << "; }";
+  ASSERT_EQ(std::system(sh.str().c_str()), 0) << sh.str();
+  EXPECT_EQ(slurp(rc), "130\n");
+  const size_t kept = readJson(d / "sweep.json")["runs"].size();
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 9u);
+  const CommandRun r = gspm(args + " --resume");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(9 - kept) + " runs rendered, " + std::to_string(kept) +
+                       " kept from before"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(readJson(d / "sweep.json")["runs"].size(), 9u);
 }
 
 TEST_F(SweepCommand, ResumeAgainstAnotherReferenceRendersAgain) {
