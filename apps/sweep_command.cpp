@@ -31,6 +31,7 @@
 #include "verify/difference_image.hpp"
 #include "verify/emitter_mask.hpp"
 #include "verify/image_metrics.hpp"
+#include "verify/reference_cache.hpp"
 #include "verify/sweep_report.hpp"
 
 extern char** environ;
@@ -424,25 +425,39 @@ int runSweep(const SweepArgs& a) {
   sceneFlags.quiet = true;
   Scene scene = loadSceneWithFlags(a.scene, sceneFlags);
   const Plan plan = makePlan(a, scene);
-  if (a.reference.empty())
-    throw InputError("--reference", "",
-                     "required: a converged path-traced EXR of the sweep's size (e.g. gspm render "
-                     "SCENE --integrator path --spp 4096 --resolution WxH)");
-  const Image reference = readReference(a.reference, plan.width, plan.height);
-
   const int threads = effectiveThreads(a.threads);
+  // Without --reference: gspm reference's cached image of this scene and
+  // size (rendered first, once, when the cache has none).
+  std::string referencePath = a.reference;
+  Image reference;
+  if (a.reference.empty()) {
+    ReferenceSettings rs;
+    rs.width = plan.width;
+    rs.height = plan.height;
+    ReferenceOptions ro;
+    ro.quiet = a.quiet;
+    Reference cached = loadOrRenderReference(a.scene, rs, threads, ro);
+    referencePath = cached.path;
+    reference = std::move(cached.image);
+    if (!a.quiet)
+      std::fprintf(stderr, "gspm: reference %s (%s, %.1f s)\n", referencePath.c_str(),
+                   cached.cached ? "from the cache" : "rendered", cached.seconds);
+  } else {
+    reference = readReference(a.reference, plan.width, plan.height);
+  }
+
   fs::create_directories(dir / "runs");
   EmbreeScene embree(scene, threads);
   LightSampler lights(scene);
   const PixelMask seesLight = emitterMask(scene, embree, plan.width, plan.height);
-  writePng((dir / "reference.png").string(), reference, {{"reference", a.reference}});
+  writePng((dir / "reference.png").string(), reference, {{"reference", referencePath}});
 
   SweepReport report;
   report.scene = a.scene;
   report.width = plan.width;
   report.height = plan.height;
   report.threads = threads;
-  report.reference = a.reference;
+  report.reference = referencePath;
   report.referenceId = imageId(reference);
   report.referencePng = "reference.png";
   report.metric = a.metric;
@@ -602,7 +617,8 @@ Command addSweepCommand(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "worker threads (0 = all cores)")
       ->transform(intSetting({0, 1024}));
   cmd->add_option("--reference", a->reference,
-                  "converged reference EXR of the sweep's size to score against");
+                  "converged reference EXR of the sweep's size to score against (default: gspm "
+                  "reference's cached image of the scene at this size, rendered once if missing)");
   cmd->add_option("--path-spp", a->pathSpp,
                   "comma-separated spp of the path-tracer baseline (default: powers of two "
                   "whose times span the photon runs' times, from a 1-spp probe)");

@@ -2,13 +2,15 @@
 # analytic answers -- the numerical stability suite behind `gspm stability`
 # and the paper's tables behind `gspm tables` -- and the generated scale
 # scenes and the timing loop behind `gspm bench gather`; the error metrics,
-# emitter mask and difference image behind `gspm diff` and `render --reference`.
+# emitter mask and difference image behind `gspm diff` and `render --reference`;
+# the cache of path-traced references behind `gspm reference`.
 add_library(gspm_verify
   difference_image.cpp
   emitter_mask.cpp
   gather_bench.cpp
   image_metrics.cpp
   paper_tables.cpp
+  reference_cache.cpp
   scale_scenes.cpp
   stability_cases.cpp
   stability_suite.cpp
