@@ -18,6 +18,7 @@ Command addDiffCommand(CLI::App& app);
 Command addStabilityCommand(CLI::App& app);
 Command addTablesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);  // gspm bench gather
+Command addSweepCommand(CLI::App& app);  // error against time over settings
 Command addReferenceCommand(CLI::App& app);
 
 }  // namespace gspm::app

@@ -193,7 +193,7 @@ TEST(Cli, MessagesSayWhatIsWrong) {
        "gspm: --spp: must be an integer in 1..1048576, got 'abc'"},
       {"bogus",
        "gspm: unknown command 'bogus' (commands: render, compare, diff, stability, tables, bench, "
-       "reference; see "
+       "reference, sweep; see "
        "gspm --help)\n"},
       {"compare scenes/cornell-box.json -q --points 10 -o " + out + ".jpg",
        "gspm: -o: output must end in .exr or .png (both are written), got '" + out + ".jpg'\n"},

@@ -13,5 +13,7 @@ gspm_test(scale_scenes_test scale_scenes_test.cpp LIBS gspm_verify)
 gspm_test(image_metrics_test image_metrics_test.cpp LIBS gspm_verify)
 gspm_test(emitter_mask_test emitter_mask_test.cpp LIBS gspm_verify)
 gspm_test(difference_image_test difference_image_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
+# gspm sweep's rows, Pareto front, recommendation and files on hand-made rows (issue 13).
+gspm_test(sweep_report_test sweep_report_test.cpp LIBS gspm_verify)
 # The reference cache (issue 13): keys, cache hits, corrupt files, the cache folder.
 gspm_test(reference_cache_test reference_cache_test.cpp LIBS gspm_verify OpenImageIO::OpenImageIO)
