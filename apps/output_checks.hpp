@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace gspm::app {
 
@@ -11,5 +12,17 @@ namespace gspm::app {
 void checkImageOutput(const std::string& path, const std::string& flag);
 // Any other output (--stats, --json): its directory must exist.
 void checkOutputDirectory(const std::string& path, const std::string& flag);
+
+// A file the command reads or writes, and what it is ("the scene",
+// "--stats"), for the check below.
+struct NamedPath {
+  std::string path, what;
+};
+// An output must be none of these files (inputs, and the other outputs):
+// `--stats` naming the scene would overwrite it without a word.
+void checkNotOverwriting(const std::string& path, const std::string& flag,
+                         const std::vector<NamedPath>& others);
+// The two files an image output writes: FILE.exr and FILE.png.
+std::vector<std::string> imageOutputFiles(const std::string& path);
 
 }  // namespace gspm::app

@@ -56,6 +56,16 @@ int runRender(RenderArgs& a) {
   if (defaultOut) a.output = defaultOutput(a.scene);
   if (!defaultOut) checkImageOutput(a.output, "-o");
   if (!a.statsPath.empty()) checkOutputDirectory(a.statsPath, "--stats");
+  // No output may be an input, or another output.
+  std::vector<NamedPath> inputs = {{a.scene, "the scene"}, {a.reference, "the --reference image"}};
+  for (const std::string& mesh : scene.meshFiles) inputs.push_back({mesh, "a file the scene loads"});
+  const std::vector<std::string> images = imageOutputFiles(a.output);
+  for (const std::string& image : images) checkNotOverwriting(image, "-o", inputs);
+  if (!a.statsPath.empty()) {
+    std::vector<NamedPath> others = inputs;
+    for (const std::string& image : images) others.push_back({image, "an image -o writes"});
+    checkNotOverwriting(a.statsPath, "--stats", others);
+  }
   // Read the reference before rendering: a bad one fails fast, not after the work.
   std::optional<Image> reference;
   if (!a.reference.empty()) {

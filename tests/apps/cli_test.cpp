@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -152,6 +153,42 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+// Issue 14: --stats naming the scene, or an image -o writes, and -o naming
+// the --reference overwrote them silently. Refused before any work: one
+// line, exit 2, the files untouched.
+TEST(Cli, OutputsNeverOverwriteInputsOrEachOther) {
+  const fs::path d = scratch("no-overwrite");
+  const fs::path scene = d / "scene.json";
+  fs::copy_file(fs::path(GSPM_SOURCE_DIR) / "scenes/cornell-box.json", scene);
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes(scene);
+  const std::string render = "render " + scene.string() + " --resolution 8x8 --spp 1 ";
+  const CommandRun stats = gspm(render + "-o " + (d / "a.png").string() + " --stats " + scene.string());
+  EXPECT_EQ(stats.exitCode, 2) << stats.err;
+  EXPECT_EQ(lineCount(stats.err), 1) << stats.err;
+  EXPECT_NE(stats.err.find("--stats: '" + scene.string() + "' is also the scene"), std::string::npos)
+      << stats.err;
+  EXPECT_EQ(bytes(scene), before);
+  const CommandRun image =
+      gspm(render + "-o " + (d / "a.png").string() + " --stats " + (d / "a.exr").string());
+  EXPECT_EQ(image.exitCode, 2) << image.err;
+  EXPECT_NE(image.err.find("is also an image -o writes"), std::string::npos) << image.err;
+  // A reference that -o would replace (the render reads it, then writes it).
+  ASSERT_EQ(gspm(render + "--integrator path -o " + (d / "ref.exr").string()).exitCode, 0);
+  const std::string reference = bytes(d / "ref.exr");
+  const CommandRun ref = gspm(render + "--reference " + (d / "ref.exr").string() + " -o " +
+                              (d / "ref.png").string());
+  EXPECT_EQ(ref.exitCode, 2) << ref.err;
+  EXPECT_NE(ref.err.find("-o: '" + (d / "ref.exr").string() + "' is also the --reference image"),
+            std::string::npos)
+      << ref.err;
+  EXPECT_EQ(bytes(d / "ref.exr"), reference);
+  EXPECT_FALSE(fs::exists(d / "a.png"));
+}
 
 // Issue 14: a scene's bad "samples" named neither the file nor the JSON path
 // and came after four "pass" log lines; --samples likewise after the passes.
