@@ -368,7 +368,12 @@ uint64_t JsonValue::asUint64() const {
 
 std::string JsonValue::asString() const {
   if (!value_->is_string()) fail(name_ + " must be a string, not " + typeName(*value_));
-  return value_->get<std::string>();
+  std::string s = value_->get<std::string>();
+  // JSON allows \u0000; a path would be cut there by every file API, a name
+  // printed short. No scene string needs one.
+  if (s.find('\0') != std::string::npos)
+    fail(name_ + " must not contain a NUL character (\\u0000)");
+  return s;
 }
 
 std::string JsonValue::asEnum(std::initializer_list<std::string_view> allowed) const {

@@ -548,6 +548,14 @@ TEST(SceneLoaderObjErrors, MtlNumbersThatAreNotNumbersAreRejected) {
       << two;
 }
 
+// Issue 14: a NUL in a path cut it short ("tiny.obj\u0000x" loaded tiny.obj).
+TEST(SceneLoaderErrors, NulInAStringIsRejected) {
+  const std::string e = parseError(std::string("{") + kCamera +
+                                   R"(, "shapes": [{"type": "obj", "file": "tiny.obj\u0000x"}]})");
+  EXPECT_NE(e.find("/shapes/0/file: file must not contain a NUL character"), std::string::npos)
+      << e;
+}
+
 TEST(SceneLoaderObjErrors, ObjWithoutFacesIsAnError) {
   const std::string none = objError("no-faces", kTriangle);
   EXPECT_NE(none.find("no-faces.obj: has no faces (mesh of"), std::string::npos) << none;
