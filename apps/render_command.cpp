@@ -58,7 +58,8 @@ int runRender(RenderArgs& a) {
   if (!a.statsPath.empty()) checkOutputDirectory(a.statsPath, "--stats");
   // No output may be an input, or another output.
   std::vector<NamedPath> inputs = {{a.scene, "the scene"}, {a.reference, "the --reference image"}};
-  for (const std::string& mesh : scene.meshFiles) inputs.push_back({mesh, "a file the scene loads"});
+  for (const std::string& mesh : scene.meshFiles)
+    inputs.push_back({mesh, "a file the scene loads"});
   const std::vector<std::string> images = imageOutputFiles(a.output);
   for (const std::string& image : images) checkNotOverwriting(image, "-o", inputs);
   if (!a.statsPath.empty()) {

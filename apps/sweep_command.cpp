@@ -43,7 +43,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onSweepInterrupt(int) { gInterrupted.store(true); }
+extern "C" void onSweepInterrupt(int) {
+  gInterrupted.store(true);
+}
 
 // Debian's python: the pyenv python3 first on PATH here has no matplotlib.
 constexpr const char* kPython = "/usr/bin/python3";
@@ -77,8 +79,8 @@ std::vector<std::string> splitList(const std::string& text, const std::string& f
     item.erase(0, item.find_first_not_of(" \t"));
     item.erase(item.find_last_not_of(" \t") + 1);
     if (item.empty())
-      throw InputError(flag, "", "expected a comma-separated list with no empty item, got '" +
-                                     text + "'");
+      throw InputError(flag, "",
+                       "expected a comma-separated list with no empty item, got '" + text + "'");
     items.push_back(item);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -214,9 +216,9 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (result.cancelled) return std::nullopt;
     integrator->report(stats);
-    run.seconds = {stats.time("photon_trace"), stats.time("photon_build"),
-                   stats.time("irradiance_precompute"), stats.time("render"),
-                   stats.time("gather_cpu"), total};
+    run.seconds = {
+        stats.time("photon_trace"), stats.time("photon_build"), stats.time("irradiance_precompute"),
+        stats.time("render"),       stats.time("gather_cpu"),   total};
     run.metrics = measureError(result.image, c.reference, &c.seesLight, {run.id(), "reference"});
     run.exr = "runs/" + run.id() + ".exr";
     run.png = "runs/" + run.id() + ".png";
@@ -334,10 +336,9 @@ bool plot(const SweepArgs& a, const fs::path& dir) {
   }
   const std::string json = (dir / "sweep.json").string();
   const std::string stem = (dir / "error-vs-time").string();
-  std::vector<char*> argv = {const_cast<char*>(a.python.c_str()),
-                             const_cast<char*>(a.plotScript.c_str()),
-                             const_cast<char*>(json.c_str()), const_cast<char*>(stem.c_str()),
-                             nullptr};
+  std::vector<char*> argv = {
+      const_cast<char*>(a.python.c_str()), const_cast<char*>(a.plotScript.c_str()),
+      const_cast<char*>(json.c_str()), const_cast<char*>(stem.c_str()), nullptr};
   pid_t pid = 0;
   if (posix_spawn(&pid, a.python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
     std::fprintf(stderr,
@@ -407,7 +408,8 @@ int runSweep(const SweepArgs& a) {
       sweepMetricNames().end()) {
     std::string names;
     for (const auto& n : sweepMetricNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError("--metric", "", "unknown metric '" + a.metric + "' (available: " + names + ")");
+    throw InputError("--metric", "",
+                     "unknown metric '" + a.metric + "' (available: " + names + ")");
   }
   if (a.budget && !(*a.budget > 0.0 && std::isfinite(*a.budget)))
     throw InputError("--budget", "", "must be a positive number of seconds");
@@ -419,8 +421,9 @@ int runSweep(const SweepArgs& a) {
     throw InputError("--out", "", a.out + " exists and is not a folder");
   if (fs::exists(dir / "sweep.json") && !a.resume)
     throw InputError("--out", "",
-                     a.out + " already holds a sweep: --resume continues it, or choose another "
-                             "--out");
+                     a.out +
+                         " already holds a sweep: --resume continues it, or choose another "
+                         "--out");
   SceneFlags sceneFlags;
   sceneFlags.quiet = true;
   Scene scene = loadSceneWithFlags(a.scene, sceneFlags);
@@ -557,10 +560,11 @@ int runSweep(const SweepArgs& a) {
   writeTables(report, dir);
   const bool plotted = plot(a, dir);
 
-  std::printf("gspm sweep: %d runs rendered, %d kept from before, %d failed; wrote %s/sweep.csv, "
-              "sweep.json, index.html%s\n",
-              rendered, resumed, failed, a.out.c_str(),
-              plotted ? ", error-vs-time.png and .svg" : " (no plot)");
+  std::printf(
+      "gspm sweep: %d runs rendered, %d kept from before, %d failed; wrote %s/sweep.csv, "
+      "sweep.json, index.html%s\n",
+      rendered, resumed, failed, a.out.c_str(),
+      plotted ? ", error-vs-time.png and .svg" : " (no plot)");
   std::printf("Pareto front (%s against total seconds):\n", a.metric.c_str());
   for (size_t i : report.front) {
     const SweepPoint& p = report.points[i];
@@ -609,7 +613,8 @@ Command addSweepCommand(CLI::App& app) {
                   "runs of every setting with seeds S, S+1, ...; 2 or more adds one row a "
                   "setting with mean time, mean error and bias^2/variance")
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "first seed (default 1: references use seed 0, and a run that shares the "
+  cmd->add_option("--seed", a->seed,
+                  "first seed (default 1: references use seed 0, and a run that shares the "
                   "reference's random numbers scores too well)")
       ->transform(seedSetting());
   cmd->add_option("--resolution", a->resolution,
@@ -633,7 +638,8 @@ Command addSweepCommand(CLI::App& app) {
       "error to reach (in --metric): prints the fastest setting on the Pareto front that does");
   budget->excludes(target);
   // A list given twice: the last one counts (a script can append to a default command line).
-  for (const char* list : {"--photons", "--samples", "--gather", "--spp", "--path-spp", "--threads"})
+  for (const char* list :
+       {"--photons", "--samples", "--gather", "--spp", "--path-spp", "--threads"})
     cmd->get_option(list)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cmd->add_option("--metric", a->metric,
                   "error the plot, the front and the recommendation use: rmse, rel_mse, mae, "

@@ -137,8 +137,8 @@ class SampleCoverage {
     for (int k = 0; k < n; ++k) {
       const int32_t j = list[k];
       const Real u = u_[size_t(j)], v = v_[size_t(j)];
-      const bool in = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3]) &
-                      (scratch[j] <= wNear);
+      const bool in =
+          (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3]) & (scratch[j] <= wNear);
       out[count] = j;
       count += int(in);
     }
@@ -197,7 +197,6 @@ class SampleCoverage {
     }
   };
 
-
   // Rasterises the convex polygon of edges e (inside the window; box: its
   // rectangle, widened by the slack) with depth w = aU u + aV v + aC (at
   // most wCap, its nearest vertex's), id[0] where side . (u, v, 1) >= 0 else
@@ -232,10 +231,7 @@ class SampleCoverage {
         wrote = true;
         for (; bits != 0u; bits &= bits - 1u) {
           const int q = __builtin_ctz(bits);
-          const int32_t at = sample_[size_t(i + q)];
-          zbuffer[at] = w[q];
-          const uint32_t seen = sideA[q] ? id[0] : id[1];
-          std::memcpy(ids + at, &seen, sizeof seen);  // (ids may live in a Real scratch)
+          writeSample(sample_[size_t(i + q)], w[q], sideA[q] ? id[0] : id[1], zbuffer, ids);
           ++written;
         }
       }
@@ -266,18 +262,16 @@ class SampleCoverage {
       }
       const V U = simd::load<V>(uu), W = simd::load<V>(vv), d = simd::load<V>(dd);
       const V w = nearest(planeAt(aU, aV, aC, U, W), wCap);
-      const I nearer = (lanes < typename simd::Lanes<Real>::I{} + (n - b)) &
-                       e.inside(U, W, box) & (w > d);
+      const I nearer =
+          (lanes < typename simd::Lanes<Real>::I{} + (n - b)) & e.inside(U, W, box) & (w > d);
       unsigned bits = simd::laneBits(nearer);
       if (bits == 0u) continue;
       const I sideA = planeAt(side[0], side[1], side[2], U, W) >= Real(0);
       for (; bits != 0u; bits &= bits - 1u) {
         const int q = __builtin_ctz(bits);
-        const int32_t j = list[b + q], at = sample_[size_t(j)];
+        const int32_t j = list[b + q];
         depth[j] = w[q];
-        zbuffer[at] = w[q];
-        const uint32_t seen = sideA[q] ? id[0] : id[1];
-        std::memcpy(ids + at, &seen, sizeof seen);
+        writeSample(sample_[size_t(j)], w[q], sideA[q] ? id[0] : id[1], zbuffer, ids);
         updateFarthest(farthest, cell_[size_t(j)], cell_[size_t(j)], depth);
         ++written;
       }
@@ -309,6 +303,11 @@ class SampleCoverage {
   }
 
  private:
+  // Sample `at` of the z-buffer won at depth w by triangle `seen`.
+  static void writeSample(int32_t at, Real w, uint32_t seen, Real* zbuffer, uint32_t* ids) {
+    zbuffer[at] = w;
+    std::memcpy(ids + at, &seen, sizeof seen);  // (ids may live in a Real scratch)
+  }
   // a u + b v + c, rounded the same in every caller (rasterizeSmall and
   // rasterizeList must take the same samples).
   template <typename V>

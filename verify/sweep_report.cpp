@@ -36,11 +36,20 @@ std::string html(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -68,12 +77,14 @@ std::string SweepSetting::curve() const {
   return gather + " " + samples;
 }
 
-std::string SweepRun::id() const { return setting.id() + "-seed" + std::to_string(seed); }
+std::string SweepRun::id() const {
+  return setting.id() + "-seed" + std::to_string(seed);
+}
 
 const std::vector<std::string>& sweepMetricNames() {
-  static const std::vector<std::string> names = {
-      "rmse",        "rel_mse",        "mae",        "max_error",
-      "masked_rmse", "masked_rel_mse", "masked_mae", "masked_max_error"};
+  static const std::vector<std::string> names = {"rmse",       "rel_mse",         "mae",
+                                                 "max_error",  "masked_rmse",     "masked_rel_mse",
+                                                 "masked_mae", "masked_max_error"};
   return names;
 }
 
@@ -160,21 +171,34 @@ Recommendation recommendForTarget(const std::vector<SweepPoint>& points, double 
 }
 
 const std::vector<std::string>& sweepCsvColumns() {
-  static const std::vector<std::string> columns = {
-      "kind",           "id",
-      "integrator",     "photons",
-      "samples",        "gather",
-      "spp",            "seed",
-      "runs",           "ok",
-      "error_message",  "photon_trace_s",
-      "kd_build_s",     "precompute_s",
-      "render_s",       "gather_cpu_s",
-      "total_s",        "rmse",
-      "rel_mse",        "mae",
-      "max_error",      "masked_rmse",
-      "masked_rel_mse", "masked_mae",
-      "masked_max_error", "bias2",
-      "variance",       "mean_mse"};
+  static const std::vector<std::string> columns = {"kind",
+                                                   "id",
+                                                   "integrator",
+                                                   "photons",
+                                                   "samples",
+                                                   "gather",
+                                                   "spp",
+                                                   "seed",
+                                                   "runs",
+                                                   "ok",
+                                                   "error_message",
+                                                   "photon_trace_s",
+                                                   "kd_build_s",
+                                                   "precompute_s",
+                                                   "render_s",
+                                                   "gather_cpu_s",
+                                                   "total_s",
+                                                   "rmse",
+                                                   "rel_mse",
+                                                   "mae",
+                                                   "max_error",
+                                                   "masked_rmse",
+                                                   "masked_rel_mse",
+                                                   "masked_mae",
+                                                   "masked_max_error",
+                                                   "bias2",
+                                                   "variance",
+                                                   "mean_mse"};
   return columns;
 }
 
@@ -240,8 +264,9 @@ SweepSetting settingFromJson(const nlohmann::json& j) {
 namespace {
 
 nlohmann::json secondsJson(const StageSeconds& t) {
-  return {{"photon_trace", t.photonTrace}, {"kd_build", t.kdBuild}, {"precompute", t.precompute},
-          {"render", t.render},            {"gather_cpu", t.gatherCpu}, {"total", t.total}};
+  return {{"photon_trace", t.photonTrace}, {"kd_build", t.kdBuild},
+          {"precompute", t.precompute},    {"render", t.render},
+          {"gather_cpu", t.gatherCpu},     {"total", t.total}};
 }
 
 ErrorMetrics metricsFromJson(const nlohmann::json& j) {
@@ -280,7 +305,7 @@ SweepRun runFromJson(const nlohmann::json& j) {
   run.seed = j.at("seed").get<uint64_t>();
   run.ok = j.at("ok").get<bool>();
   const auto& t = j.at("seconds");
-  run.seconds = {t.at("photon_trace"), t.at("kd_build"), t.at("precompute"),
+  run.seconds = {t.at("photon_trace"), t.at("kd_build"),   t.at("precompute"),
                  t.at("render"),       t.at("gather_cpu"), t.at("total")};
   if (run.ok) {
     const auto& m = j.at("metrics");
@@ -319,9 +344,10 @@ nlohmann::json sweepJson(const SweepReport& r) {
   }
   for (size_t i : r.front) {
     const SweepPoint& p = r.points[i];
-    j["pareto_front"].push_back(
-        {{"id", p.setting.id()}, {"setting", toJson(p.setting)}, {"seconds", p.seconds},
-         {r.metric, p.error}});
+    j["pareto_front"].push_back({{"id", p.setting.id()},
+                                 {"setting", toJson(p.setting)},
+                                 {"seconds", p.seconds},
+                                 {r.metric, p.error}});
   }
   if (r.recommendation) {
     nlohmann::json rec = {{"asked", r.recommendationAsked},
@@ -341,8 +367,8 @@ nlohmann::json sweepJson(const SweepReport& r) {
 
 std::string sweepHtml(const SweepReport& r, const std::string& plotPng) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gspm sweep: "
-    << html(r.scene) << "</title>\n<style>\n"
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gspm sweep: " << html(r.scene)
+    << "</title>\n<style>\n"
     << "body{font-family:sans-serif;margin:1em}table{border-collapse:collapse;font-size:13px}\n"
     << "th,td{border:1px solid #bbb;padding:2px 6px;text-align:right}th{cursor:pointer;"
        "background:#eee}\n"
@@ -354,8 +380,8 @@ std::string sweepHtml(const SweepReport& r, const std::string& plotPng) {
     << r.threads << " threads; reference " << html(r.reference) << "; metric " << html(r.metric)
     << ". Rows on the Pareto front are green; click a column header to sort.</p>\n";
   if (r.recommendation)
-    h << "<p><b>Recommendation (" << html(r.recommendationAsked)
-      << "):</b> " << html(r.recommendation->why) << "</p>\n";
+    h << "<p><b>Recommendation (" << html(r.recommendationAsked) << "):</b> "
+      << html(r.recommendation->why) << "</p>\n";
   h << "<p><img src=\"" << html(plotPng) << "\" alt=\"error against time\" style=\"max-width:"
     << "100%\"></p>\n";
   std::vector<std::string> front;
@@ -364,16 +390,20 @@ std::string sweepHtml(const SweepReport& r, const std::string& plotPng) {
     return std::find(front.begin(), front.end(), s.id()) != front.end();
   };
   h << "<table id=\"runs\"><thead><tr>";
-  const char* heads[] = {"run",         "curve",     "photons",  "spp",     "seed",
-                         "trace s",     "kd-tree s", "precompute s", "render s", "total s",
-                         "rmse",        "masked rmse", "rel mse", "masked rel mse", "mae",
-                         "error"};
+  const char* heads[] = {"run",      "curve",          "photons",   "spp",
+                         "seed",     "trace s",        "kd-tree s", "precompute s",
+                         "render s", "total s",        "rmse",      "masked rmse",
+                         "rel mse",  "masked rel mse", "mae",       "error"};
   for (size_t i = 0; i < std::size(heads); ++i)
     h << "<th onclick=\"sortBy(" << i << ")\">" << heads[i] << "</th>";
   h << "</tr></thead><tbody>\n";
   for (const SweepRun& run : r.runs) {
     const bool photon = run.setting.integrator == "photon";
-    h << "<tr class=\"" << (!run.ok ? "failed" : onFront(run.setting) ? "front" : "") << "\">"
+    h << "<tr class=\""
+      << (!run.ok                ? "failed"
+          : onFront(run.setting) ? "front"
+                                 : "")
+      << "\">"
       << "<td class=\"l\"><a href=\"#" << html(run.id()) << "\">" << html(run.id()) << "</a></td>"
       << "<td class=\"l\">" << html(run.setting.curve()) << "</td><td>"
       << (photon ? std::to_string(run.setting.photons) : "") << "</td><td>" << run.setting.spp

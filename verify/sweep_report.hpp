@@ -102,8 +102,8 @@ struct SweepReport {
   std::string scene;
   int width = 0, height = 0;
   int threads = 0;
-  std::string reference;    // the reference EXR
-  std::string referenceId;  // hash of its pixels: --resume keeps only runs against the same one
+  std::string reference;     // the reference EXR
+  std::string referenceId;   // hash of its pixels: --resume keeps only runs against the same one
   std::string referencePng;  // relative to the sweep folder
   std::string metric = "masked_rmse";
   std::vector<SweepRun> runs;

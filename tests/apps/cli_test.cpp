@@ -167,10 +167,12 @@ TEST(Cli, OutputsNeverOverwriteInputsOrEachOther) {
   };
   const std::string before = bytes(scene);
   const std::string render = "render " + scene.string() + " --resolution 8x8 --spp 1 ";
-  const CommandRun stats = gspm(render + "-o " + (d / "a.png").string() + " --stats " + scene.string());
+  const CommandRun stats =
+      gspm(render + "-o " + (d / "a.png").string() + " --stats " + scene.string());
   EXPECT_EQ(stats.exitCode, 2) << stats.err;
   EXPECT_EQ(lineCount(stats.err), 1) << stats.err;
-  EXPECT_NE(stats.err.find("--stats: '" + scene.string() + "' is also the scene"), std::string::npos)
+  EXPECT_NE(stats.err.find("--stats: '" + scene.string() + "' is also the scene"),
+            std::string::npos)
       << stats.err;
   EXPECT_EQ(bytes(scene), before);
   const CommandRun image =
@@ -180,8 +182,8 @@ TEST(Cli, OutputsNeverOverwriteInputsOrEachOther) {
   // A reference that -o would replace (the render reads it, then writes it).
   ASSERT_EQ(gspm(render + "--integrator path -o " + (d / "ref.exr").string()).exitCode, 0);
   const std::string reference = bytes(d / "ref.exr");
-  const CommandRun ref = gspm(render + "--reference " + (d / "ref.exr").string() + " -o " +
-                              (d / "ref.png").string());
+  const CommandRun ref =
+      gspm(render + "--reference " + (d / "ref.exr").string() + " -o " + (d / "ref.png").string());
   EXPECT_EQ(ref.exitCode, 2) << ref.err;
   EXPECT_NE(ref.err.find("-o: '" + (d / "ref.exr").string() + "' is also the --reference image"),
             std::string::npos)

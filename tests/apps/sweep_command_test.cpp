@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
@@ -24,7 +24,8 @@ using test::slurp;
 constexpr auto& gspm = test::runGspm;
 
 const fs::path& root() {
-  static const fs::path r = fs::temp_directory_path() / ("gspm-sweep-" + std::to_string(::getpid()));
+  static const fs::path r =
+      fs::temp_directory_path() / ("gspm-sweep-" + std::to_string(::getpid()));
   return r;
 }
 
@@ -33,8 +34,10 @@ const std::string& reference() {
   static const std::string ref = [] {
     fs::create_directories(root());
     const std::string path = (root() / "ref.exr").string();
-    const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 64 "
-                              "--resolution 32x32 -q -o " + path);
+    const CommandRun r = gspm(
+        "render scenes/cornell-box.json --integrator path --spp 64 "
+        "--resolution 32x32 -q -o " +
+        path);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return path;
   }();
@@ -46,8 +49,10 @@ const std::string& reference64() {
   static const std::string ref = [] {
     fs::create_directories(root());
     const std::string path = (root() / "ref64.exr").string();
-    const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp 16 "
-                              "--resolution 64x64 -q -o " + path);
+    const CommandRun r = gspm(
+        "render scenes/cornell-box.json --integrator path --spp 16 "
+        "--resolution 64x64 -q -o " +
+        path);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return path;
   }();
@@ -57,12 +62,17 @@ const std::string& reference64() {
 std::string smallSweep(const std::string& dir, const std::string& extra = "") {
   return "sweep scenes/cornell-box.json --photons 1e3,3e3 --samples geodesic:145 "
          "--gather projection,rays --spp 2 --resolution 32x32 --threads 2 --path-spp 1,2 "
-         "--reference " + reference() + " -q --out " + dir + " " + extra;
+         "--reference " +
+         reference() + " -q --out " + dir + " " + extra;
 }
 
-nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+nlohmann::json readJson(const fs::path& p) {
+  return nlohmann::json::parse(slurp(p));
+}
 
-bool hasMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0; }
+bool hasMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0;
+}
 
 class SweepCommand : public ::testing::Test {
  protected:
@@ -142,7 +152,8 @@ TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
   const std::string args =
       "sweep scenes/cornell-box.json --photons 1e3,2e3,3e3,4e3,5e3,6e3,7e3,8e3 "
       "--samples geodesic:2113 --gather rays --spp 4 --resolution 64x64 --threads 1 "
-      "--path-spp 1 -q --reference " + reference64() + " --out " + d.string();
+      "--path-spp 1 -q --reference " +
+      reference64() + " --out " + d.string();
   const fs::path rc = root() / "interrupted.rc";
   std::ostringstream sh;
   sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << args
@@ -172,9 +183,11 @@ TEST_F(SweepCommand, ResumeAgainstAnotherReferenceRendersAgain) {
   ref.at(0, 0) = ref.at(0, 0) + Color(0.5f);
   const std::string other = (root() / "other-ref.exr").string();
   writeExr(other, ref, {});
-  const std::string args = "sweep scenes/cornell-box.json --photons 1e3 --samples geodesic:145 "
-                           "--gather rays --spp 2 --resolution 32x32 --threads 2 --path-spp 1 "
-                           "-q --resume --reference " + other + " --out " + d.string();
+  const std::string args =
+      "sweep scenes/cornell-box.json --photons 1e3 --samples geodesic:145 "
+      "--gather rays --spp 2 --resolution 32x32 --threads 2 --path-spp 1 "
+      "-q --resume --reference " +
+      other + " --out " + d.string();
   const CommandRun r = gspm(args);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("2 runs rendered, 0 kept"), std::string::npos) << r.out;
@@ -212,7 +225,8 @@ TEST_F(SweepCommand, TheSameSeedGivesTheSameImage) {
   ASSERT_EQ(first_.exitCode, 0) << first_.err;
   const fs::path d = root() / "again";
   fs::remove_all(d);
-  const CommandRun r = gspm(smallSweep(d.string(), "--threads 1 --photons 3e3 --gather projection"));
+  const CommandRun r =
+      gspm(smallSweep(d.string(), "--threads 1 --photons 3e3 --gather projection"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string name = "photon-3000-geodesic_145-projection-2spp-seed1.exr";
   const Image a = readImage((fs::path(dir_) / "runs" / name).string());
@@ -246,7 +260,8 @@ TEST_F(SweepCommand, SeveralSeedsAddBiasAndVariance) {
 TEST_F(SweepCommand, WithoutMatplotlibEverythingElseIsWritten) {
   const fs::path d = root() / "no-plot";
   fs::remove_all(d);
-  const CommandRun r = gspm(smallSweep(d.string(), "--photons 1e3 --gather rays --python /nonexistent/python3"));
+  const CommandRun r =
+      gspm(smallSweep(d.string(), "--photons 1e3 --gather rays --python /nonexistent/python3"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("apt-get install python3-matplotlib"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(d / "sweep.json"));
@@ -291,9 +306,10 @@ TEST_F(SweepCommand, PageRendersInHeadlessChromium) {
   if (std::system("command -v chromium >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
   const fs::path shot = fs::path(dir_) / "page.png";
-  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --screenshot=" +
-                          shot.string() + " --window-size=1400,2000 file://" +
-                          (fs::path(dir_) / "index.html").string() + " >/dev/null 2>&1";
+  const std::string cmd =
+      "chromium --headless --no-sandbox --disable-gpu --screenshot=" + shot.string() +
+      " --window-size=1400,2000 file://" + (fs::path(dir_) / "index.html").string() +
+      " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   ASSERT_TRUE(fs::exists(shot));
   const Image page = readImage(shot.string());

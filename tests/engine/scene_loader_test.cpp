@@ -490,7 +490,6 @@ TEST(JsonReader, ClosestMatch) {
   EXPECT_EQ(closestMatch("x", {"k"}), "");
 }
 
-
 // ---- OBJ/MTL input that tinyobjloader reads as something else ----------------
 
 // What loading a scene of one OBJ (and its MTL, if any) throws, written to a
@@ -512,7 +511,8 @@ const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
 TEST(SceneLoaderObjErrors, OverflowingFaceIndexIsRejected) {
   // (20 digits: tinyobjloader wraps it into some index, maybe in range.)
-  const std::string e = objError("overflow", std::string(kTriangle) + "f 1 2 99999999999999999999\n");
+  const std::string e =
+      objError("overflow", std::string(kTriangle) + "f 1 2 99999999999999999999\n");
   EXPECT_NE(e.find("overflow.obj:4: face 1: '99999999999999999999' has an index beyond 2147483647"),
             std::string::npos)
       << e;

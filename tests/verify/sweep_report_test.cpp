@@ -11,7 +11,8 @@
 namespace gspm {
 namespace {
 
-SweepSetting photon(int64_t n, const std::string& gather, const std::string& samples = "geodesic:145") {
+SweepSetting photon(int64_t n, const std::string& gather,
+                    const std::string& samples = "geodesic:145") {
   SweepSetting s;
   s.photons = n;
   s.gather = gather;
