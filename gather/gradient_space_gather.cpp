@@ -333,6 +333,81 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   return true;
 }
 
+// The test is project()'s for a small polygon with a list (the rectangle
+// of its vertices' (u, v), the samples' copies against its nearest
+// vertex), wider by a margin, so it never drops a polygon that would take a
+// sample: four vertices a polygon, two polygons a register, the rectangles
+// then four to a register against two samples at a time. Polygons with a
+// vertex at or below the horizon, or far outside the window, are kept.
+template <typename Real>
+unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x, const Real* y,
+                                                  const Real* z, const View& view) const {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  static_assert(kBlock == 8 && PolygonHierarchy::kLeafPolygons == 4);
+  // Per lane, the min / max over its polygon's four lanes.
+  const auto vmin = [](const V& a, const V& b) { return a < b ? a : b; };
+  const auto vmax = [](const V& a, const V& b) { return a > b ? a : b; };
+  const auto groupMin = [&](const V& a) {
+    const V m = vmin(a, __builtin_shufflevector(a, a, 1, 0, 3, 2, 5, 4, 7, 6));
+    return vmin(m, __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5));
+  };
+  const auto groupMax = [&](const V& a) {
+    const V m = vmax(a, __builtin_shufflevector(a, a, 1, 0, 3, 2, 5, 4, 7, 6));
+    return vmax(m, __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5));
+  };
+  const auto absV = [](const V& a) { return a < Real(0) ? -a : a; };
+  // Four times project()'s widening, and a nearest depth a hair nearer.
+  const Real pad = Real(8) * kEdgeSlack<Real>;
+  const Real far = Real(1) / (Real(16) * std::numeric_limits<Real>::epsilon());
+  // Rectangles and depths of polygons 0-3 in lanes 0-3, again in 4-7.
+  alignas(64) Real r[5][kBlock];
+  unsigned kept = 0u;  // not tested: kept whatever the samples
+  for (uint32_t half = 0; 2 * half < count; ++half) {
+    const V X = load<V>(x + kBlock * half), Y = load<V>(y + kBlock * half),
+            Z = load<V>(z + kBlock * half);
+    const V zmin = groupMin(Z), iz = Real(1) / Z;
+    const V U = X * iz, W = Y * iz;
+    V u0 = groupMin(U), u1 = groupMax(U), v0 = groupMin(W), v1 = groupMax(W);
+    const I tested = (zmin > Real(0)) & (absV(u0) < far) & (absV(u1) < far) & (absV(v0) < far) &
+                     (absV(v1) < far);
+    u0 -= pad * (Real(1) + absV(u0));
+    u1 += pad * (Real(1) + absV(u1));
+    v0 -= pad * (Real(1) + absV(v0));
+    v1 += pad * (Real(1) + absV(v1));
+    const V wNear = (Real(1) + Real(2) * kDepthMargin<Real>) / zmin;
+    const unsigned bits = laneBits(tested);
+    for (int k = 0; k < 2; ++k) {
+      const int lane = 4 * k, at = int(2 * half) + k;
+      if (!((bits >> lane) & 1u)) kept |= 1u << at;
+      for (const int slot : {at, at + 4}) {
+        r[0][slot] = tested[lane] ? u0[lane] : Real(1);  // (untested: an empty rectangle)
+        r[1][slot] = tested[lane] ? u1[lane] : Real(-1);
+        r[2][slot] = v0[lane];
+        r[3][slot] = v1[lane];
+        r[4][slot] = wNear[lane];
+      }
+    }
+  }
+  const uint32_t all = (1u << count) - 1u;
+  for (uint32_t k = count; k < 4; ++k)
+    for (const uint32_t slot : {k, k + 4}) r[0][slot] = Real(1), r[1][slot] = Real(-1);
+  const V u0 = load<V>(r[0]), u1 = load<V>(r[1]), v0 = load<V>(r[2]), v1 = load<V>(r[3]),
+          wNear = load<V>(r[4]);
+  unsigned hit = 0u;
+  const int n = view.listCount;
+  for (int k = 0; k < n && (hit | kept) != all; k += 2) {
+    const int32_t a = view.list[k], b = view.list[k + 1 < n ? k + 1 : k];
+    const Real ua = coverage_->u(a), ub = coverage_->u(b), va = coverage_->v(a),
+               vb = coverage_->v(b), da = view.coverage[a], db = view.coverage[b];
+    const V U = {ua, ua, ua, ua, ub, ub, ub, ub}, W = {va, va, va, va, vb, vb, vb, vb},
+            D = {da, da, da, da, db, db, db, db};
+    const unsigned in = laneBits((U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) & (D <= wNear));
+    hit |= (in | in >> 4) & 15u;
+  }
+  return (hit | kept) & all;
+}
+
 template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
   using V = typename Lanes<Real>::V;
@@ -365,10 +440,15 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
       toFrame(e.index, count, view, x, y, z);
       view.list = list;
       view.listCount = e.count;
-      for (uint32_t k = 0; k < count; ++k)
+      // With a list most of a leaf's small polygons take none of its
+      // samples: those are dropped before project() for all at once.
+      const unsigned take = list ? mayTakeListed(count, x, y, z, view) : (1u << count) - 1u;
+      for (unsigned bits = take; bits != 0u; bits &= bits - 1u) {
+        const uint32_t k = uint32_t(__builtin_ctz(bits));
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
+      }
       view.list = nullptr;
-      view.work.polygonsProjected += count;
+      view.work.polygonsProjected += uint32_t(__builtin_popcount(take));
       continue;
     }
     const WideNode& node = nodes[e.index];

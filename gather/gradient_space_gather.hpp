@@ -98,10 +98,13 @@ class GradientSpaceGather final : public Gather {
   // rasterisation (below the horizon, outside the window, edge-on).
   [[gnu::always_inline]] bool project(size_t k, const Real* x, const Real* y, const Real* z,
                                       View& view) const;
+  // Of a leaf's count (<= 4) polygons with vertices (x, y, z), those that
+  // may take a sample of the leaf's list (bit k: polygon k), all at once.
+  unsigned mayTakeListed(uint32_t count, const Real* x, const Real* y, const Real* z,
+                         const View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;
-  // Samples the family's lines [j0, j1) (from linesCrossed) inside the polygon.
   std::vector<Polygon> polygons_;   // in the hierarchy's leaf order
   std::vector<Real> vx_, vy_, vz_;  // their vertices, 4 a polygon (padded to whole blocks)
   PolygonHierarchy hierarchy_;

@@ -270,9 +270,12 @@ class SampleCoverage {
       for (; bits != 0u; bits &= bits - 1u) {
         const int q = __builtin_ctz(bits);
         const int32_t j = list[b + q];
+        const Real old = depth[j];
         depth[j] = w[q];
         writeSample(sample_[size_t(j)], w[q], sideA[q] ? id[0] : id[1], zbuffer, ids);
-        updateFarthest(farthest, cell_[size_t(j)], cell_[size_t(j)], depth);
+        // The cell's farthest changes only where this sample was it.
+        const int32_t c = cell_[size_t(j)];
+        if (old <= farthest[c]) updateFarthest(farthest, c, c, depth);
         ++written;
       }
     }
