@@ -8,6 +8,7 @@
 
 #include "apps/command.hpp"
 #include "engine/error.hpp"
+#include "gather/cpu_isa.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -52,6 +53,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "gspm: %s (see gspm --help)\n", e.what());
+    return 2;
+  }
+  // GSPM_ISA (gather/cpu_isa.hpp) checked before any work.
+  try {
+    gspm::checkIsaEnvironment();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gspm: %s\n", e.what());
     return 2;
   }
   try {

@@ -14,6 +14,7 @@
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "engine/renderer.hpp"
+#include "gather/cpu_isa.hpp"
 #include "verify/emitter_mask.hpp"
 #include "verify/image_metrics.hpp"
 
@@ -153,6 +154,7 @@ int runRender(RenderArgs& a) {
                   {"scale", scene.frame.scale}};
     j["spp"] = opt.spp;
     j["threads"] = threads;
+    j["isa"] = isaName(activeIsa());  // of the gather's and the lookup's kernels
     j["seed"] = opt.seed;
     j["complete"] = !result.cancelled;
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};

@@ -4,6 +4,7 @@
 # at the hits, and the A/B comparison behind `gspm compare`.
 add_library(gspm_gather
   bin_grid.cpp
+  cpu_isa.cpp
   gather.cpp
   gather_comparison.cpp
   geodesic_dome.cpp
@@ -20,14 +21,9 @@ add_library(gspm_gather
   sillion_puech.cpp
 )
 target_link_libraries(gspm_gather PUBLIC gspm_engine PRIVATE gspm_options)
-# The projection rasterises 8 sample lines at once with vector extensions;
-# with AVX2 that is one register (measured on the Cornell box: 122k instead
-# of 192k instructions per gather point at 2113 samples, 16 instead of 26 us).
-# x86-64-v3 (AVX2, FMA; every x86-64 server since ~2015) only for this
-# library's own sources; switch off for older machines.
-option(GSPM_GATHER_X86_64_V3 "Compile gspm_gather for x86-64-v3 (AVX2)" ON)
-if(GSPM_GATHER_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(gspm_gather PRIVATE -march=x86-64-v3)
-endif()
+# The projection's kernels are compiled twice within their files, for
+# x86-64 and (GSPM_TARGET_V3, cpu_isa.hpp) for x86-64-v3, and chosen at run
+# time, so the library itself is built for plain x86-64 (docs/gather.md,
+# "Instruction sets").
 # 32- and 64-byte vector types in internal functions: the ABI note is moot.
 target_compile_options(gspm_gather PRIVATE -Wno-psabi)

@@ -62,7 +62,37 @@ int BinGrid<Real>::binOf(Real p) const {
 template <typename Real>
 void BinGrid<Real>::rasterize(const Real* u, const Real* v, int nv, const Affine<Real>& depthPlane,
                               Real wCap, const Affine<Real>& side, const uint32_t* id, Real* depth,
-                              uint32_t* ids, uint64_t& written) const {
+                              uint32_t* ids, uint64_t& written, Isa isa) const {
+#if GSPM_HAVE_V3
+  if (isa == Isa::X86_64_V3)
+    return rasterizeV3(u, v, nv, depthPlane, wCap, side, id, depth, ids, written);
+#endif
+  (void)isa;
+  rasterizeBaseline(u, v, nv, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+void BinGrid<Real>::rasterizeBaseline(const Real* u, const Real* v, int nv,
+                                      const Affine<Real>& depthPlane, Real wCap,
+                                      const Affine<Real>& side, const uint32_t* id, Real* depth,
+                                      uint32_t* ids, uint64_t& written) const {
+  rasterizeWith(u, v, nv, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+GSPM_TARGET_V3 void BinGrid<Real>::rasterizeV3(const Real* u, const Real* v, int nv,
+                                               const Affine<Real>& depthPlane, Real wCap,
+                                               const Affine<Real>& side, const uint32_t* id,
+                                               Real* depth, uint32_t* ids,
+                                               uint64_t& written) const {
+  rasterizeWith(u, v, nv, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+inline void BinGrid<Real>::rasterizeWith(const Real* u, const Real* v, int nv,
+                                         const Affine<Real>& depthPlane, Real wCap,
+                                         const Affine<Real>& side, const uint32_t* id, Real* depth,
+                                         uint32_t* ids, uint64_t& written) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const auto [umin, umax, vmin, vmax] = extent(u, v, nv);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gather/affine.hpp"
+#include "gather/cpu_isa.hpp"
 #include "gather/sample_set.hpp"
 
 namespace gspm {
@@ -24,11 +25,27 @@ class BinGrid {
 
   // Samples the projected convex polygon (u, v)[0..nv) (inside the window)
   // as LineTables::rasterize does, into depth and ids in the grid's order.
+  // isa: whose kernels (cpu_isa.hpp).
   void rasterize(const Real* u, const Real* v, int nv, const Affine<Real>& depthPlane, Real wCap,
                  const Affine<Real>& side, const uint32_t* id, Real* depth, uint32_t* ids,
-                 uint64_t& written) const;
+                 uint64_t& written, Isa isa) const;
 
  private:
+  // rasterize() with all it calls inlined, for each ISA.
+  [[gnu::flatten]] void rasterizeBaseline(const Real* u, const Real* v, int nv,
+                                          const Affine<Real>& depthPlane, Real wCap,
+                                          const Affine<Real>& side, const uint32_t* id, Real* depth,
+                                          uint32_t* ids, uint64_t& written) const;
+  [[gnu::flatten]] GSPM_TARGET_V3 void rasterizeV3(const Real* u, const Real* v, int nv,
+                                                   const Affine<Real>& depthPlane, Real wCap,
+                                                   const Affine<Real>& side, const uint32_t* id,
+                                                   Real* depth, uint32_t* ids,
+                                                   uint64_t& written) const;
+  [[gnu::always_inline]] inline void rasterizeWith(const Real* u, const Real* v, int nv,
+                                                   const Affine<Real>& depthPlane, Real wCap,
+                                                   const Affine<Real>& side, const uint32_t* id,
+                                                   Real* depth, uint32_t* ids,
+                                                   uint64_t& written) const;
   using Int = std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>;
   int binOf(Real p) const;
 

@@ -126,6 +126,7 @@ struct GradientSpaceGather<Real>::View {
   Real* depth;
   uint32_t* ids;
   Real* coverage;  // SampleCoverage's scratch, or null without one
+  Isa isa;         // of the line and bin rasterisers' kernels
   // The samples that the leaf being projected may still win (SampleCoverage
   // cell-ordered indices), or null: then the grid is asked.
   const int32_t* list = nullptr;
@@ -322,9 +323,11 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   const uint64_t before = written;
   const Affine<Real> depthPlane{aU, aV, aC}, side{diag.x, diag.y, diag.z};
   if (ordered_)
-    lines_.rasterize(u, v, nv, box, depthPlane, wCap, side, poly.id, view.depth, view.ids, written);
+    lines_.rasterize(u, v, nv, box, depthPlane, wCap, side, poly.id, view.depth, view.ids, written,
+                     view.isa);
   else
-    bins_.rasterize(u, v, nv, depthPlane, wCap, side, poly.id, view.depth, view.ids, written);
+    bins_.rasterize(u, v, nv, depthPlane, wCap, side, poly.id, view.depth, view.ids, written,
+                    view.isa);
   // The grid's copies stay those of the z-buffer (small polygons read them).
   if (view.coverage && written != before) {
     const std::array<Real, 4> wide4 = widened(box);
@@ -617,6 +620,50 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
 
 template <typename Real>
 void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& ctx) const {
+#if GSPM_HAVE_V3
+  if (isa_ == Isa::X86_64_V3) return gatherV3(frame, ctx);
+#endif
+  gatherBaseline(frame, ctx);
+}
+
+template <typename Real>
+void GradientSpaceGather<Real>::gatherBaseline(const GatherFrame& frame, GatherContext& ctx) const {
+  gatherWith(frame, ctx, Isa::X86_64);
+}
+
+template <typename Real>
+GSPM_TARGET_V3 void GradientSpaceGather<Real>::gatherV3(const GatherFrame& frame,
+                                                        GatherContext& ctx) const {
+  gatherWith(frame, ctx, Isa::X86_64_V3);
+}
+
+#if GSPM_HAVE_V3
+namespace {
+// Sample i of the set is j = inverse[i] of the gather's order: eight at a
+// time with AVX2's gathers; returns how far it got (whole blocks).
+GSPM_TARGET_V3 size_t unpermuteV3(size_t n, const int32_t* inverse, const float* depth,
+                                  const uint32_t* ids, float* height, uint32_t* out) {
+  size_t i = 0;
+  for (; i + kBlock <= n; i += kBlock) {
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(inverse + i));
+    const __m256 w = _mm256_i32gather_ps(depth, j, 4);
+    const __m256i id = _mm256_i32gather_epi32(reinterpret_cast<const int*>(ids), j, 4);
+    const __m256 seen = _mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ);
+    _mm256_storeu_ps(height + i, _mm256_blendv_ps(_mm256_set1_ps(kInfinity),
+                                                  _mm256_div_ps(_mm256_set1_ps(1.0f), w), seen));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + i),
+                        _mm256_castps_si256(_mm256_blendv_ps(
+                            _mm256_castsi256_ps(_mm256_set1_epi32(int(kNoTriangle))),
+                            _mm256_castsi256_ps(id), seen)));
+  }
+  return i;
+}
+}  // namespace
+#endif
+
+template <typename Real>
+inline void GradientSpaceGather<Real>::gatherWith(const GatherFrame& frame, GatherContext& ctx,
+                                                  Isa isa) const {
   const size_t n = samples().size();
   const size_t nPad = n + kBlock;  // every array is read and written kBlock at a time
   // A set without order (or with its lines regrouped) is rasterised in the
@@ -633,6 +680,7 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
   ctx.hits.triangle.resize(nPad);
   ctx.hits.height.resize(nPad);
   View view;
+  view.isa = isa;
   view.depth = scratch.data();  // w = 1/h; 0 = nothing seen
   view.coverage = covered ? view.depth + nPad : nullptr;
   // (Only ever accessed through memcpy.)
@@ -683,21 +731,11 @@ void GradientSpaceGather<Real>::gather(const GatherFrame& frame, GatherContext& 
     // here (eight at a time with AVX2 gathers).
     uint32_t* out = ctx.hits.triangle.data();
     size_t i = 0;
-#if defined(__AVX2__)
-    if constexpr (sizeof(Real) == sizeof(float)) {
-      for (; i < n; i += kBlock) {
-        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(inverse_.data() + i));
-        const __m256 wv = _mm256_i32gather_ps(reinterpret_cast<const float*>(depth), j, 4);
-        const __m256i idv = _mm256_i32gather_epi32(reinterpret_cast<const int*>(ids), j, 4);
-        F32 w;
-        U32 id;
-        std::memcpy(&w, &wv, sizeof w);
-        std::memcpy(&id, &idv, sizeof id);
-        const I32 seen = w > 0.0f;
-        store(height + i, seen ? 1.0f / w : F32{} + kInfinity);
-        store(out + i, seen ? id : U32{} + kNoTriangle);
-      }
-    }
+#if GSPM_HAVE_V3
+    if constexpr (sizeof(Real) == sizeof(float))
+      if (isa == Isa::X86_64_V3)
+        i = unpermuteV3(n, inverse_.data(), reinterpret_cast<const float*>(depth), ids, height,
+                        out);
 #endif
     for (; i < n; ++i) {
       const size_t j = size_t(inverse_[i]);

@@ -29,6 +29,7 @@
 
 #include "engine/scene.hpp"
 #include "gather/bin_grid.hpp"
+#include "gather/cpu_isa.hpp"
 #include "gather/gather.hpp"
 #include "gather/line_tables.hpp"
 #include "gather/polygon_hierarchy.hpp"
@@ -70,6 +71,9 @@ class GradientSpaceGather final : public Gather {
   const PolygonHierarchy& hierarchy() const { return hierarchy_; }
   // Bytes of the polygons and the hierarchy (not of the per-thread scratch).
   size_t bytes() const;
+  // The kernels gather() runs: activeIsa() unless set (tests compare them).
+  Isa isa() const { return isa_; }
+  void setIsa(Isa isa) { isa_ = isa; }
 
  private:
   using V3 = glm::vec<3, Real>;
@@ -88,6 +92,12 @@ class GradientSpaceGather final : public Gather {
     V3 diag;          // a quad's diagonal plane (0, 0, 1 for a triangle)
     bool ok;          // false: the plane passes through o (edge-on)
   };
+  // gather() with everything it calls in this file inlined, once compiled
+  // for the baseline and once for x86-64-v3 (cpu_isa.hpp).
+  [[gnu::flatten]] void gatherBaseline(const GatherFrame& frame, GatherContext& ctx) const;
+  [[gnu::flatten]] GSPM_TARGET_V3 void gatherV3(const GatherFrame& frame, GatherContext& ctx) const;
+  [[gnu::always_inline]] inline void gatherWith(const GatherFrame& frame, GatherContext& ctx,
+                                                Isa isa) const;
   [[gnu::always_inline]] Plane planeOf(size_t k, const V3* p, const View& view) const;
   // Polygons [first, first + count)'s vertices in the frame, into x, y, z
   // (4 a polygon; kBlock at a time, so room for kBlock - 1 more).
@@ -117,7 +127,8 @@ class GradientSpaceGather final : public Gather {
   std::vector<int32_t> inverse_;
   bool ordered_ = true;
   bool cull_ = false;  // walk the hierarchy with its tests (else every leaf, in the same order)
-  Real wide_ = 0;      // W' = W (1 + 1e-5)
+  Isa isa_ = activeIsa();
+  Real wide_ = 0;  // W' = W (1 + 1e-5)
 };
 
 extern template class GradientSpaceGather<float>;

@@ -250,7 +250,40 @@ template <typename Real>
 void LineTables<Real>::rasterize(const Real* u, const Real* v, int nv,
                                  const std::array<Real, 4>& box, const Affine<Real>& depthPlane,
                                  Real wCap, const Affine<Real>& side, const uint32_t* id,
-                                 Real* depth, uint32_t* ids, uint64_t& written) const {
+                                 Real* depth, uint32_t* ids, uint64_t& written, Isa isa) const {
+#if GSPM_HAVE_V3
+  if (isa == Isa::X86_64_V3)
+    return rasterizeV3(u, v, nv, box, depthPlane, wCap, side, id, depth, ids, written);
+#endif
+  (void)isa;
+  rasterizeBaseline(u, v, nv, box, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+void LineTables<Real>::rasterizeBaseline(const Real* u, const Real* v, int nv,
+                                         const std::array<Real, 4>& box,
+                                         const Affine<Real>& depthPlane, Real wCap,
+                                         const Affine<Real>& side, const uint32_t* id, Real* depth,
+                                         uint32_t* ids, uint64_t& written) const {
+  rasterizeWith(u, v, nv, box, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+GSPM_TARGET_V3 void LineTables<Real>::rasterizeV3(const Real* u, const Real* v, int nv,
+                                                  const std::array<Real, 4>& box,
+                                                  const Affine<Real>& depthPlane, Real wCap,
+                                                  const Affine<Real>& side, const uint32_t* id,
+                                                  Real* depth, uint32_t* ids,
+                                                  uint64_t& written) const {
+  rasterizeWith(u, v, nv, box, depthPlane, wCap, side, id, depth, ids, written);
+}
+
+template <typename Real>
+inline void LineTables<Real>::rasterizeWith(const Real* u, const Real* v, int nv,
+                                            const std::array<Real, 4>& box,
+                                            const Affine<Real>& depthPlane, Real wCap,
+                                            const Affine<Real>& side, const uint32_t* id,
+                                            Real* depth, uint32_t* ids, uint64_t& written) const {
   // The horizontal family sees (v, u): its planes with a and b swapped.
   const std::array<Real, 4> boxVU = {box[2], box[3], box[0], box[1]};
   int j[2][2] = {};

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gather/affine.hpp"
+#include "gather/cpu_isa.hpp"
 #include "gather/sample_set.hpp"
 
 namespace gspm {
@@ -37,9 +38,10 @@ class LineTables {
   // both families' lines: depth w = depthPlane(u, v), at most wCap;
   // triangle id[0] where side(u, v) >= 0, else id[1]; into depth and ids
   // (the gather's sample order), counting the samples written.
+  // isa: whose kernels (cpu_isa.hpp).
   void rasterize(const Real* u, const Real* v, int nv, const std::array<Real, 4>& box,
                  const Affine<Real>& depthPlane, Real wCap, const Affine<Real>& side,
-                 const uint32_t* id, Real* depth, uint32_t* ids, uint64_t& written) const;
+                 const uint32_t* id, Real* depth, uint32_t* ids, uint64_t& written, Isa isa) const;
 
  private:
   using Int = std::conditional_t<sizeof(Real) == 4, int32_t, int64_t>;
@@ -67,6 +69,24 @@ class LineTables {
     bool linesCrossed(const Real* a, const Real* b, int nv, const std::array<Real, 4>& box, int& j0,
                       int& j1) const;
   };
+  // rasterize() with all it calls inlined, for each ISA.
+  [[gnu::flatten]] void rasterizeBaseline(const Real* u, const Real* v, int nv,
+                                          const std::array<Real, 4>& box,
+                                          const Affine<Real>& depthPlane, Real wCap,
+                                          const Affine<Real>& side, const uint32_t* id, Real* depth,
+                                          uint32_t* ids, uint64_t& written) const;
+  [[gnu::flatten]] GSPM_TARGET_V3 void rasterizeV3(const Real* u, const Real* v, int nv,
+                                                   const std::array<Real, 4>& box,
+                                                   const Affine<Real>& depthPlane, Real wCap,
+                                                   const Affine<Real>& side, const uint32_t* id,
+                                                   Real* depth, uint32_t* ids,
+                                                   uint64_t& written) const;
+  [[gnu::always_inline]] inline void rasterizeWith(const Real* u, const Real* v, int nv,
+                                                   const std::array<Real, 4>& box,
+                                                   const Affine<Real>& depthPlane, Real wCap,
+                                                   const Affine<Real>& side, const uint32_t* id,
+                                                   Real* depth, uint32_t* ids,
+                                                   uint64_t& written) const;
   // The family's lines [j0, j1) (from linesCrossed) inside the polygon,
   // in the family's (across, along) coordinates.
   void rasterizeFamily(const Family& fam, const projected::Edges<Real>& edges,

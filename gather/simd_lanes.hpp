@@ -1,13 +1,13 @@
 // The one SIMD dialect of the projection gather: kBlock lanes of a scalar
 // and of a same-width integer as GCC/Clang vector extensions (one AVX
-// register of floats where the library is built for x86-64-v3, two SSE
-// registers otherwise), with unaligned loads and stores through memcpy.
+// register of floats in the x86-64-v3 kernels, two SSE registers in the
+// baseline ones: cpu_isa.hpp), with unaligned loads and stores through memcpy.
 #pragma once
 
 #include <cstdint>
 #include <cstring>
 
-#if defined(__AVX__)
+#if defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
@@ -52,47 +52,26 @@ inline I32 mask32(const I& m) {
     return __builtin_convertvector(m, I32);
 }
 
-// a * x + b rounded once where the CPU has FMA, else twice; the same
-// wherever it is inlined (the compiler's own contraction of a * x + b
-// depends on the context, and two copies of one formula must agree to the
-// bit).
+// a * x + b as one multiply and one add, which GCC fuses into one FMA in the
+// x86-64-v3 kernels and nowhere else: one product and one sum leave it no
+// choice, so every copy of a formula written with it rounds alike in one ISA
+// wherever it is inlined (GCC's contraction of a * u + b * v + c, which
+// product it fuses, depends on the context).
 template <typename V, typename Real>
 inline V fmadd(Real a, const V& x, const V& b) {
-#if defined(__FMA__)
-  if constexpr (sizeof(V) == 32 && sizeof(x[0]) == 4) {
-    __m256 xv, bv;
-    std::memcpy(&xv, &x, sizeof xv);
-    std::memcpy(&bv, &b, sizeof bv);
-    const __m256 r = _mm256_fmadd_ps(_mm256_set1_ps(float(a)), xv, bv);
-    V out;
-    std::memcpy(&out, &r, sizeof out);
-    return out;
-  } else if constexpr (sizeof(V) == 64 && sizeof(x[0]) == 8) {
-    __m256d xv[2], bv[2], r[2];
-    std::memcpy(xv, &x, sizeof xv);
-    std::memcpy(bv, &b, sizeof bv);
-    const __m256d av = _mm256_set1_pd(double(a));
-    r[0] = _mm256_fmadd_pd(av, xv[0], bv[0]);
-    r[1] = _mm256_fmadd_pd(av, xv[1], bv[1]);
-    V out;
-    std::memcpy(&out, r, sizeof out);
-    return out;
-  } else
-#endif
-  {
-    return a * x + b;
-  }
+  return a * x + b;
 }
 
-// Bit q set where lane q of the mask is true (one instruction with AVX;
-// without it a loop over the lanes).
+// Bit q set where lane q of the mask is true: SSE's movemask on each half
+// (every x86-64 CPU has it; under GSPM_TARGET_V3 GCC makes it AVX), else a
+// loop over the lanes.
 template <typename I>
 inline unsigned laneBits(const I& m) {
-#if defined(__AVX__)
+#if defined(__SSE2__)
   if constexpr (sizeof(I) == 32 && sizeof(m[0]) == 4) {
-    __m256i x;
-    std::memcpy(&x, &m, sizeof x);
-    return unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(x)));
+    __m128 half[2];
+    std::memcpy(half, &m, sizeof half);
+    return unsigned(_mm_movemask_ps(half[0])) | unsigned(_mm_movemask_ps(half[1])) << 4;
   } else
 #endif
   {

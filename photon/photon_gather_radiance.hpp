@@ -3,6 +3,7 @@
 // one bridge between photon/ and gather/.
 #pragma once
 
+#include "gather/cpu_isa.hpp"
 #include "gather/hit_radiance.hpp"
 #include "photon/precomputed_irradiance.hpp"
 
@@ -11,7 +12,9 @@ namespace gspm {
 class PhotonMapRadiance final : public HitRadiance {
  public:
   // `lookup` must outlive this and be built (PassPlan ran irradiance_precompute).
-  explicit PhotonMapRadiance(const RadianceLookup& lookup) : lookup_(lookup) {}
+  // isa: whose kernel sums the runs (tests compare them).
+  explicit PhotonMapRadiance(const RadianceLookup& lookup, Isa isa = activeIsa())
+      : lookup_(lookup), isa_(isa) {}
 
   Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
                  Rng&) const override {
@@ -22,11 +25,13 @@ class PhotonMapRadiance final : public HitRadiance {
   // runs of samples on one chart are summed eight at a time (AVX2). The
   // mappings of the charts met live in ctx's radiance scratch, a hash table
   // by chart sized by the charts one gather point touches (chart_table.hpp).
+  // The AVX2 kernel where the CPU has it (gather/cpu_isa.hpp).
   Color irradiance(const GatherFrame& frame, const SampleSet& samples, GatherContext& ctx,
                    Rng&) const override;
 
  private:
   const RadianceLookup& lookup_;
+  Isa isa_;
 };
 
 }  // namespace gspm

@@ -12,6 +12,7 @@
 #include "engine/light_sampler.hpp"
 #include "engine/rng.hpp"
 #include "engine/stats.hpp"
+#include "gather/cpu_isa.hpp"
 #include "gather/gather.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/sample_set_factory.hpp"
@@ -294,6 +295,7 @@ nlohmann::json toJson(const GatherBenchReport& report) {
   j["points"] = report.points;
   j["repetitions"] = report.repetitions;
   j["seconds"] = report.seconds;
+  j["isa"] = isaName(activeIsa());  // of the projection's and the lookup's kernels
   j["scenes"] = nlohmann::json::array();
   for (const GatherBenchScene& s : report.scenes) {
     nlohmann::json setup = nlohmann::json::object();

@@ -295,6 +295,41 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
   }
 }
 
+// The baseline kernels forced (GSPM_ISA=x86-64, as on a CPU without AVX2)
+// render the image of the default ones up to float noise (the x86-64-v3
+// kernels fuse multiply-adds), and say so in --stats; a bad GSPM_ISA is one
+// line naming it, exit 2, before any work.
+TEST(Cli, ForcedBaselineIsaRendersTheSameImage) {
+  const fs::path d = scratch("isa");
+  const std::string render =
+      "render scenes/cornell-box.json --integrator photon --photons 20000 --spp 2 "
+      "--resolution 40x40 -q -o ";
+  const CommandRun a =
+      gspm(render + (d / "auto.exr").string() + " --stats " + (d / "auto.json").string());
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  ::setenv("GSPM_ISA", "x86-64", 1);
+  const CommandRun b =
+      gspm(render + (d / "base.exr").string() + " --stats " + (d / "base.json").string());
+  ::setenv("GSPM_ISA", "avx9", 1);
+  const CommandRun bad = gspm(render + (d / "bad.exr").string());
+  ::unsetenv("GSPM_ISA");
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "base.json"))["isa"], "x86-64");
+  EXPECT_TRUE(nlohmann::json::parse(slurp(d / "auto.json")).contains("isa"));
+  const Image x = readImage((d / "auto.exr").string()), y = readImage((d / "base.exr").string());
+  ASSERT_EQ(x.pixels.size(), y.pixels.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < x.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, double(std::abs(x.pixels[i][c] - y.pixels[i][c])) /
+                                  (1e-3 + double(std::max(x.pixels[i][c], y.pixels[i][c]))));
+  EXPECT_LT(worst, 1e-3) << "largest relative pixel difference";
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("GSPM_ISA=avx9"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(d / "bad.exr"));
+}
+
 // The Cornell box scaled by 1e-4 and 1e6 and moved by 1e6 renders the image
 // of the original (docs/stability.md): the scene frame keeps float's
 // resolution, and nothing the photon passes choose follows the kd-tree's

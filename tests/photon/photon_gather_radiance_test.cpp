@@ -2,7 +2,7 @@
 // samples on one chart, eight at a time) against the plain per-sample sum of
 // the same lookups, its chart views in the gather context (nothing carried
 // over between points, sized by the charts a point touches), and the atlas's
-// shared charts for split quads.
+// shared charts for split quads; with each ISA's kernel.
 #include "photon/photon_gather_radiance.hpp"
 
 #include <gtest/gtest.h>
@@ -84,18 +84,23 @@ TEST(PhotonMapRadiance, BatchSumMatchesPerSampleLookups) {
   const Prepared p = cornell();
   const RadianceLookup& lookup = p.integrator->radianceLookup();
   ASSERT_FALSE(lookup.empty());
-  const PhotonMapRadiance radiance(lookup);
-  for (const char* spec : {"geodesic:145", "geodesic:2113", "poisson:685"}) {
-    const auto set = sampleSetFromSpec(spec);
-    for (const char* method : {"projection", "rays"}) {
-      const auto gather = makeGather(method, *p.t->embree, set);
-      GatherContext ctx;
-      Rng rng(0, RngDomain::Test, 0);
-      for (const GatherPoint& gp : randomSurfacePoints(p.t->scene, 60, 3)) {
-        const GatherFrame f = GatherFrame::at(gp.x, gp.n, p.t->scene.surfaceEpsilon(), gp.phi);
-        gather->gather(f, ctx);
-        expectNearPerSampleSum(radiance.irradiance(f, *set, ctx, rng), lookup, f, *set, ctx.hits,
-                               std::string(spec) + " " + method);
+  // Both kernels (gather/cpu_isa.hpp), where the CPU has them.
+  for (const Isa isa : {Isa::X86_64, Isa::X86_64_V3}) {
+    if (!cpuHas(isa)) continue;
+    const PhotonMapRadiance radiance(lookup, isa);
+    for (const char* spec : {"geodesic:145", "geodesic:2113", "poisson:685"}) {
+      const auto set = sampleSetFromSpec(spec);
+      for (const char* method : {"projection", "rays"}) {
+        const auto gather = makeGather(method, *p.t->embree, set);
+        GatherContext ctx;
+        Rng rng(0, RngDomain::Test, 0);
+        for (const GatherPoint& gp : randomSurfacePoints(p.t->scene, 60, 3)) {
+          const GatherFrame f = GatherFrame::at(gp.x, gp.n, p.t->scene.surfaceEpsilon(), gp.phi);
+          gather->gather(f, ctx);
+          expectNearPerSampleSum(
+              radiance.irradiance(f, *set, ctx, rng), lookup, f, *set, ctx.hits,
+              std::string(spec) + " " + method + " " + std::string(isaName(isa)));
+        }
       }
     }
   }
