@@ -5,38 +5,29 @@
 namespace gspm {
 
 LightSampler::LightSampler(const Scene& scene)
-    : scene_(scene), pmfByTri_(scene.triangleCount(), 0.0f) {
-  std::vector<double> weight;
-  double total = 0.0;
-  for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
-    const Material& m = scene.materialOf(t);
-    if (!m.isEmissive() || scene.triangleArea[t] <= 0.0f) continue;
-    const Color power = scene.triangleArea[t] * kPi * m.radiance;
-    totalPower_ += power;
-    emitters_.push_back(t);
-    weight.push_back(static_cast<double>(luminance(power)) + 1e-30);
-    total += weight.back();
+    : scene_(scene),
+      pick_(scene,
+            [&](uint32_t t) {
+              const Material& m = scene.materialOf(t);
+              if (!m.isEmissive() || scene.triangleArea[t] <= 0.0f) return 0.0;
+              // (+1e-30: an emitter of zero luminance stays in the list.)
+              return double(luminance(scene.triangleArea[t] * kPi * m.radiance)) + 1e-30;
+            }),
+      pmfByTri_(scene.triangleCount(), 0.0f) {
+  for (size_t k = 0; k < pick_.triangles().size(); ++k) {
+    const uint32_t t = pick_.triangle(k);
+    totalPower_ += scene.triangleArea[t] * kPi * scene.materialOf(t).radiance;
+    pmfByTri_[t] = pick_.pmf(k);
   }
-  double run = 0.0;
-  for (size_t i = 0; i < emitters_.size(); ++i) {
-    run += weight[i];
-    cdf_.push_back(static_cast<float>(run / total));
-    pmfByTri_[emitters_[i]] = static_cast<float>(weight[i] / total);
-  }
-  if (!cdf_.empty()) cdf_.back() = 1.0f;
 }
 
 LightSample LightSampler::sample(float u0, float u1, float u2) const {
   LightSample s;
-  if (emitters_.empty()) return s;
-  const size_t i = std::min<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), u0) - cdf_.begin(),
-                                    emitters_.size() - 1);
-  const uint32_t tri = emitters_[i];
-  // Uniform point on the triangle (square-root parametrisation).
-  const float su = std::sqrt(u1);
-  const float b1 = su * (1.0f - u2), b2 = su * u2;
+  if (pick_.empty()) return s;
+  const uint32_t tri = pick_.triangle(pick_.pick(u0));
+  const Barycentrics b = uniformTriangleBarycentrics(u1, u2);
   s.triangle = tri;
-  s.p = scene_.pointOn(tri, b1, b2);
+  s.p = scene_.pointOn(tri, b.b1, b.b2);
   s.n = scene_.faceNormal[tri];
   s.radiance = scene_.materialOf(tri).radiance;
   s.pmf = pmfByTri_[tri];

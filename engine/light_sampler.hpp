@@ -6,6 +6,7 @@
 
 #include "engine/math.hpp"
 #include "engine/scene.hpp"
+#include "engine/triangle_sampler.hpp"
 
 namespace gspm {
 
@@ -22,18 +23,17 @@ class LightSampler {
  public:
   explicit LightSampler(const Scene& scene);
 
-  bool empty() const { return emitters_.empty(); }
+  bool empty() const { return pick_.empty(); }
   // u0 picks the triangle, (u1, u2) a uniform point on it.
   LightSample sample(float u0, float u1, float u2) const;
   // Area pdf of sampling a point on emissive triangle `tri` (0 for non-emitters).
   float pdfArea(uint32_t tri) const;
   Color totalPower() const { return totalPower_; }
-  const std::vector<uint32_t>& emitters() const { return emitters_; }
+  const std::vector<uint32_t>& emitters() const { return pick_.triangles(); }
 
  private:
   const Scene& scene_;
-  std::vector<uint32_t> emitters_;
-  std::vector<float> cdf_;       // over emitters_, last entry 1
+  TriangleSampler<float> pick_;  // the emitters, by luminance of power
   std::vector<float> pmfByTri_;  // per scene triangle
   Color totalPower_{0.0f};
 };

@@ -35,14 +35,48 @@ struct GatherWork {
   uint64_t nodesVisited = 0, polygonsProjected = 0, samplesWritten = 0;
 };
 
-// Per-thread scratch of a hit radiance (HitRadiance::irradiance), of a type
-// gather/ does not know (photon/'s lookup keeps its per-chart views in one).
-// Held by the GatherContext, so that it lives and dies with the thread's
-// other gather state rather than in a hidden thread_local.
+// Per-thread scratch of a gather method (its buffers: the projection's
+// z-buffer and sample lists, the rays' directions and hits) and of a hit
+// radiance (HitRadiance::irradiance: photon/'s lookup keeps its per-chart
+// views in one), each of a type only its owner knows. Held by the
+// GatherContext, so that it lives and dies with the thread's other gather
+// state rather than in a hidden thread_local, and a new gather method or
+// lookup adds its own without touching this header.
+class GatherScratch {
+ public:
+  virtual ~GatherScratch() = default;
+  virtual size_t bytes() const = 0;  // heap held, for memory checks
+};
 class RadianceScratch {
  public:
   virtual ~RadianceScratch() = default;
-  virtual size_t bytes() const = 0;  // heap held, for memory checks
+  virtual size_t bytes() const = 0;
+};
+
+// A slot holding one Base-derived T, made on first use and kept for the
+// next calls; asking for a T while it holds another type replaces it.
+template <typename Base>
+class ScratchSlot {
+ public:
+  template <typename T>
+  T& get() {
+    static_assert(std::is_base_of_v<Base, T>);
+    if (type_ != typeKey<T>()) {  // a pointer compare: no dynamic_cast per gather
+      held_ = std::make_unique<T>();
+      type_ = typeKey<T>();
+    }
+    return static_cast<T&>(*held_);
+  }
+  size_t bytes() const { return held_ ? held_->bytes() : 0; }
+
+ private:
+  template <typename T>
+  static const void* typeKey() {
+    static constexpr char key = 0;  // one address per type
+    return &key;
+  }
+  std::unique_ptr<Base> held_;
+  const void* type_ = nullptr;  // typeKey of *held_
 };
 
 // Per-thread state of the gathers: the hits of the last gather plus scratch,
@@ -53,47 +87,22 @@ class GatherContext {
   GatherHits hits;
   GatherWork work;  // of the last gather (reset by every gather)
 
-  // Scratch of the gather implementations.
-  template <typename Real>
-  std::vector<Real>& depthScratch() {
-    if constexpr (sizeof(Real) == sizeof(float))
-      return depthF_;
-    else
-      return depthD_;
+  // The gather method's scratch: a T derived from GatherScratch.
+  template <typename T>
+  T& gatherScratch() {
+    return gather_.get<T>();
   }
-  std::vector<Vec3>& rayDirections() { return rayDirs_; }
-  std::vector<RayHit>& rayHits() { return rayHits_; }
-  // The projection walk's lists of samples per pending node.
-  std::vector<int32_t>& sampleLists() { return sampleLists_; }
-
-  // Scratch of the hit radiance summed over these hits: a T (derived from
-  // RadianceScratch), made on first use and kept for the next gathers;
-  // asking for a T while the slot holds another type replaces it.
+  // The hit radiance's scratch: a T derived from RadianceScratch.
   template <typename T>
   T& radianceScratch() {
-    static_assert(std::is_base_of_v<RadianceScratch, T>);
-    if (radianceType_ != typeKey<T>()) {  // a pointer compare: no dynamic_cast per gather
-      radiance_ = std::make_unique<T>();
-      radianceType_ = typeKey<T>();
-    }
-    return static_cast<T&>(*radiance_);
+    return radiance_.get<T>();
   }
-  size_t radianceScratchBytes() const { return radiance_ ? radiance_->bytes() : 0; }
+  size_t gatherScratchBytes() const { return gather_.bytes(); }
+  size_t radianceScratchBytes() const { return radiance_.bytes(); }
 
  private:
-  std::vector<float> depthF_;
-  std::vector<double> depthD_;
-  std::vector<Vec3> rayDirs_;
-  std::vector<RayHit> rayHits_;
-  std::vector<int32_t> sampleLists_;
-
-  template <typename T>
-  static const void* typeKey() {
-    static constexpr char key = 0;  // one address per type
-    return &key;
-  }
-  std::unique_ptr<RadianceScratch> radiance_;
-  const void* radianceType_ = nullptr;  // typeKey of *radiance_
+  ScratchSlot<GatherScratch> gather_;
+  ScratchSlot<RadianceScratch> radiance_;
 };
 
 class Gather {

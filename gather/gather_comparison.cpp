@@ -4,33 +4,25 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/triangle_sampler.hpp"
 #include "gather/gather.hpp"
 
 namespace gspm {
 
 std::vector<GatherPoint> randomSurfacePoints(const Scene& scene, size_t count, uint64_t seed) {
-  std::vector<uint32_t> tris;
-  std::vector<double> cdf;
-  double total = 0.0;
-  for (uint32_t i = 0; i < scene.triangleCount(); ++i) {
-    if (!scene.materialOf(i).isDiffuse() || !(scene.triangleArea[i] > 0.0f)) continue;
-    total += double(scene.triangleArea[i]);
-    tris.push_back(i);
-    cdf.push_back(total);
-  }
+  const auto surfaces = TriangleSampler<double>::byArea(
+      scene, [&](uint32_t t) { return scene.materialOf(t).isDiffuse(); });
   std::vector<GatherPoint> points;
-  if (tris.empty()) return points;
+  if (surfaces.empty()) return points;
   points.reserve(count);
   for (size_t i = 0; i < count; ++i) {
     Rng rng(seed, RngDomain::GatherPoints, i);
-    const double pick = rng.uniformDouble() * total;
-    const size_t k = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), pick) - cdf.begin()),
-                              tris.size() - 1);
+    const uint32_t tri = surfaces.triangle(surfaces.pick(rng.uniformDouble()));
     const float r1 = rng.uniform(), r2 = rng.uniform();
-    const float su = std::sqrt(r1);
+    const Barycentrics b = uniformTriangleBarycentrics(r1, r2);
     GatherPoint p;
-    p.x = scene.pointOn(tris[k], 1.0f - su, r2 * su);
-    p.n = scene.faceNormal[tris[k]];
+    p.x = scene.pointOn(tri, b.b0, b.b2);
+    p.n = scene.faceNormal[tri];
     p.phi = 2.0f * kPi * rng.uniform();
     points.push_back(p);
   }

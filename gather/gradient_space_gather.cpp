@@ -637,6 +637,22 @@ GSPM_TARGET_V3 void GradientSpaceGather<Real>::gatherV3(const GatherFrame& frame
   gatherWith(frame, ctx, Isa::X86_64_V3);
 }
 
+namespace {
+
+// A thread's buffers for the projection: the z-buffer, the coverage grid's
+// copies, permuted ids and the flat path's vertices in one array, and the
+// walk's sample lists.
+template <typename Real>
+struct ProjectionScratch final : GatherScratch {
+  std::vector<Real> buffer;
+  std::vector<int32_t> sampleLists;
+  size_t bytes() const override {
+    return buffer.capacity() * sizeof(Real) + sampleLists.capacity() * sizeof(int32_t);
+  }
+};
+
+}  // namespace
+
 #if GSPM_HAVE_V3
 namespace {
 // Sample i of the set is j = inverse[i] of the gather's order: eight at a
@@ -675,7 +691,8 @@ inline void GradientSpaceGather<Real>::gatherWith(const GatherFrame& frame, Gath
   const size_t coverageSlots = covered ? coverage_->scratchSize() : 0;
   // The flat path's vertices in the frame, at the end.
   const size_t frameSlots = hierarchy_.nodes().empty() ? 3 * (4 * polygons_.size() + kBlock) : 0;
-  std::vector<Real>& scratch = ctx.depthScratch<Real>();
+  ProjectionScratch<Real>& own = ctx.gatherScratch<ProjectionScratch<Real>>();
+  std::vector<Real>& scratch = own.buffer;
   scratch.resize(nPad + coverageSlots + idSlots + frameSlots);
   ctx.hits.triangle.resize(nPad);
   ctx.hits.height.resize(nPad);
@@ -701,7 +718,7 @@ inline void GradientSpaceGather<Real>::gatherWith(const GatherFrame& frame, Gath
   if (hierarchy_.nodes().empty()) {
     // Every polygon's vertices into the frame at once, then each projected.
     const size_t slots = 4 * polygons_.size() + kBlock;
-    std::vector<Real>& local = ctx.depthScratch<Real>();
+    std::vector<Real>& local = own.buffer;
     Real* x = local.data() + (local.size() - 3 * slots);
     Real* y = x + slots;
     Real* z = y + slots;
@@ -709,7 +726,7 @@ inline void GradientSpaceGather<Real>::gatherWith(const GatherFrame& frame, Gath
     for (size_t k = 0; k < polygons_.size(); ++k) project(k, x + 4 * k, y + 4 * k, z + 4 * k, view);
     view.work.polygonsProjected = polygons_.size();
   } else {
-    walk(view, ctx.sampleLists());
+    walk(view, own.sampleLists);
   }
   ctx.work = view.work;
   Real* depth = view.depth;

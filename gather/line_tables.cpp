@@ -334,7 +334,7 @@ void LineTables<Real>::rasterizeFamily(const Family& fam, const Edges<Real>& edg
   }
 
   // Lines in blocks of kBlock: each line's interval [lo, hi], computed
-  // across the block's lines at once (GCC/Clang vector extensions: one AVX
+  // across the block's lines at once (GCC's vector extensions: one AVX
   // register or two SSE ones for float); then either one span over the
   // block's samples (short lines) or each line's contiguous index range and
   // the depth tests of its run, kBlock samples at a time.

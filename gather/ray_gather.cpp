@@ -2,11 +2,25 @@
 
 namespace gspm {
 
+namespace {
+
+// A thread's ray directions and hits, kept between gathers.
+struct RayScratch final : GatherScratch {
+  std::vector<Vec3> directions;
+  std::vector<RayHit> hits;
+  size_t bytes() const override {
+    return directions.capacity() * sizeof(Vec3) + hits.capacity() * sizeof(RayHit);
+  }
+};
+
+}  // namespace
+
 void RayGather::gather(const GatherFrame& frame, GatherContext& ctx) const {
   const SampleSet& set = samples();
   const size_t n = set.size();
-  std::vector<Vec3>& dirs = ctx.rayDirections();
-  std::vector<RayHit>& rayHits = ctx.rayHits();
+  RayScratch& scratch = ctx.gatherScratch<RayScratch>();
+  std::vector<Vec3>& dirs = scratch.directions;
+  std::vector<RayHit>& rayHits = scratch.hits;
   dirs.resize(n);
   rayHits.resize(n);
   ctx.hits.triangle.resize(n);

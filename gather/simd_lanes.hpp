@@ -1,5 +1,6 @@
 // The one SIMD dialect of the projection gather: kBlock lanes of a scalar
-// and of a same-width integer as GCC/Clang vector extensions (one AVX
+// and of a same-width integer as GCC's vector extensions (GCC only:
+// __builtin_shuffle has no Clang counterpart of the same name; one AVX
 // register of floats in the x86-64-v3 kernels, two SSE registers in the
 // baseline ones: cpu_isa.hpp), with unaligned loads and stores through memcpy.
 #pragma once

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "engine/rng.hpp"
+#include "engine/triangle_sampler.hpp"
 
 namespace gspm {
 
@@ -52,7 +53,9 @@ RadianceLookup::GatherView RadianceLookup::viewFrom(uint32_t triangle, const Vec
   if (t.resolution == 0) return g;
   const float fr = static_cast<float>(t.resolution);
   const Vec3 d = origin - t.origin;
-  // The same mapping as irradianceAt: x = b1 res - 1/2 with b1 = dot(y - v0, dual1).
+  // Texel coordinate x = b1 res with b1 = dot(y - v0, dual1), read at the
+  // texel floor(x) (texel k covers [k, k + 1)); irradianceAt's bilinear read
+  // has x = b1 res - 1/2, the texels' centres at k + 1/2 of this x.
   g.cx = fr * glm::dot(d, t.dual1);
   g.ax = fr * glm::dot(frame.t, t.dual1);
   g.bx = fr * glm::dot(frame.b, t.dual1);
@@ -207,15 +210,8 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
                                const RadianceLookup& lookup, const EstimateParams& params,
                                int samples, uint64_t seed, int referenceK) {
   LookupError err;
-  std::vector<uint32_t> diffuse;
-  std::vector<double> cdf;
-  double area = 0.0;
-  for (uint32_t t = 0; t < scene.triangleCount(); ++t) {
-    if (!scene.materialOf(t).isDiffuse() || scene.triangleArea[t] <= 0.0f) continue;
-    area += double(scene.triangleArea[t]);
-    diffuse.push_back(t);
-    cdf.push_back(area);
-  }
+  const auto diffuse = TriangleSampler<double>::byArea(
+      scene, [&](uint32_t t) { return scene.materialOf(t).isDiffuse(); });
   if (diffuse.empty() || samples <= 0) return err;
   struct Query {
     uint32_t tri;
@@ -224,12 +220,10 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
   std::vector<Query> queries;
   Rng rng(seed, RngDomain::Test, 0);
   for (int i = 0; i < samples; ++i) {
-    const double u = rng.uniformDouble() * area;
-    const size_t idx = std::min(size_t(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()),
-                                diffuse.size() - 1);
-    const uint32_t t = diffuse[idx];
-    const float su = std::sqrt(rng.uniform()), u2 = rng.uniform();
-    const Vec3 p = scene.pointOn(t, su * (1.0f - u2), su * u2);
+    const uint32_t t = diffuse.triangle(diffuse.pick(rng.uniformDouble()));
+    const float u1 = rng.uniform(), u2 = rng.uniform();
+    const Barycentrics b = uniformTriangleBarycentrics(u1, u2);
+    const Vec3 p = scene.pointOn(t, b.b1, b.b2);
     const Vec3 n = scene.faceNormal[t];
     const bool back =
         luminance(lookup.irradiance(t, p, -n)) > luminance(lookup.irradiance(t, p, n));
