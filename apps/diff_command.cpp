@@ -12,6 +12,7 @@
 #include "engine/scene_loader.hpp"
 #include "verify/difference_image.hpp"
 #include "verify/emitter_mask.hpp"
+#include "verify/image_inputs.hpp"
 #include "verify/image_metrics.hpp"
 
 namespace gspm::app {
@@ -24,17 +25,6 @@ struct DiffArgs {
   double scaleMax = 0.0;
   double decades = 4.0;
 };
-
-// readImage's failures are the user's file, not gspm's: exit code 2.
-Image readInput(const std::string& path) {
-  try {
-    return readImage(path);
-  } catch (const std::runtime_error& e) {
-    std::string why = e.what();
-    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // named once, in front
-    throw InputError(path, "", why);
-  }
-}
 
 std::string where(const ErrorMetrics& m) {
   return "(" + std::to_string(m.maxErrorX) + ", " + std::to_string(m.maxErrorY) + ")";
@@ -76,8 +66,8 @@ int runDiff(const DiffArgs& a) {
     checkOutputDirectory(a.pngPath, "-o");
   }
   if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
-  const Image image = readInput(a.image);
-  const Image reference = readInput(a.reference);
+  const Image image = readInputImage(a.image);
+  const Image reference = readInputImage(a.reference);
   const ImageNames names{a.image, a.reference};
   checkComparable(image, reference, names);
 

@@ -30,6 +30,7 @@
 #include "gather/sample_set_factory.hpp"
 #include "verify/difference_image.hpp"
 #include "verify/emitter_mask.hpp"
+#include "verify/image_inputs.hpp"
 #include "verify/image_metrics.hpp"
 #include "verify/reference_cache.hpp"
 #include "verify/sweep_report.hpp"
@@ -150,22 +151,6 @@ Plan makePlan(const SweepArgs& a, const Scene& scene) {
   if (!a.resolution.empty()) sizeFlags.resolution = a.resolution;
   std::tie(p.width, p.height) = imageSize(scene, sizeFlags);
   return p;
-}
-
-Image readReference(const std::string& path, int width, int height) {
-  Image ref;
-  try {
-    ref = readImage(path);
-  } catch (const std::exception& e) {
-    throw InputError("--reference", "", e.what());
-  }
-  if (ref.width != width || ref.height != height)
-    throw InputError("--reference", "",
-                     path + " is " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
-                         ", the sweep renders " + std::to_string(width) + "x" +
-                         std::to_string(height) + " (--resolution)");
-  checkFinite(ref, path);
-  return ref;
 }
 
 // What stays the same for every run of the sweep.
@@ -446,7 +431,9 @@ int runSweep(const SweepArgs& a) {
       std::fprintf(stderr, "gspm: reference %s (%s, %.1f s)\n", referencePath.c_str(),
                    cached.cached ? "from the cache" : "rendered", cached.seconds);
   } else {
-    reference = readReference(a.reference, plan.width, plan.height);
+    reference = readReferenceImage(a.reference, "--reference", plan.width, plan.height,
+                                   "the sweep renders " + std::to_string(plan.width) + "x" +
+                                       std::to_string(plan.height) + " (--resolution)");
   }
 
   fs::create_directories(dir / "runs");

@@ -8,6 +8,7 @@ add_library(gspm_verify
   difference_image.cpp
   emitter_mask.cpp
   gather_bench.cpp
+  image_inputs.cpp
   image_metrics.cpp
   paper_tables.cpp
   reference_cache.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -53,6 +54,18 @@ std::string html(const std::string& s) {
     }
   }
   return o;
+}
+
+// A cell of a page table: its HTML (already escaped), left-aligned for text.
+struct HtmlCell {
+  std::string html;
+  bool left = false;
+};
+
+std::string htmlCells(const std::vector<HtmlCell>& cells) {
+  std::string row;
+  for (const HtmlCell& c : cells) row += (c.left ? "<td class=\"l\">" : "<td>") + c.html + "</td>";
+  return row;
 }
 
 std::string describe(const SweepPoint& p, const std::string& metric) {
@@ -202,39 +215,69 @@ const std::vector<std::string>& sweepCsvColumns() {
   return columns;
 }
 
+namespace {
+
+// One CSV row: its cells by column name; a column not named is empty.
+using CsvCells = std::map<std::string, std::string>;
+
+std::string csvLine(const CsvCells& cells) {
+  std::string line;
+  const auto& columns = sweepCsvColumns();
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (i) line += ",";
+    const auto it = cells.find(columns[i]);
+    if (it != cells.end()) line += csvField(it->second);
+  }
+  return line + "\n";
+}
+
+// The columns of a row that say what was rendered: kind, id and the setting.
+CsvCells settingCells(const std::string& kind, const std::string& id, const SweepSetting& st) {
+  CsvCells c = {
+      {"kind", kind}, {"id", id}, {"integrator", st.integrator}, {"spp", std::to_string(st.spp)}};
+  if (st.integrator == "photon") {
+    c["photons"] = std::to_string(st.photons);
+    c["samples"] = st.samples;
+    c["gather"] = st.gather;
+  }
+  return c;
+}
+
+}  // namespace
+
 std::string sweepCsv(const SweepReport& r) {
   std::ostringstream s;
   const auto& cols = sweepCsvColumns();
   for (size_t i = 0; i < cols.size(); ++i) s << (i ? "," : "") << cols[i];
   s << "\n";
-  const auto settingFields = [](const SweepSetting& st) {
-    const bool photon = st.integrator == "photon";
-    return st.integrator + "," + (photon ? std::to_string(st.photons) : "") + "," +
-           csvField(photon ? st.samples : "") + "," + (photon ? st.gather : "") + "," +
-           std::to_string(st.spp);
-  };
   for (const SweepRun& run : r.runs) {
-    s << "run," << csvField(run.id()) << "," << settingFields(run.setting) << "," << run.seed
-      << ",1," << (run.ok ? "1" : "0") << "," << csvField(run.error) << ",";
+    CsvCells c = settingCells("run", run.id(), run.setting);
     const StageSeconds& t = run.seconds;
-    s << number(t.photonTrace) << "," << number(t.kdBuild) << "," << number(t.precompute) << ","
-      << number(t.render) << "," << number(t.gatherCpu) << "," << number(t.total);
-    for (size_t i = 0; i < sweepMetricNames().size(); ++i)
-      s << "," << (run.ok ? number(metricValue(run.metrics, sweepMetricNames()[i])) : "");
-    s << ",,,\n";
+    c.insert({{"seed", std::to_string(run.seed)},
+              {"runs", "1"},
+              {"ok", run.ok ? "1" : "0"},
+              {"error_message", run.error},
+              {"photon_trace_s", number(t.photonTrace)},
+              {"kd_build_s", number(t.kdBuild)},
+              {"precompute_s", number(t.precompute)},
+              {"render_s", number(t.render)},
+              {"gather_cpu_s", number(t.gatherCpu)},
+              {"total_s", number(t.total)}});
+    if (run.ok)
+      for (const std::string& m : sweepMetricNames()) c[m] = number(metricValue(run.metrics, m));
+    s << csvLine(c);
   }
   for (const SweepAggregate& a : r.aggregates) {
-    s << "aggregate," << csvField(a.setting.id()) << "," << settingFields(a.setting) << ",,"
-      << a.runs << ",1,,,,,,," << number(a.meanTotal);
+    CsvCells c = settingCells("aggregate", a.setting.id(), a.setting);
+    c.insert({{"runs", std::to_string(a.runs)}, {"ok", "1"}, {"total_s", number(a.meanTotal)}});
     // The chosen metric's mean in its own column; the others stay empty.
-    for (const std::string& m : sweepMetricNames())
-      s << "," << (m == r.metric ? number(a.meanMetric) : "");
-    if (a.split)
-      s << "," << number(a.split->bias2) << "," << number(a.split->variance) << ","
-        << number(a.split->meanMse);
-    else
-      s << ",,,";
-    s << "\n";
+    c[r.metric] = number(a.meanMetric);
+    if (a.split) {
+      c["bias2"] = number(a.split->bias2);
+      c["variance"] = number(a.split->variance);
+      c["mean_mse"] = number(a.split->meanMse);
+    }
+    s << csvLine(c);
   }
   return s.str();
 }
@@ -399,32 +442,34 @@ std::string sweepHtml(const SweepReport& r, const std::string& plotPng) {
   h << "</tr></thead><tbody>\n";
   for (const SweepRun& run : r.runs) {
     const bool photon = run.setting.integrator == "photon";
-    h << "<tr class=\""
-      << (!run.ok                ? "failed"
-          : onFront(run.setting) ? "front"
-                                 : "")
-      << "\">"
-      << "<td class=\"l\"><a href=\"#" << html(run.id()) << "\">" << html(run.id()) << "</a></td>"
-      << "<td class=\"l\">" << html(run.setting.curve()) << "</td><td>"
-      << (photon ? std::to_string(run.setting.photons) : "") << "</td><td>" << run.setting.spp
-      << "</td><td>" << run.seed << "</td>";
+    const std::string id = html(run.id());
+    std::vector<HtmlCell> cells = {{"<a href=\"#" + id + "\">" + id + "</a>", true},
+                                   {html(run.setting.curve()), true},
+                                   {photon ? std::to_string(run.setting.photons) : ""},
+                                   {std::to_string(run.setting.spp)},
+                                   {std::to_string(run.seed)}};
     const StageSeconds& t = run.seconds;
     for (double v : {t.photonTrace, t.kdBuild, t.precompute, t.render, t.total})
-      h << "<td>" << number(v) << "</td>";
+      cells.push_back({number(v)});
     for (const char* m : {"rmse", "masked_rmse", "rel_mse", "masked_rel_mse", "mae"})
-      h << "<td>" << (run.ok ? number(metricValue(run.metrics, m)) : "") << "</td>";
-    h << "<td class=\"l\">" << html(run.error) << "</td></tr>\n";
+      cells.push_back({run.ok ? number(metricValue(run.metrics, m)) : ""});
+    cells.push_back({html(run.error), true});
+    const char* cls = !run.ok ? "failed" : onFront(run.setting) ? "front" : "";
+    h << "<tr class=\"" << cls << "\">" << htmlCells(cells) << "</tr>\n";
   }
   h << "</tbody></table>\n";
   if (!r.aggregates.empty()) {
     h << "<h2>Over seeds</h2>\n<table><tr><th>setting</th><th>runs</th><th>mean total s</th>"
       << "<th>mean " << html(r.metric) << "</th><th>bias&sup2;</th><th>variance</th></tr>\n";
-    for (const SweepAggregate& a : r.aggregates) {
-      h << "<tr><td class=\"l\">" << html(a.setting.id()) << "</td><td>" << a.runs << "</td><td>"
-        << number(a.meanTotal) << "</td><td>" << number(a.meanMetric) << "</td><td>"
-        << (a.split ? number(a.split->bias2) : "") << "</td><td>"
-        << (a.split ? number(a.split->variance) : "") << "</td></tr>\n";
-    }
+    for (const SweepAggregate& a : r.aggregates)
+      h << "<tr>"
+        << htmlCells({{html(a.setting.id()), true},
+                      {std::to_string(a.runs)},
+                      {number(a.meanTotal)},
+                      {number(a.meanMetric)},
+                      {a.split ? number(a.split->bias2) : ""},
+                      {a.split ? number(a.split->variance) : ""}})
+        << "</tr>\n";
     h << "</table>\n";
   }
   h << "<h2>Images: run, reference, difference</h2>\n";

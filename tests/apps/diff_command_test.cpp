@@ -3,7 +3,6 @@
 // difference PNG; bad input is one line naming the file, exit code 2 and no
 // output file. Also render --reference, which scores through the same code.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +12,7 @@
 
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace gspm {
 namespace {
@@ -25,28 +25,17 @@ using test::slurp;
 constexpr auto& gspm = test::runGspm;
 
 // Inputs go in in/, outputs in out/, so "no output" is "out/ is empty".
-class DiffCommand : public ::testing::Test {
+class DiffCommand : public test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("gspm-diff-" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-             std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "in");
-    fs::create_directories(root_ / "out");
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  DiffCommand() : ScratchFolderTest("gspm-diff-", {"in"}) {}
   std::string in(const std::string& name) const { return (root_ / "in" / name).string(); }
-  std::string out(const std::string& name) const { return (root_ / "out" / name).string(); }
-  bool noOutput() const { return fs::is_empty(root_ / "out"); }
+  bool noOutput() const { return outIsEmpty(); }
   std::string writeConstant(const std::string& name, int w, int h, float v) {
     Image img(w, h);
     for (Color& c : img.pixels) c = Color(v);
     writeExr(in(name), img, {});
     return in(name);
   }
-  fs::path root_;
 };
 
 TEST_F(DiffCommand, ConstantOffsetInTableAndJson) {

@@ -4,7 +4,6 @@
 // the image is the path tracer's render; --help explains every flag. GSPM_CACHE_DIR points at a
 // scratch folder.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace gspm {
 namespace {
@@ -24,27 +24,21 @@ using test::slurp;
 constexpr auto& gspm = test::runGspm;
 
 // A scratch folder with out/ and cache/, the gspm runs' GSPM_CACHE_DIR.
-class ReferenceCommand : public ::testing::Test {
+class ReferenceCommand : public test::ScratchFolderTest {
  protected:
+  ReferenceCommand() : ScratchFolderTest("gspm-reference-cli-") {}
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            ("gspm-reference-cli-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "out");
+    ScratchFolderTest::SetUp();
     ::setenv("GSPM_CACHE_DIR", cache().c_str(), 1);
   }
   void TearDown() override {
     ::unsetenv("GSPM_CACHE_DIR");
-    fs::remove_all(root_);
+    ScratchFolderTest::TearDown();
   }
-  std::string out(const std::string& name) const { return (root_ / "out" / name).string(); }
   std::string cache() const { return (root_ / "cache").string(); }
   bool nothingWritten() const {
-    return fs::is_empty(root_ / "out") && (!fs::exists(cache()) || fs::is_empty(cache()));
+    return outIsEmpty() && (!fs::exists(cache()) || fs::is_empty(cache()));
   }
-
-  fs::path root_;
 };
 
 TEST_F(ReferenceCommand, BadInputIsOneLineNamingItExitTwoNothingWritten) {
