@@ -4,23 +4,17 @@
     /usr/bin/python3 verify/plot_sweep.py DIR/sweep.json DIR/error-vs-time
 
 writes DIR/error-vs-time.png and .svg: one curve per gather method x sample
-count (the photon count labelled on its points), the path tracer as its own
-curve, and the Pareto front over every point. gspm sweep runs it after the
-runs; it can be run again by hand on a sweep.json. Exit code 3: no matplotlib
-(Debian: apt-get install python3-matplotlib; the pyenv python3 has none).
+count (x spp when the photon runs have several; the photon count labelled on
+its points), the path tracer as its own curve, and the Pareto front over
+every point. gspm sweep runs it after the runs; it can be run again by hand
+on a sweep.json. Exit code 3: no matplotlib (plot_output.py).
 """
 import json
-import os
 import sys
 
-try:
-    import matplotlib
+from plot_output import pyplot, save
 
-    matplotlib.use("Agg")  # files only: no display on a server or in CI
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.stderr.write("plot_sweep: matplotlib is missing (apt-get install python3-matplotlib)\n")
-    sys.exit(3)
+plt = pyplot("plot_sweep")
 
 
 def short_count(n):
@@ -74,8 +68,16 @@ def main():
     colours = {s: plt.cm.viridis(i / max(1, len(sample_sets) - 1) * 0.85)
                for i, s in enumerate(sample_sets)}
     markers = {"projection": "o", "rays": "s"}
-    for curve in photon_curves + ["path tracer"]:
-        pts = sorted((p for p in points if p[0] == curve), key=lambda p: (p[1] or 0, p[2]))
+    # Several spp: one curve per spp too (a curve through 1, 4 and 16 spp
+    # would zigzag), the marker then telling the spp apart.
+    photon_spp = sorted({p[2] for p in points if p[0] != "path tracer"})
+    spp_markers = dict(zip(photon_spp, "v^osDph*"))
+    curves = [(c, None) for c in photon_curves]
+    if len(photon_spp) > 1:
+        curves = [(c, k) for c in photon_curves for k in photon_spp]
+    for curve, spp in curves + [("path tracer", None)]:
+        pts = sorted((p for p in points if p[0] == curve and spp in (None, p[2])),
+                     key=lambda p: (p[1] or 0, p[2]))
         if not pts:
             continue
         xs = [p[3] for p in pts]
@@ -87,8 +89,10 @@ def main():
                             xytext=(4, -11), fontsize=7, color="k")
             continue
         gather, samples = curve.split()[0], curve.split()[-1]
-        ax.plot(xs, ys, "-" if gather == "projection" else ":", marker=markers.get(gather, "d"),
-                ms=5, lw=1.2, color=colours[samples], label=curve)
+        marker = markers.get(gather, "d") if spp is None else spp_markers[spp]
+        label = curve if spp is None else "%s, %d spp" % (curve, spp)
+        ax.plot(xs, ys, "-" if gather == "projection" else ":", marker=marker, ms=5, lw=1.2,
+                color=colours[samples], label=label)
         for p in pts:
             ax.annotate(short_count(p[1]), (p[3], p[4]), textcoords="offset points",
                         xytext=(3, 3), fontsize=6, color=colours[samples])
@@ -123,11 +127,7 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="best", ncol=2)
     fig.tight_layout()
-    # Atomic, as every gspm output: a temporary beside the file, then a rename.
-    for ext in ("png", "svg"):
-        tmp = "%s.tmp-%d.%s" % (sys.argv[2], os.getpid(), ext)
-        fig.savefig(tmp, format=ext)
-        os.replace(tmp, sys.argv[2] + "." + ext)
+    save(fig, sys.argv[2])
     return 0
 
 

@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Bias^2 and variance of a `gspm sweep --seeds N` (N >= 2), against the
+photon count and against the gather's sample count.
+
+    /usr/bin/python3 verify/plot_bias_variance.py DIR/sweep.json OUT_STEM
+
+writes OUT_STEM.png and .svg: on the left, per sample set (and spp), the
+squared bias and the variance of one run against photons; on the right the
+same against the sample count, per photon count. Squared bias is the
+sweep's bias2 less variance / N: bias2 is the error of the mean of N runs,
+which still holds that much noise. The path tracer's squared bias (it has
+none of its own) is the reference's noise, the floor under every bias: a
+grey band. Run by hand after a sweep; exit code 3: no matplotlib.
+"""
+import json
+import sys
+
+from plot_output import pyplot, save
+
+plt = pyplot("plot_bias_variance")
+
+
+def split_of(a):
+    """(squared bias, variance) of one run of an aggregate's setting."""
+    bv = a["bias_variance"]
+    return bv["bias2"] - bv["variance"] / bv["runs"], bv["variance"]
+
+
+def sample_count(samples):
+    digits = "".join(ch for ch in samples.split(":")[-1] if ch.isdigit())
+    return int(digits) if digits else 0
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.stderr.write("usage: plot_bias_variance.py SWEEP.json OUT_STEM\n")
+        return 2
+    with open(sys.argv[1]) as f:
+        sweep = json.load(f)
+    rows = [a for a in sweep.get("aggregates", []) if "bias_variance" in a]
+    if not rows:
+        sys.stderr.write("plot_bias_variance: no bias_variance in %s (run the sweep with "
+                         "--seeds 2 or more)\n" % sys.argv[1])
+        return 2
+    photon = [a for a in rows if a["setting"]["integrator"] == "photon"]
+    path = [a for a in rows if a["setting"]["integrator"] == "path"]
+    spps = sorted({a["setting"]["spp"] for a in photon})
+    sample_sets = sorted({a["setting"]["samples"] for a in photon}, key=sample_count)
+    photon_counts = sorted({a["setting"]["photons"] for a in photon})
+    gathers = sorted({a["setting"]["gather"] for a in photon})
+    colours = {s: plt.cm.viridis(i / max(1, len(sample_sets) - 1) * 0.85)
+               for i, s in enumerate(sample_sets)}
+    photon_colours = {n: plt.cm.plasma(i / max(1, len(photon_counts) - 1) * 0.85)
+                      for i, n in enumerate(photon_counts)}
+    spp_markers = dict(zip(spps, "v^osD"))
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5), dpi=100, sharey=True)
+    floor = [split_of(a)[0] for a in path]
+    values = []
+
+    def draw(ax, pts, x_of, colour, marker, label):
+        pts = sorted(pts, key=x_of)
+        xs = [x_of(a) for a in pts]
+        bias2 = [split_of(a)[0] for a in pts]
+        var = [split_of(a)[1] for a in pts]
+        values.extend(var + [b for b in bias2 if b > 0])
+        ax.plot(xs, var, "--", marker=marker, color=colour, ms=5, lw=1.2)
+        # A squared bias below zero is noise around a bias too small to see.
+        ax.plot([x for x, b in zip(xs, bias2) if b > 0], [b for b in bias2 if b > 0], "-",
+                marker=marker, color=colour, ms=5, lw=1.8, label=label)
+
+    for gather in gathers:
+        for spp in spps:
+            marker = spp_markers[spp]
+            for s in sample_sets:
+                pts = [a for a in photon if a["setting"]["samples"] == s and
+                       a["setting"]["spp"] == spp and a["setting"]["gather"] == gather]
+                if len(pts) > 1:
+                    draw(left, pts, lambda a: a["setting"]["photons"], colours[s], marker,
+                         "%s %s, %d spp" % (gather, s, spp))
+            for n in photon_counts:
+                pts = [a for a in photon if a["setting"]["photons"] == n and
+                       a["setting"]["spp"] == spp and a["setting"]["gather"] == gather]
+                if len(pts) > 1:
+                    draw(right, pts, lambda a: sample_count(a["setting"]["samples"]),
+                         photon_colours[n], marker, "%s %g photons, %d spp" % (gather, n, spp))
+    for ax in (left, right):
+        if floor and max(floor) > 0:
+            ax.axhspan(max(min(floor), 1e-12), max(floor), color="grey", alpha=0.25,
+                       label="reference noise (path tracer's bias$^2$)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    if values:
+        left.set_ylim(min(values + [f for f in floor if f > 0]) / 2, max(values) * 2)
+    unit = "relative" if "rel_mse" in sweep["metric"] else "linear radiance$^2$"
+    masked = "without the pixels that see a light" if sweep["metric"].startswith(
+        "masked_") else "whole image"
+    left.set_ylabel("squared error per pixel and channel [%s], %s" % (unit, masked))
+    left.set_xlabel("photons in the global map")
+    right.set_xlabel("gather samples per point")
+    w, h = sweep["resolution"]
+    n = rows[0]["bias_variance"]["runs"]
+    fig.suptitle("%s, %dx%d, %d seeds: squared bias (solid) and variance of one run (dashed)"
+                 % (sweep["scene"], w, h, n))
+    fig.tight_layout()
+    save(fig, sys.argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
