@@ -3,12 +3,15 @@
 // the files and their rows; --resume renders nothing it already has; a run
 // that fails is a row with its error and the sweep goes on; the same seed
 // gives the same image; bad flags are one line, exit 2, nothing written;
-// without matplotlib the rest is still written; the page in headless Chromium.
+// without matplotlib the rest is still written; the page in headless Chromium
+// shows the plot and the table.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "engine/image_io.hpp"
@@ -299,8 +302,38 @@ TEST(SweepFlags, BadFlagsAreOneLineExit2AndNothingWritten) {
   EXPECT_FALSE(fs::exists(d));
 }
 
+// Where `part` stands, pixel for pixel, in `whole`; nullopt when nowhere.
+std::optional<std::pair<int, int>> findPicture(const Image& whole, const Image& part) {
+  const int row = part.height / 2;  // the search row; a match is then checked whole
+  const auto sameRow = [&](int x, int y, int partRow) {
+    for (int i = 0; i < part.width; ++i)
+      if (!(whole.at(x + i, y) == part.at(i, partRow))) return false;
+    return true;
+  };
+  for (int y = row; y + part.height - row <= whole.height; ++y)
+    for (int x = 0; x + part.width <= whole.width; ++x) {
+      if (!sameRow(x, y, row)) continue;
+      bool all = true;
+      for (int r = 0; r < part.height && all; ++r) all = sameRow(x, y - row + r, r);
+      if (all) return std::pair{x, y - row};
+    }
+  return std::nullopt;
+}
+
+// An 8-bit sRGB colour of the page (readImage decodes PNGs to linear) is in it.
+bool hasColour(const Image& page, int r, int g, int b) {
+  const auto srgb8 = [](float c) {
+    const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+    return int(std::lround(s * 255.0f));
+  };
+  for (const Color& c : page.pixels)
+    if (srgb8(c.r) == r && srgb8(c.g) == g && srgb8(c.b) == b) return true;
+  return false;
+}
+
 // The page in headless Chromium: it loads the local files (no network) and
-// draws; the screenshot is kept beside the sweep for a look.
+// shows the plot, the PNG pixel for pixel, and the table: its header's grey
+// and the Pareto front's green rows. The screenshot is kept beside the sweep.
 TEST_F(SweepCommand, PageRendersInHeadlessChromium) {
   ASSERT_EQ(first_.exitCode, 0) << first_.err;
   if (std::system("command -v chromium >/dev/null 2>&1") != 0)
@@ -314,10 +347,13 @@ TEST_F(SweepCommand, PageRendersInHeadlessChromium) {
   ASSERT_TRUE(fs::exists(shot));
   const Image page = readImage(shot.string());
   EXPECT_EQ(page.width, 1400);
-  // Not a blank page: some pixels differ from the first.
-  size_t differing = 0;
-  for (const Color& c : page.pixels) differing += !(c == page.pixels[0]);
-  EXPECT_GT(differing, page.pixels.size() / 100);
+  EXPECT_TRUE(hasColour(page, 0xee, 0xee, 0xee)) << "the table's header (th background #eee)";
+  EXPECT_TRUE(hasColour(page, 0xdd, 0xff, 0xdd)) << "a Pareto-front row (tr.front #dfd)";
+  if (hasMatplotlib()) {
+    const Image plot = readImage((fs::path(dir_) / "error-vs-time.png").string());
+    ASSERT_LT(plot.width, page.width) << "shown at its own size, not scaled";
+    EXPECT_TRUE(findPicture(page, plot)) << "the plot is on the page: " << shot;
+  }
 }
 
 }  // namespace
