@@ -223,11 +223,16 @@ using CsvCells = std::map<std::string, std::string>;
 std::string csvLine(const CsvCells& cells) {
   std::string line;
   const auto& columns = sweepCsvColumns();
+  size_t written = 0;
   for (size_t i = 0; i < columns.size(); ++i) {
     if (i) line += ",";
     const auto it = cells.find(columns[i]);
-    if (it != cells.end()) line += csvField(it->second);
+    if (it == cells.end()) continue;
+    line += csvField(it->second);
+    ++written;
   }
+  // A misspelt name would otherwise leave its column silently empty.
+  if (written != cells.size()) throw std::logic_error("sweep.csv: a cell names no column");
   return line + "\n";
 }
 
