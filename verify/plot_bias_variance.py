@@ -10,7 +10,7 @@ same against the sample count, per photon count. Squared bias is the
 sweep's bias2 less variance / N: bias2 is the error of the mean of N runs,
 which still holds that much noise. The path tracer's squared bias (it has
 none of its own) is the reference's noise, the floor under every bias: a
-grey band. Run by hand after a sweep; exit code 3: no matplotlib.
+grey line, from its run with the most spp. Run by hand after a sweep; exit code 3: no matplotlib.
 """
 import json
 import sys
@@ -55,7 +55,6 @@ def main():
     spp_markers = dict(zip(spps, "v^osD"))
 
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5), dpi=100, sharey=True)
-    floor = [split_of(a)[0] for a in path]
     values = []
 
     def draw(ax, pts, x_of, colour, marker, label):
@@ -84,26 +83,34 @@ def main():
                 if len(pts) > 1:
                     draw(right, pts, lambda a: sample_count(a["setting"]["samples"]),
                          photon_colours[n], marker, "%s %g photons, %d spp" % (gather, n, spp))
+    # The path tracer with the most spp: the least noisy estimate of the floor.
+    best_path = max(path, key=lambda a: a["setting"]["spp"]) if path else None
+    floor = split_of(best_path)[0] if best_path else 0
     for ax in (left, right):
-        if floor and max(floor) > 0:
-            ax.axhspan(max(min(floor), 1e-12), max(floor), color="grey", alpha=0.25,
-                       label="reference noise (path tracer's bias$^2$)")
+        if floor > 0:
+            ax.axhline(floor, color="grey", ls=":", lw=2,
+                       label="reference noise: the path tracer's bias$^2$ (%d spp)"
+                       % best_path["setting"]["spp"])
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7, loc="best")
+    counts = sorted({sample_count(s) for s in sample_sets})
+    right.set_xticks(counts)
+    right.set_xticklabels([str(c) for c in counts])
+    right.minorticks_off()
     if values:
-        left.set_ylim(min(values + [f for f in floor if f > 0]) / 2, max(values) * 2)
+        left.set_ylim(min(values + ([floor] if floor > 0 else [])) / 2, max(values) * 2)
     unit = "relative" if "rel_mse" in sweep["metric"] else "linear radiance$^2$"
-    masked = "without the pixels that see a light" if sweep["metric"].startswith(
-        "masked_") else "whole image"
-    left.set_ylabel("squared error per pixel and channel [%s], %s" % (unit, masked))
+    masked = ", without the pixels that see a light" if sweep["metric"].startswith(
+        "masked_") else ""
+    left.set_ylabel("bias$^2$, variance: per pixel and channel [%s]" % unit)
     left.set_xlabel("photons in the global map")
     right.set_xlabel("gather samples per point")
     w, h = sweep["resolution"]
     n = rows[0]["bias_variance"]["runs"]
-    fig.suptitle("%s, %dx%d, %d seeds: squared bias (solid) and variance of one run (dashed)"
-                 % (sweep["scene"], w, h, n))
+    fig.suptitle("%s, %dx%d, %d seeds: squared bias (solid) and variance of one run (dashed)%s"
+                 % (sweep["scene"], w, h, n, masked))
     fig.tight_layout()
     save(fig, sys.argv[2])
     return 0

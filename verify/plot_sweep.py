@@ -120,7 +120,7 @@ def main():
     ax.set_yscale("log")
     w, h = sweep["resolution"]
     ax.set_xlabel("total time per run [s] (photon trace + kd-tree + precompute + render, "
-                  "%d threads)" % sweep["threads"])
+                  "%d thread%s)" % (sweep["threads"], "" if sweep["threads"] == 1 else "s"))
     unit = "relative" if "rel_mse" in metric else "linear radiance"
     ax.set_ylabel("%s against the reference [%s]" % (metric, unit))
     ax.set_title("%s, %dx%d: error against time (labels: photons)" % (sweep["scene"], w, h))
