@@ -12,10 +12,9 @@ which still holds that much noise. The path tracer's squared bias (it has
 none of its own) is the reference's noise, the floor under every bias: a
 grey line, from its run with the most spp. Run by hand after a sweep; exit code 3: no matplotlib.
 """
-import json
 import sys
 
-from plot_output import pyplot, save
+from plot_output import pyplot, save, sweep_and_stem
 
 plt = pyplot("plot_bias_variance")
 
@@ -32,11 +31,7 @@ def sample_count(samples):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.stderr.write("usage: plot_bias_variance.py SWEEP.json OUT_STEM\n")
-        return 2
-    with open(sys.argv[1]) as f:
-        sweep = json.load(f)
+    sweep, stem = sweep_and_stem("plot_bias_variance")
     rows = [a for a in sweep.get("aggregates", []) if "bias_variance" in a]
     if not rows:
         sys.stderr.write("plot_bias_variance: no bias_variance in %s (run the sweep with "
@@ -112,7 +107,7 @@ def main():
     fig.suptitle("%s, %dx%d, %d seeds: squared bias (solid) and variance of one run (dashed)%s"
                  % (sweep["scene"], w, h, n, masked))
     fig.tight_layout()
-    save(fig, sys.argv[2])
+    save(fig, stem)
     return 0
 
 

@@ -9,10 +9,9 @@ its points), the path tracer as its own curve, and the Pareto front over
 every point. gspm sweep runs it after the runs; it can be run again by hand
 on a sweep.json. Exit code 3: no matplotlib (plot_output.py).
 """
-import json
 import sys
 
-from plot_output import pyplot, save
+from plot_output import pyplot, save, sweep_and_stem
 
 plt = pyplot("plot_sweep")
 
@@ -48,11 +47,7 @@ def points_of(sweep):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.stderr.write("usage: plot_sweep.py SWEEP.json OUT_STEM\n")
-        return 2
-    with open(sys.argv[1]) as f:
-        sweep = json.load(f)
+    sweep, stem = sweep_and_stem("plot_sweep")
     metric = sweep["metric"]
     points = points_of(sweep)
     fig, ax = plt.subplots(figsize=(9, 6.5), dpi=100)
@@ -127,7 +122,7 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="best", ncol=2)
     fig.tight_layout()
-    save(fig, sys.argv[2])
+    save(fig, stem)
     return 0
 
 
