@@ -15,3 +15,8 @@ foreach(t gather_test culling_test irradiance_test isa_test unordered_sets_test)
   gtest_discover_tests(${t} TEST_PREFIX "x86-64/" DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600 ENVIRONMENT "GSPM_ISA=x86-64")
 endforeach()
+# No AVX outside the x86-64-v3 kernels of the gspm binary.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME Isa.NoAvxOutsideTheV3Kernels
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-isa-symbols $<TARGET_FILE:gspm>)
+endif()
