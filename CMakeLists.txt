@@ -32,6 +32,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(assimp 5 REQUIRED)           # PLY and glTF meshes (engine/assimp_mesh.cpp)
 find_package(CLI11 REQUIRED)
 
 include(cmake/Warnings.cmake)

@@ -15,11 +15,12 @@ case "$mode" in render|test|packages) ;; *) echo "usage: $0 render|test|packages
 # (/usr/bin/iconvert, oiiotool, ...) exist, and libopenimageio-dev does not
 # depend on it. .ci/check-packages catches the next such miss.
 # fonts-dejavu-core: the numbers on gspm diff's colour bar (OIIO's render_text).
+# libassimp-dev: PLY and glTF 2.0 meshes (docs/scene-format.md says why Assimp).
 # python3-matplotlib: gspm sweep's plot (verify/plot_sweep.py, run with /usr/bin/python3
 # at run time; .ci/check-packages sees only what the build reads, so it cannot check this).
 packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
-          openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
-          libgtest-dev libbenchmark-dev fonts-dejavu-core python3-matplotlib)
+          openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libassimp-dev
+          libcli11-dev libgtest-dev libbenchmark-dev fonts-dejavu-core python3-matplotlib)
 if [ "$mode" = packages ]; then
   printf '%s\n' "${packages[@]}"
   exit 0

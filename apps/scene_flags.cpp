@@ -86,6 +86,9 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   SceneChecks checks;
   checks.samples = checkSampleSetSpec;
   Scene scene = loadScene(path, checks);
+  // Like the no-light warning: printed even with --quiet, since it is about the input.
+  for (const std::string& w : scene.loadWarnings)
+    std::fprintf(stderr, "gspm: warning: %s\n", w.c_str());
   if (f.samples) {
     try {
       checkSampleSetSpec(*f.samples);

@@ -8,5 +8,6 @@ function(gspm_benchmark name)
   target_compile_definitions(${name} PRIVATE GSPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
+add_subdirectory(engine)
 add_subdirectory(photon)
 add_subdirectory(gather)

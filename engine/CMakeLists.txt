@@ -1,23 +1,28 @@
 # engine: scene, Embree adapter, camera, film, materials, lights, the render
 # loop and the reference path tracer. Knows nothing of photons or gathers.
 add_library(gspm_engine
+  assimp_mesh.cpp
   bsdf.cpp
   camera.cpp
   direct_light.cpp
   embree_scene.cpp
+  gltf_loader.cpp
   image_io.cpp
   json_reader.cpp
   light_sampler.cpp
+  mesh_file.cpp
   mesh_loader.cpp
   path_tracer.cpp
+  ply_loader.cpp
   progress.cpp
   renderer.cpp
   scene.cpp
   scene_loader.cpp
   setting_ranges.cpp
   stats.cpp
+  texture.cpp
 )
 target_include_directories(gspm_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gspm_engine
   PUBLIC glm::glm nlohmann_json::nlohmann_json TBB::tbb
-  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader gspm_options)
+  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader assimp::assimp gspm_options)

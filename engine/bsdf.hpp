@@ -16,9 +16,10 @@ struct BsdfSample {
   bool valid = false;
 };
 
-// Diffuse BRDF value (albedo / pi) for diffuse-like materials, 0 otherwise.
-inline Color diffuseBrdf(const Material& m) {
-  return m.isDiffuse() ? m.albedo * kInvPi : Color(0.0f);
+// Diffuse BRDF value (albedo / pi, the texture's at the point) for
+// diffuse-like materials, 0 otherwise.
+inline Color diffuseBrdf(const SurfaceHit& s) {
+  return s.material->isDiffuse() ? s.reflectance() * kInvPi : Color(0.0f);
 }
 
 BsdfSample sampleBsdf(const SurfaceHit& s, Rng& rng);

@@ -20,16 +20,18 @@ Color directLight(const EmbreeScene& embree, const LightSampler& lights, const S
   if (dist2 <= 0.0f) return Color(0.0f);
   const float dist = std::sqrt(dist2);
   const Vec3 wi = toLight / dist;
-  const float cosSurface = glm::dot(s.n, wi);
+  // The cosine is the shading normal's, but light from behind the geometric
+  // surface is none, whatever the shading normal says (no leaks).
+  const float cosSurface = glm::dot(s.shadingNormal(), wi);
   const float cosLight = -glm::dot(ls.n, wi);  // front face only
-  if (cosSurface <= 0.0f || cosLight <= 0.0f) return Color(0.0f);
+  if (glm::dot(s.n, wi) <= 0.0f || cosSurface <= 0.0f || cosLight <= 0.0f) return Color(0.0f);
   // Stop short of the light's plane by the surface offset too: far from the
   // origin 1e-4 * dist is less than float's spacing and would hit the light.
   Ray shadow{origin, wi, 0.0f, std::min(dist * (1.0f - 1e-4f), dist - eps)};
   if (shadow.tfar <= 0.0f) return Color(0.0f);
   if (embree.occluded(shadow)) return Color(0.0f);
   const float geometry = cosSurface * cosLight / dist2;
-  return diffuseBrdf(*s.material) * ls.radiance * (geometry / ls.pdfArea);
+  return diffuseBrdf(s) * ls.radiance * (geometry / ls.pdfArea);
 }
 
 }  // namespace gspm

@@ -16,9 +16,11 @@ class InputError : public std::runtime_error {
       : std::runtime_error(format(file, jsonPath, message, line)),
         file_(std::move(file)),
         jsonPath_(std::move(jsonPath)),
+        message_(std::move(message)),
         line_(line) {}
 
   const std::string& file() const { return file_; }
+  const std::string& message() const { return message_; }  // what is wrong, without the place
   const std::string& jsonPath() const { return jsonPath_; }
   int line() const { return line_; }
 
@@ -32,7 +34,7 @@ class InputError : public std::runtime_error {
     s << ": " << message;
     return s.str();
   }
-  std::string file_, jsonPath_;
+  std::string file_, jsonPath_, message_;
   int line_;
 };
 

@@ -74,26 +74,37 @@ void checkObjLines(const std::string& text, const std::string& objPath,
                    const std::string& context) {
   std::istringstream in(text);
   std::string line;
-  int lineNo = 0, vertex = 0, face = 0;
+  int lineNo = 0, vertex = 0, normal = 0, uv = 0, face = 0;
   while (std::getline(in, line)) {
     ++lineNo;
     const char* p = line.c_str() + std::strspn(line.c_str(), " \t");
     const bool isVertex = p[0] == 'v' && (p[1] == ' ' || p[1] == '\t');
+    const bool isNormal = p[0] == 'v' && p[1] == 'n' && (p[2] == ' ' || p[2] == '\t');
+    const bool isUv = p[0] == 'v' && p[1] == 't' && (p[2] == ' ' || p[2] == '\t');
     const bool isFace = p[0] == 'f' && (p[1] == ' ' || p[1] == '\t');
-    if (!isVertex && !isFace) continue;
+    if (!isVertex && !isNormal && !isUv && !isFace) continue;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::vector<std::string> tokens = tokensAfterKeyword(line);
-    if (isVertex) {
-      ++vertex;
-      for (size_t k = 0; k < 3; ++k) {
-        const std::string bad =
-            k < tokens.size() ? badNumber(tokens[k], "coordinate") : "fewer than 3 coordinates";
+    // The first `need` numbers (all of them with `all`) of a v, vn or vt line.
+    const auto checkNumbers = [&](const std::string& noun, int index, size_t need, const char* unit,
+                                  bool all) {
+      for (size_t k = 0; k < (all ? std::max(need, tokens.size()) : need); ++k) {
+        const std::string bad = k < tokens.size()
+                                    ? badNumber(tokens[k], unit)
+                                    : "fewer than " + std::to_string(need) + " " + unit + "s";
         if (!bad.empty())
           throw InputError(
               objPath, "",
-              "vertex " + std::to_string(vertex) + " has " + bad + " (mesh of " + context + ")",
+              noun + " " + std::to_string(index) + " has " + bad + " (mesh of " + context + ")",
               lineNo);
       }
+    };
+    if (isUv) {
+      checkNumbers("texture coordinate", ++uv, 2, "coordinate", true);
+    } else if (isNormal) {
+      checkNumbers("normal", ++normal, 3, "component", false);
+    } else if (isVertex) {
+      checkNumbers("vertex", ++vertex, 3, "coordinate", false);
     } else {
       ++face;
       if (tokens.size() < 3)
@@ -172,6 +183,7 @@ Material convertMaterial(const tinyobj::material_t& m, const std::string& objPat
   Material out;
   out.name = m.name;
   out.albedo = toColor(m.diffuse);
+  out.textureScale = Color(1.0f);  // map_Kd replaces Kd
   if (!isBlack(m.emission)) {
     out.type = MaterialType::Emissive;
     out.radiance = toColor(m.emission);
@@ -255,7 +267,7 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
     throw InputError(objPath, "", warning.substr(missing, warning.find('\n', missing) - missing));
 
   TriangleMesh mesh;
-  mesh.mtlFiles = mtlReader.files;
+  mesh.extraFiles = mtlReader.files;
   const size_t vertexCount = attrib.vertices.size() / 3;
   mesh.vertices.reserve(vertexCount);
   for (size_t i = 0; i < vertexCount; ++i) {
@@ -266,8 +278,26 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
                        "vertex " + std::to_string(i + 1) + " overflows single precision");
     mesh.vertices.push_back(v);
   }
-  for (const tinyobj::material_t& m : materials)
+  const std::filesystem::path folder = std::filesystem::path(objPath).parent_path();
+  for (const tinyobj::material_t& m : materials) {
     mesh.materials.push_back(convertMaterial(m, objPath));
+    mesh.materialTextures.push_back(
+        m.diffuse_texname.empty() ? "" : (folder / m.diffuse_texname).lexically_normal().string());
+    if (!m.diffuse_texname.empty() && mesh.materials.back().isSpecular())
+      mesh.warnings.push_back("material '" + m.name + "': map_Kd ignored on a mirror or glass");
+  }
+  const size_t uvCount = attrib.texcoords.size() / 2;
+  for (size_t i = 0; i < uvCount; ++i)
+    mesh.uvs.emplace_back(attrib.texcoords[2 * i], attrib.texcoords[2 * i + 1]);
+  // A zero normal (or one too small to normalise) means none: the face normal.
+  const size_t normalCount = attrib.normals.size() / 3;
+  std::vector<bool> usableNormal(normalCount);
+  for (size_t i = 0; i < normalCount; ++i) {
+    const glm::dvec3 n(attrib.normals[3 * i], attrib.normals[3 * i + 1], attrib.normals[3 * i + 2]);
+    const double length = glm::length(n);
+    usableNormal[i] = length > 1e-20 && std::isfinite(length);
+    mesh.normals.push_back(usableNormal[i] ? glm::vec3(n / length) : glm::vec3(0.0f));
+  }
 
   for (const tinyobj::shape_t& shape : shapes) {
     const tinyobj::mesh_t& m = shape.mesh;
@@ -278,8 +308,22 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
         throw InputError(objPath, "",
                          "face " + std::to_string(f + 1) + " of '" + shape.name + "' has " +
                              std::to_string(n) + " vertices after triangulation");
-      glm::ivec3 face;
+      glm::ivec3 face, faceNormal(-1), faceUv(-1);
       for (size_t k = 0; k < 3; ++k) {
+        const int ti = m.indices[offset + k].texcoord_index;
+        if (ti >= 0 && size_t(ti) >= uvCount)
+          throw InputError(objPath, "",
+                           "face " + std::to_string(f + 1) + " of '" + shape.name +
+                               "' refers to texture coordinate " + std::to_string(ti + 1) +
+                               ", but the file has " + std::to_string(uvCount));
+        faceUv[int(k)] = ti;
+        const int ni = m.indices[offset + k].normal_index;
+        if (ni >= 0 && size_t(ni) >= normalCount)
+          throw InputError(objPath, "",
+                           "face " + std::to_string(f + 1) + " of '" + shape.name +
+                               "' refers to normal " + std::to_string(ni + 1) +
+                               ", but the file has " + std::to_string(normalCount));
+        if (ni >= 0 && usableNormal[size_t(ni)]) faceNormal[int(k)] = ni;
         const int vi = m.indices[offset + k].vertex_index;
         if (vi < 0 || size_t(vi) >= vertexCount)
           throw InputError(objPath, "",
@@ -291,12 +335,16 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
       offset += 3;
       const int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
       mesh.faces.push_back(face);
+      mesh.faceNormals.push_back(faceNormal);
+      mesh.faceUvs.push_back(faceUv);
       mesh.faceMaterial.push_back(mat >= 0 && size_t(mat) < mesh.materials.size() ? mat : -1);
     }
   }
   // A file without faces (empty, not an OBJ, every face line misspelt) is
   // a mistake, not an empty shape.
   if (mesh.faces.empty()) throw InputError(objPath, "", "has no faces (mesh of " + context + ")");
+  if (normalCount == 0) mesh.faceNormals.clear();
+  if (uvCount == 0) mesh.faceUvs.clear();
   return mesh;
 }
 

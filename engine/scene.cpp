@@ -25,6 +25,23 @@ void Scene::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
   triangles.emplace_back(base, base + 1, base + 2);
   triangleMaterial.push_back(material);
   triangleShape.push_back(shape);
+  if (!cornerNormal.empty()) cornerNormal.resize(cornerNormal.size() + 3, Vec3(0.0f));
+  if (!cornerUv.empty()) cornerUv.resize(cornerUv.size() + 3, Vec2(std::nanf("")));
+}
+
+void Scene::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                        const Corners& corners, uint32_t material, uint32_t shape) {
+  addTriangle(a, b, c, material, shape);
+  // The first triangle with an attribute: the corners before it get "none".
+  const size_t count = positions.size() + worldCorners_.size();
+  if (corners.normals) {
+    cornerNormal.resize(count, Vec3(0.0f));
+    for (int k = 0; k < 3; ++k) cornerNormal[count - 3 + size_t(k)] = (*corners.normals)[k];
+  }
+  if (corners.uvs) {
+    cornerUv.resize(count, Vec2(std::nanf("")));
+    for (int k = 0; k < 3; ++k) cornerUv[count - 3 + size_t(k)] = (*corners.uvs)[size_t(k)];
+  }
 }
 
 void Scene::finalize() {
@@ -69,6 +86,47 @@ void Scene::finalize() {
 Vec3 Scene::pointOn(uint32_t tri, float b1, float b2) const {
   const Vec3 a = vertex(tri, 0), b = vertex(tri, 1), c = vertex(tri, 2);
   return (1.0f - b1 - b2) * a + b1 * b + b2 * c;
+}
+
+Vec3 Scene::shadingNormal(uint32_t tri, float b1, float b2) const {
+  if (cornerNormal.empty()) return faceNormal[tri];
+  const glm::uvec3 c = triangles[tri];
+  const Vec3 na = cornerNormal[c[0]], nb = cornerNormal[c[1]], nc = cornerNormal[c[2]];
+  const Vec3 n = (1.0f - b1 - b2) * na + b1 * nb + b2 * nc;
+  const float length = glm::length(n);
+  // A corner without a normal, or normals that cancel: the face normal.
+  if (na == Vec3(0.0f) || nb == Vec3(0.0f) || nc == Vec3(0.0f) || !(length > 1e-6f))
+    return faceNormal[tri];
+  return n / length;
+}
+
+Color Scene::albedoAt(uint32_t tri, float b1, float b2) const {
+  const Material& m = materialOf(tri);
+  if (m.texture < 0 || cornerUv.empty()) return m.albedo;
+  const glm::uvec3 c = triangles[tri];
+  const Vec2 uv = (1.0f - b1 - b2) * cornerUv[c[0]] + b1 * cornerUv[c[1]] + b2 * cornerUv[c[2]];
+  if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return m.albedo;  // a triangle without uvs
+  return m.textureScale * textures[size_t(m.texture)].lookup(uv);
+}
+
+Color Scene::meanAlbedo(uint32_t tri) const {
+  const Material& m = materialOf(tri);
+  if (m.texture < 0 || cornerUv.empty()) return m.albedo;
+  // The centres of the 64 sub-triangles of a 8-fold subdivision: enough for
+  // the gather's lookup, which scales a whole triangle's light by it.
+  constexpr int n = 8;
+  Color sum(0.0f);
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; i + j < n; ++j) {
+      sum += albedoAt(tri, (float(i) + 1.0f / 3.0f) / n, (float(j) + 1.0f / 3.0f) / n);
+      ++count;
+      if (i + j < n - 1) {
+        sum += albedoAt(tri, (float(i) + 2.0f / 3.0f) / n, (float(j) + 2.0f / 3.0f) / n);
+        ++count;
+      }
+    }
+  return sum / float(count);
 }
 
 float Scene::surfaceEpsilon() const {

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/math.hpp"
+#include "engine/texture.hpp"
 
 namespace gspm {
 
@@ -18,7 +20,11 @@ enum class MaterialType { Diffuse, Emissive, Mirror, Dielectric };
 struct Material {
   std::string name;
   MaterialType type = MaterialType::Diffuse;
-  Color albedo{0.0f};    // diffuse reflectance; mirror/dielectric tint
+  Color albedo{0.0f};  // diffuse reflectance (textured: its mean); mirror/dielectric tint
+  // A textured diffuse albedo: textureScale * Scene::textures[texture] at
+  // the point's uv (Scene::albedoAt); -1 none.
+  int texture = -1;
+  Color textureScale{1.0f};
   Color radiance{0.0f};  // emitted radiance (Emissive only), front side only
   float ior = 1.5f;      // Dielectric only
 
@@ -102,9 +108,20 @@ class Scene {
   // Every other file the loader read (each OBJ, then the MTLs it named), in
   // reading order: with sourcePath, all that the scene's content comes from.
   std::vector<std::string> meshFiles;
+  // What the loader read but ignored (a glTF's metallic factor, a PLY's
+  // colours), one line each naming the file; the apps print them.
+  std::vector<std::string> loadWarnings;
   SceneFrame frame;             // chosen by finalize() from the geometry's bounds
   std::vector<Vec3> positions;  // local coordinates (see SceneFrame), set by finalize()
   std::vector<glm::uvec3> triangles;
+  // Shading normals, one per corner like positions (unit, or zero where a
+  // triangle has none: it shades with its face normal). Empty when no
+  // triangle has any. The frame's uniform scale leaves directions unchanged.
+  std::vector<Vec3> cornerNormal;
+  // Texture coordinates, one per corner like positions (NaN where a
+  // triangle has none); empty when no triangle has any.
+  std::vector<Vec2> cornerUv;
+  std::vector<Texture> textures;           // indexed by Material::texture
   std::vector<uint32_t> triangleMaterial;  // index into materials
   std::vector<uint32_t> triangleShape;     // index into shapeNames
   std::vector<std::string> shapeNames;
@@ -121,6 +138,14 @@ class Scene {
   // belonging to shape `shape`.
   void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, uint32_t material,
                    uint32_t shape);
+  // Per-corner attributes of one triangle, each optional.
+  struct Corners {
+    std::optional<glm::mat3> normals;  // unit shading normals, world directions
+    std::optional<std::array<Vec2, 3>> uvs;
+  };
+  // The same with attributes at the corners.
+  void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                   const Corners& corners, uint32_t material, uint32_t shape);
   // Chooses the frame, converts the corners into it and computes the derived
   // data; call after the last addTriangle (again if more are added).
   void finalize();
@@ -130,6 +155,16 @@ class Scene {
   Vec3 vertex(uint32_t tri, int k) const { return positions[triangles[tri][k]]; }
   // Point on triangle `tri` at barycentrics (b1, b2) (Embree's u, v).
   Vec3 pointOn(uint32_t tri, float b1, float b2) const;
+  // Unit shading normal at barycentrics (b1, b2): the corners' normals
+  // interpolated, or the face normal where the triangle has none. Not yet
+  // turned toward any viewer (makeSurfaceHit does that).
+  Vec3 shadingNormal(uint32_t tri, float b1, float b2) const;
+  // Diffuse albedo at barycentrics (b1, b2): the texture's at the point's uv
+  // for a textured material on a triangle with uvs, else Material::albedo.
+  Color albedoAt(uint32_t tri, float b1, float b2) const;
+  // The albedo averaged over triangle `tri` (the texture prefiltered over
+  // it): for who looks the albedo up per triangle, not per point.
+  Color meanAlbedo(uint32_t tri) const;
   float size() const { return bounds.diagonal(); }  // local units
   // Offset that lifts a point off a surface: relative to the scene's extent
   // and position so it works from 1e-4 to 1e6 scale (DESIGN.md §2).

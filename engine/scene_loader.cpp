@@ -1,5 +1,6 @@
-// Scene file reading: JSON through the checked reader, meshes through the OBJ
-// loader, transforms applied in double precision, then Scene::finalize().
+// Scene file reading: JSON through the checked reader, meshes through the
+// mesh-file loaders, transforms applied in double precision, then
+// Scene::finalize().
 #include "engine/scene_loader.hpp"
 
 #include <cmath>
@@ -10,7 +11,7 @@
 
 #include "engine/error.hpp"
 #include "engine/json_reader.hpp"
-#include "engine/mesh_loader.hpp"
+#include "engine/mesh_file.hpp"
 #include "engine/setting_ranges.hpp"
 
 namespace gspm {
@@ -32,6 +33,11 @@ struct Transform {
     return {cosY * s.x + sinY * s.z, s.y, -sinY * s.x + cosY * s.z};
   }
   glm::dvec3 point(const glm::dvec3& p) const { return linear(p) + translate; }
+  // Normals go through the inverse transpose: the rotation of n / scale.
+  glm::dvec3 normal(const glm::dvec3& n) const {
+    const glm::dvec3 s = n / scale;
+    return {cosY * s.x + sinY * s.z, s.y, -sinY * s.x + cosY * s.z};
+  }
   bool mirrors() const { return scale.x * scale.y * scale.z < 0.0; }
 };
 
@@ -185,11 +191,17 @@ class SceneReader {
     const std::string type = o.enumeration("type", {"diffuse", "emissive", "mirror", "dielectric"});
     if (type == "diffuse") {
       m.type = MaterialType::Diffuse;
-      m.albedo = Color(o.vec3("albedo", kUnit));
+      // With a texture, albedo scales it (default 1); without, it is required.
+      const bool textured = o.has("texture");
+      m.albedo =
+          Color(textured ? o.vec3("albedo", glm::dvec3(1.0), kUnit) : o.vec3("albedo", kUnit));
+      if (textured) setTexture(m, o.get("texture"));
     } else if (type == "emissive") {
       m.type = MaterialType::Emissive;
       m.radiance = floatColor(o.get("radiance"), Range::atLeast(0.0));
-      m.albedo = Color(o.vec3("albedo", glm::dvec3(0.0), kUnit));
+      const bool textured = o.has("texture");
+      m.albedo = Color(o.vec3("albedo", glm::dvec3(textured ? 1.0 : 0.0), kUnit));
+      if (textured) setTexture(m, o.get("texture"));
     } else if (type == "mirror") {
       m.type = MaterialType::Mirror;
       m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), kUnit));
@@ -200,6 +212,37 @@ class SceneReader {
     }
     o.finish();
     return m;
+  }
+
+  // A path in the scene file, relative to its folder unless absolute.
+  std::string resolve(const JsonValue& value) const {
+    std::filesystem::path path(value.asString());
+    if (path.is_relative()) path = (std::filesystem::path(baseDir_) / path).lexically_normal();
+    return path.string();
+  }
+
+  // Makes `m` textured with the image at `path` (read once per scene), its
+  // current albedo the texture's scale; the albedo becomes the scaled mean.
+  // `where` says who asked for it in messages: the material's "texture" key,
+  // or the mesh shape whose file names it.
+  void setTexture(Material& m, const std::string& path, const JsonValue& where) {
+    auto it = textureIndex_.find(path);
+    if (it == textureIndex_.end()) {
+      try {
+        scene_.textures.push_back(Texture::load(path));
+      } catch (const InputError& e) {
+        where.fail(e.what());
+      }
+      scene_.meshFiles.push_back(path);  // what the scene's content comes from
+      it = textureIndex_.emplace(path, int(scene_.textures.size()) - 1).first;
+    }
+    m.texture = it->second;
+    m.textureScale = m.albedo;
+    m.albedo = m.textureScale * scene_.textures[size_t(m.texture)].mean();
+  }
+
+  void setTexture(Material& m, const JsonValue& texture) {
+    setTexture(m, resolve(texture), texture);
   }
 
   // Returns the index of the material, adding it unless one of that name exists.
@@ -230,7 +273,7 @@ class SceneReader {
 
   void readShape(const JsonValue& value, size_t index) {
     JsonObject o = value.asObject();
-    const std::string type = o.enumeration("type", {"quad", "triangle", "box", "obj"});
+    const std::string type = o.enumeration("type", {"quad", "triangle", "box", "mesh", "obj"});
     const uint32_t shape = uint32_t(scene_.shapeNames.size());
     scene_.shapeNames.push_back(o.string("name", type + std::to_string(index)));
     Transform local;
@@ -243,8 +286,24 @@ class SceneReader {
       const std::vector<JsonValue> list = o.get("vertices").asArray(n, n);
       std::vector<glm::dvec3> p;
       for (const JsonValue& v : list) p.push_back(v.asVec3());
-      addTriangle(place, p[0], p[1], p[2], material, shape);
-      if (n == 4) addTriangle(place, p[0], p[2], p[3], material, shape);
+      // Texture coordinates: a quad's corners default to (0,0), (1,0), (1,1), (0,1).
+      std::vector<Vec2> uv = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      const bool hasUv = n == 4 || o.has("uvs");
+      if (auto uvs = o.find("uvs")) {
+        const std::vector<JsonValue> pairs = uvs->asArray(n, n);
+        for (size_t k = 0; k < n; ++k) {
+          const std::vector<JsonValue> c = pairs[k].asArray(2, 2);
+          uv[k] =
+              Vec2(float(fitFloat(c[0], c[0].asNumber())), float(fitFloat(c[1], c[1].asNumber())));
+        }
+      }
+      Scene::Corners first, second;
+      if (hasUv) {
+        first.uvs = std::array<Vec2, 3>{uv[0], uv[1], uv[2]};
+        second.uvs = std::array<Vec2, 3>{uv[0], uv[2], uv[3]};
+      }
+      addTriangle(place, p[0], p[1], p[2], material, shape, first);
+      if (n == 4) addTriangle(place, p[0], p[2], p[3], material, shape, second);
     } else if (type == "box") {
       const uint32_t material = materialReference(o.get("material"));
       const glm::dvec3 lo = o.vec3("min"), hi = o.vec3("max");
@@ -253,7 +312,7 @@ class SceneReader {
       const bool inward = o.enumeration("normals", "out", {"out", "in"}) == "in";
       addBox(place, lo, hi, inward, material, shape);
     } else {
-      addObj(o, place, shape);
+      addMesh(o, place, shape);
     }
     o.finish();
   }
@@ -265,17 +324,27 @@ class SceneReader {
 
   // Transforms and adds one triangle, keeping its winding's orientation
   // relative to the surface when a transform mirrors.
+  // The corners' shading normals turn with the surface; a mirror reverses
+  // the corners' order, theirs with them.
   void addTriangle(const Placement& place, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c,
-                   uint32_t material, uint32_t shape) {
+                   uint32_t material, uint32_t shape, Scene::Corners corners = {}) {
     const glm::dvec3 pa = sceneTransform_.point(place.local.point(a));
     const glm::dvec3 pb = sceneTransform_.point(place.local.point(b));
     const glm::dvec3 pc = sceneTransform_.point(place.local.point(c));
     if (!fitsFloat(pa) || !fitsFloat(pb) || !fitsFloat(pc))
       doc_.fail(place.pointer, "vertex coordinates overflow float after the transform");
-    if (place.local.mirrors() == sceneTransform_.mirrors())
-      scene_.addTriangle(pa, pb, pc, material, shape);
-    else
-      scene_.addTriangle(pa, pc, pb, material, shape);
+    const bool keep = place.local.mirrors() == sceneTransform_.mirrors();
+    if (corners.normals)
+      for (int k = 0; k < 3; ++k)
+        (*corners.normals)[k] = Vec3(glm::normalize(
+            sceneTransform_.normal(place.local.normal(glm::dvec3((*corners.normals)[k])))));
+    if (keep) {
+      scene_.addTriangle(pa, pb, pc, corners, material, shape);
+      return;
+    }
+    if (corners.normals) std::swap((*corners.normals)[1], (*corners.normals)[2]);
+    if (corners.uvs) std::swap((*corners.uvs)[1], (*corners.uvs)[2]);
+    scene_.addTriangle(pa, pc, pb, corners, material, shape);
   }
 
   // Axis-aligned box as 12 triangles. For the face normal to +axis a the
@@ -305,25 +374,35 @@ class SceneReader {
     }
   }
 
-  void addObj(JsonObject& o, const Placement& place, uint32_t shape) {
+  // A mesh file of any format mesh_file.hpp reads ("obj" is the older name
+  // of the same shape).
+  void addMesh(JsonObject& o, const Placement& place, uint32_t shape) {
     const JsonValue fileValue = o.get("file");
     const std::string file = fileValue.asString();
     std::filesystem::path path(file);
     if (path.is_relative()) path = (std::filesystem::path(baseDir_) / path).lexically_normal();
     const TriangleMesh mesh =
-        loadObj(path.string(), {doc_.fileName(), fileValue.pointer(), fileValue.line()});
+        loadMeshFile(path.string(), {doc_.fileName(), fileValue.pointer(), fileValue.line()});
     scene_.meshFiles.push_back(path.string());
-    scene_.meshFiles.insert(scene_.meshFiles.end(), mesh.mtlFiles.begin(), mesh.mtlFiles.end());
+    scene_.meshFiles.insert(scene_.meshFiles.end(), mesh.extraFiles.begin(), mesh.extraFiles.end());
+    for (const std::string& w : mesh.warnings)
+      scene_.loadWarnings.push_back(path.string() + ": " + w);
 
     std::optional<uint32_t> override;
     if (auto m = o.find("material")) override = materialReference(*m);
     std::vector<uint32_t> fromMtl;
     if (!override) {
-      for (Material m : mesh.materials) {
+      for (size_t i = 0; i < mesh.materials.size(); ++i) {
+        Material m = mesh.materials[i];
         m.name = file + ":" + m.name;
+        if (!mesh.materialTextures[i].empty() && m.isDiffuse()) {
+          m.albedo = m.textureScale;
+          setTexture(m, mesh.materialTextures[i], fileValue);
+        }
         fromMtl.push_back(addMaterial(m));
       }
     }
+    bool texturedWithoutUv = false;
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
       uint32_t material;
       if (override) {
@@ -332,12 +411,27 @@ class SceneReader {
         material = fromMtl[size_t(mesh.faceMaterial[f])];
       } else {
         fileValue.fail("face " + std::to_string(f + 1) + " of '" + file +
-                       "' has no MTL material; give the shape a \"material\"");
+                       "' has no material in the file; give the shape a \"material\"");
       }
-      const glm::ivec3 face = mesh.faces[f];
-      addTriangle(place, mesh.vertices[size_t(face.x)], mesh.vertices[size_t(face.y)],
-                  mesh.vertices[size_t(face.z)], material, shape);
+      const glm::ivec3 face = mesh.faceNormals.empty() ? glm::ivec3(-1) : mesh.faceNormals[f];
+      const glm::ivec3 uv = mesh.faceUvs.empty() ? glm::ivec3(-1) : mesh.faceUvs[f];
+      Scene::Corners corners;
+      if (face.x >= 0 && face.y >= 0 && face.z >= 0)
+        corners.normals = glm::mat3(mesh.normals[size_t(face.x)], mesh.normals[size_t(face.y)],
+                                    mesh.normals[size_t(face.z)]);
+      if (uv.x >= 0 && uv.y >= 0 && uv.z >= 0)
+        corners.uvs = std::array<Vec2, 3>{mesh.uvs[size_t(uv.x)], mesh.uvs[size_t(uv.y)],
+                                          mesh.uvs[size_t(uv.z)]};
+      else if (scene_.materials[material].texture >= 0)
+        texturedWithoutUv = true;
+      const glm::ivec3 v = mesh.faces[f];
+      addTriangle(place, mesh.vertices[size_t(v.x)], mesh.vertices[size_t(v.y)],
+                  mesh.vertices[size_t(v.z)], material, shape, corners);
     }
+    if (texturedWithoutUv)
+      scene_.loadWarnings.push_back(path.string() +
+                                    ": faces of a textured material have no texture coordinates; "
+                                    "they take the texture's mean");
   }
 
   const JsonDocument& doc_;
@@ -346,6 +440,7 @@ class SceneReader {
   Scene scene_;
   Transform sceneTransform_;
   std::map<std::string, uint32_t> materialIndex_;
+  std::map<std::string, int> textureIndex_;  // path -> Scene::textures index
 };
 
 }  // namespace

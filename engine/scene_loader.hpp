@@ -34,7 +34,12 @@
 //   },
 //   "materials": {                           optional; name -> material
 //     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required
+//             | {"type": "diffuse",    "texture": "wood.png", "albedo": [r, g, b] (default 1)}
+//                 albedo = albedo * the texture at the point's uv, bilinear, repeated;
+//                 integer images (PNG, JPEG) are sRGB-decoded, float ones (EXR) linear;
+//                 file relative to the scene file's folder; texels must be in [0, 1]
 //             | {"type": "emissive",   "radiance": [r, g, b], "albedo": [r, g, b] (default 0)}
+//                 ("texture" as for diffuse, for the albedo; the radiance is constant)
 //             | {"type": "mirror",     "albedo": [r, g, b] (default 1)}
 //             | {"type": "dielectric", "ior": 1.5, "albedo": [r, g, b] (default 1)}
 //     albedo components in [0, 1]; radiance components >= 0; ior in [1, 4].
@@ -43,15 +48,20 @@
 //     {"type": "quad", "vertices": [p0, p1, p2, p3], "material": "<name>"}
 //         two triangles p0-p1-p2 and p0-p2-p3; the face normal follows the
 //         right-hand rule, normalize(cross(p1 - p0, p2 - p0)), and emission
-//         leaves the front side only,
+//         leaves the front side only; optional "uvs": [[u, v] x 4], default
+//         [[0, 0], [1, 0], [1, 1], [0, 1]] (uv (0, 0) is a texture's bottom-left),
 //     {"type": "triangle", "vertices": [p0, p1, p2], "material": "<name>"},
+//         optional "uvs": [[u, v] x 3] (none by default),
 //     {"type": "box", "min": [..], "max": [..], "material": "<name>",
 //      "normals": "out" | "in"}             12 triangles, default "out",
-//     {"type": "obj", "file": "mesh.obj", "material": "<name>"}
-//         file relative to the scene file's folder (or absolute); the
-//         optional "material" overrides the MTL, without it every face needs
-//         a usemtl material. MTL materials are named "<file>:<mtl name>";
-//         see mesh_loader.hpp for how MTL values map onto materials.
+//     {"type": "mesh", "file": "mesh.obj", "material": "<name>"}
+//         ("obj" is the older name of the same shape) the format by the
+//         file's extension: .obj (mesh_loader.hpp), .ply (ply_loader.hpp),
+//         .gltf or .glb (gltf_loader.hpp); file relative to the scene file's
+//         folder (or absolute); the optional "material" overrides the file's,
+//         without it every face needs a material from the file (usemtl, a
+//         glTF material). File materials are named "<file>:<name>". Vertex
+//         normals become shading normals (engine/surface.hpp).
 //     Every shape may also carry "name" (default "<type><index>") and
 //     "transform".
 //   ],

@@ -1,6 +1,8 @@
 // What a ray found: the hit point, the face normal turned toward the viewer,
-// the material, and the emitted radiance toward the viewer.
+// the shading normal, the material, and the emitted radiance toward the viewer.
 #pragma once
+
+#include <optional>
 
 #include "engine/embree_scene.hpp"
 #include "engine/math.hpp"
@@ -12,9 +14,19 @@ struct SurfaceHit {
   Vec3 p{0.0f};
   Vec3 n{0.0f, 0.0f, 1.0f};  // unit face normal turned toward wo (two-sided shading)
   Vec3 wo{0.0f};             // unit direction back toward where the ray came from
+  // Unit shading normal (the mesh's interpolated normals) on the side of n,
+  // or zero: shade with n. It only tilts the cosines and mirror directions;
+  // n still decides which side a direction is on (no light through a surface).
+  Vec3 ns{0.0f};
+  // The diffuse albedo at the point when the material is textured; else the
+  // material's (reflectance()).
+  std::optional<Color> texturedAlbedo;
   uint32_t triangle = kNoTriangle;
   const Material* material = nullptr;
   bool frontFace = true;  // wo is on the side the stored face normal points to
+
+  Vec3 shadingNormal() const { return ns == Vec3(0.0f) ? n : ns; }
+  Color reflectance() const { return texturedAlbedo ? *texturedAlbedo : material->albedo; }
 
   // Emitters emit from their front face only.
   Color emitted() const {
@@ -30,7 +42,13 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHi
   const Vec3 ng = scene.faceNormal[hit.triangle];
   s.frontFace = glm::dot(ng, s.wo) >= 0.0f;
   s.n = s.frontFace ? ng : -ng;
+  if (!scene.cornerNormal.empty()) {
+    const Vec3 ns = scene.shadingNormal(hit.triangle, hit.b1, hit.b2);
+    // Normals given against the winding still shade the side that is seen.
+    s.ns = glm::dot(ns, s.n) >= 0.0f ? ns : -ns;
+  }
   s.material = &scene.materialOf(hit.triangle);
+  if (s.material->texture >= 0) s.texturedAlbedo = scene.albedoAt(hit.triangle, hit.b1, hit.b2);
   return s;
 }
 

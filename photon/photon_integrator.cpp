@@ -180,7 +180,7 @@ Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
 Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
   if (caustic_.empty()) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
-  return caustic_.radiance(s.p, s.n, s.material->albedo, estimateParams(PhotonFilter::kAllPaths));
+  return caustic_.radiance(s.p, s.n, s.reflectance(), estimateParams(PhotonFilter::kAllPaths));
 }
 
 Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
@@ -190,11 +190,11 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
     const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, rng);
     gather_->gather(frame, ctx);
     const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, rng);
-    return s.material->albedo * kInvPi * E;
+    return s.reflectance() * kInvPi * E;
   }
   if (global_.empty() || plan_.finalGather.run) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
-  return global_.radiance(s.p, s.n, s.material->albedo, estimateParams(indirectMask_));
+  return global_.radiance(s.p, s.n, s.reflectance(), estimateParams(indirectMask_));
 }
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,

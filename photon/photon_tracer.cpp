@@ -69,9 +69,10 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       sawDiffuse = true;
       // Russian roulette on the largest component of the albedo: a grey
       // surface keeps the photon's power unchanged, a coloured one tints it.
-      const float survive = std::min(1.0f, maxComponent(m.albedo));
+      const Color albedo = m.texture < 0 ? m.albedo : scene.albedoAt(hit.triangle, hit.b1, hit.b2);
+      const float survive = std::min(1.0f, maxComponent(albedo));
       if (survive <= 0.0f || rng.uniform() >= survive) return;
-      power *= m.albedo / survive;
+      power *= albedo / survive;
       ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
       continue;
     }

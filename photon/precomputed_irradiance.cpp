@@ -137,7 +137,7 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
     const double det = e11 * e22 - e12 * e12;
     tri.origin = chart.origin;
     tri.normal = scene.faceNormal[t];
-    tri.albedoOverPi = m.albedo * kInvPi;
+    tri.albedoOverPi = scene.meanAlbedo(t) * kInvPi;  // a texture prefiltered per triangle
     if (det > 0.0 && std::isfinite(det)) {
       tri.dual1 = Vec3((e22 * glm::dvec3(e1) - e12 * glm::dvec3(e2)) / det);
       tri.dual2 = Vec3((e11 * glm::dvec3(e2) - e12 * glm::dvec3(e1)) / det);
@@ -238,8 +238,7 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
   std::vector<Color> knn(queries.size()), fast(queries.size()), ref(queries.size());
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = 0; i < queries.size(); ++i)
-    knn[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo,
-                             params);
+    knn[i] = global.radiance(queries[i].p, queries[i].n, scene.meanAlbedo(queries[i].tri), params);
   const auto t1 = std::chrono::steady_clock::now();
   for (size_t i = 0; i < queries.size(); ++i)
     fast[i] = lookup.outgoing(queries[i].tri, queries[i].p, queries[i].n);
@@ -247,8 +246,8 @@ LookupError measureLookupError(const Scene& scene, const PhotonMap& global,
   EstimateParams refParams = params;
   refParams.k = referenceK > 0 ? referenceK : 8 * params.k;
   for (size_t i = 0; i < queries.size(); ++i)
-    ref[i] = global.radiance(queries[i].p, queries[i].n, scene.materialOf(queries[i].tri).albedo,
-                             refParams);
+    ref[i] =
+        global.radiance(queries[i].p, queries[i].n, scene.meanAlbedo(queries[i].tri), refParams);
   double sumAbs = 0.0, sumRef = 0.0, sumSq = 0.0, sumRefSq = 0.0;
   double lookupRefAbs = 0.0, knnRefAbs = 0.0, refSum = 0.0;
   for (size_t i = 0; i < queries.size(); ++i) {

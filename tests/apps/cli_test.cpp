@@ -61,6 +61,16 @@ INSTANTIATE_TEST_SUITE_P(SceneFiles, BadInput,
                                            std::pair{"bad-no-camera.json", "/camera"},
                                            std::pair{"bad-unknown-material.json", "/material"},
                                            std::pair{"bad-enum.json", "one of"},
+                                           std::pair{"bad-gltf-missing-bin.json",
+                                                     "missing-bin.gltf: cannot read glTF: GLTF: "
+                                                     "could not open referenced file "
+                                                     "\"no-such.bin\""},
+                                           std::pair{"bad-ply-short.json",
+                                                     "short.ply: PLY data has 3 lines, the header "
+                                                     "declares 4 elements"},
+                                           std::pair{"bad-missing-texture.json",
+                                                     "no-such-texture.png: texture: cannot read "
+                                                     "image"},
                                            std::pair{"bad-duplicate-key.json",
                                                      ":6: /render/spp: duplicate key 'spp' (first "
                                                      "at line 4): a key may appear once per "

@@ -7,3 +7,11 @@ gspm_test(path_tracer_test path_tracer_test.cpp LIBS gspm_engine)
 gspm_test(image_io_test image_io_test.cpp LIBS gspm_engine)
 gspm_test(scene_frame_test scene_frame_test.cpp LIBS gspm_engine)
 gspm_test(setting_ranges_test setting_ranges_test.cpp LIBS gspm_engine)
+# PLY and glTF against OBJ, glTF nodes and materials, bad mesh files.
+gspm_test(mesh_formats_test mesh_formats_test.cpp LIBS gspm_engine)
+# Shading normals: interpolation, transforms, and the guards against light leaks.
+gspm_test(shading_normal_test shading_normal_test.cpp LIBS gspm_engine)
+# Textured albedo: lookup, sRGB, JSON/MTL/glTF textures, furnaces (the photon one needs gspm_photon).
+gspm_test(texture_test texture_test.cpp LIBS gspm_photon OpenImageIO::OpenImageIO)
+# The example interior's script and the scene it writes.
+gspm_test(interior_scene_test interior_scene_test.cpp LIBS gspm_engine)

@@ -455,7 +455,7 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
        "/shapes/0/transform/scale: scale must be non-zero"},
       {cam + mat + R"(, "shapes": [{"type": "sphere"}]})", "/shapes/0/type: type must be one of"},
       {cam + mat + R"(, "shapes": [{"type": "obj", "file": "no-material.obj"}]})",
-       "/shapes/0/file: face 1 of 'no-material.obj' has no MTL material"},
+       "/shapes/0/file: face 1 of 'no-material.obj' has no material in the file"},
       {cam + R"(, "shapes": {}})", "/shapes: shapes must be an array, not an object"},
       {"[1, 2]", "inline.json:1: scene must be an object, not an array"},
       {"", "inline.json:1: JSON syntax error"},
