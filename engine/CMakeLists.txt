@@ -6,6 +6,7 @@ add_library(gspm_engine
   direct_light.cpp
   embree_scene.cpp
   image_io.cpp
+  input_file.cpp
   json_reader.cpp
   light_sampler.cpp
   mesh_loader.cpp

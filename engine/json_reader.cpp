@@ -2,8 +2,10 @@
 #include "engine/json_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "engine/error.hpp"
@@ -29,19 +31,56 @@ std::string typeName(const nlohmann::json& j) {
   }
 }
 
-// A key given twice in one object (nlohmann keeps the last value silently).
-struct DuplicateKey {
-  std::string pointer, key;
-  int line = 0, firstLine = 0;
+// What the line scan finds wrong that nlohmann accepts silently: a key given
+// twice in one object (nlohmann keeps the last value) or a number that is not
+// zero but underflows to 0 (1e-400).
+struct ScanProblem {
+  std::string pointer, message;
+  int line = 0;
 };
 
+// A literal with a non-zero digit before its exponent that reads as 0.
+bool underflowsToZero(const std::string& number) {
+  const std::string mantissa = number.substr(0, number.find_first_of("eE"));
+  return mantissa.find_first_of("123456789") != std::string::npos &&
+         std::strtod(number.c_str(), nullptr) == 0.0;
+}
+
+// Deeper than any scene needs (it nests 5 levels). Checked before parsing:
+// the line scan keeps each level's pointer, so 10^5 levels would take memory
+// growing with the square of the depth.
+constexpr int kMaxJsonDepth = 64;
+
+// The line of the first value nested deeper than kMaxJsonDepth, or 0.
+int lineTooDeep(const std::string& s) {
+  int depth = 0, line = 1;
+  bool inString = false;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '\n') ++line;
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return line;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return 0;
+}
+
 // Records the line on which every value starts, keyed by JSON pointer, and
-// the first key that repeats within its object. nlohmann does not expose
+// the first problem of ScanProblem's kinds. nlohmann does not expose
 // positions to its callbacks, so this is a second, small scan. It runs only
 // after nlohmann accepted the text and so may assume valid JSON; it keeps an
 // explicit stack so deeply nested input cannot exhaust the C++ one.
 std::unordered_map<std::string, int> scanLines(const std::string& s,
-                                               std::optional<DuplicateKey>& duplicate) {
+                                               std::optional<ScanProblem>& problem) {
   std::unordered_map<std::string, int> lines;
   size_t i = 0;
   int line = 1;
@@ -82,7 +121,15 @@ std::unordered_map<std::string, int> scanLines(const std::string& s,
     } else if (s[i] == '"') {
       skipString();
     } else {
+      const size_t start = i;
       while (i < s.size() && !std::strchr(",]} \t\r\n", s[i])) ++i;
+      if (!problem && (s[start] == '-' || std::isdigit(static_cast<unsigned char>(s[start]))) &&
+          underflowsToZero(s.substr(start, i - start)))
+        problem = ScanProblem{pointer,
+                              "number " + s.substr(start, i - start) +
+                                  " underflows a double: it would read as 0 (write 0, or a "
+                                  "value of magnitude >= 2.2e-308)",
+                              line};
     }
     // Advance to the start of the next value, closing finished containers.
     for (;;) {
@@ -107,7 +154,12 @@ std::unordered_map<std::string, int> scanLines(const std::string& s,
         ++i;  // ':'
         pointer = frame.pointer + "/" + jsonPointerEscape(key);
         const auto [seen, fresh] = frame.keys.emplace(key, keyLine);
-        if (!fresh && !duplicate) duplicate = DuplicateKey{pointer, key, keyLine, seen->second};
+        if (!fresh && !problem)
+          problem =
+              ScanProblem{pointer,
+                          "duplicate key '" + key + "' (first at line " +
+                              std::to_string(seen->second) + "): a key may appear once per object",
+                          keyLine};
       } else {
         pointer = frame.pointer + "/" + std::to_string(frame.index++);
       }
@@ -243,6 +295,11 @@ std::string closestMatch(const std::string& word, const std::set<std::string>& c
 
 JsonDocument::JsonDocument(const std::string& text, std::string fileName)
     : fileName_(std::move(fileName)) {
+  if (const int line = lineTooDeep(text))
+    throw InputError(fileName_, "",
+                     "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels (a scene file needs 5)",
+                     line);
   try {
     root_ = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
@@ -257,14 +314,9 @@ JsonDocument::JsonDocument(const std::string& text, std::string fileName)
                        "number overflows a double (numbers must be finite)", line);
     throw InputError(fileName_, "", "JSON syntax error: " + cleanParseMessage(e.what()), line);
   }
-  std::optional<DuplicateKey> duplicate;
-  lines_ = scanLines(text, duplicate);
-  if (duplicate)
-    throw InputError(fileName_, duplicate->pointer,
-                     "duplicate key '" + duplicate->key + "' (first at line " +
-                         std::to_string(duplicate->firstLine) +
-                         "): a key may appear once per object",
-                     duplicate->line);
+  std::optional<ScanProblem> problem;
+  lines_ = scanLines(text, problem);
+  if (problem) throw InputError(fileName_, problem->pointer, problem->message, problem->line);
 }
 
 int JsonDocument::lineOf(const std::string& pointer) const {

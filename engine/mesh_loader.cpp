@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "engine/error.hpp"
+#include "engine/input_file.hpp"
+#include "engine/setting_ranges.hpp"
 
 namespace gspm {
 
@@ -144,17 +146,15 @@ void checkMtlLines(const std::string& text, const std::string& mtlPath) {
   }
 }
 
-void checkColor(const tinyobj::real_t c[3], const char* what, bool unitRange,
+// Each component in [0, hi]: 1 for reflectances, kRadianceMax for Ke.
+void checkColor(const tinyobj::real_t c[3], const char* what, double hi,
                 const tinyobj::material_t& m, const std::string& objPath) {
   for (int k = 0; k < 3; ++k) {
     const double x = c[k];
-    const bool ok = std::isfinite(x) && x >= 0.0 && (!unitRange || x <= 1.0) &&
-                    x <= double(std::numeric_limits<float>::max());
-    if (!ok)
+    if (!(x >= 0.0 && x <= hi))
       throw InputError(objPath, "",
-                       "MTL material '" + m.name + "': " + what + " must be " +
-                           (unitRange ? "in [0, 1]" : ">= 0 and finite") + ", got " +
-                           formatNumber(x));
+                       "MTL material '" + m.name + "': " + what + " must be in [0, " +
+                           formatNumber(hi) + "], got " + formatNumber(x));
   }
 }
 
@@ -167,8 +167,8 @@ bool isBlack(const tinyobj::real_t c[3]) {
 }
 
 Material convertMaterial(const tinyobj::material_t& m, const std::string& objPath) {
-  checkColor(m.diffuse, "Kd", true, m, objPath);
-  checkColor(m.emission, "Ke", false, m, objPath);
+  checkColor(m.diffuse, "Kd", 1.0, m, objPath);
+  checkColor(m.emission, "Ke", settings::kRadianceMax, m, objPath);
   Material out;
   out.name = m.name;
   out.albedo = toColor(m.diffuse);
@@ -176,11 +176,11 @@ Material convertMaterial(const tinyobj::material_t& m, const std::string& objPat
     out.type = MaterialType::Emissive;
     out.radiance = toColor(m.emission);
   } else if (m.illum == 5) {
-    checkColor(m.specular, "Ks", true, m, objPath);
+    checkColor(m.specular, "Ks", 1.0, m, objPath);
     out.type = MaterialType::Mirror;
     out.albedo = isBlack(m.specular) ? Color(1.0f) : toColor(m.specular);
   } else if (m.illum == 4 || m.illum == 6 || m.illum == 7) {
-    checkColor(m.transmittance, "Tf", true, m, objPath);
+    checkColor(m.transmittance, "Tf", 1.0, m, objPath);
     out.type = MaterialType::Dielectric;
     out.albedo = isBlack(m.transmittance) ? Color(1.0f) : toColor(m.transmittance);
     // tinyobjloader reports an absent Ni as 1, which would make invisible glass.
@@ -199,7 +199,8 @@ Material convertMaterial(const tinyobj::material_t& m, const std::string& objPat
 // whoever caches a render of the scene needs them (verify/reference_cache.hpp).
 class RecordingMaterialReader : public tinyobj::MaterialReader {
  public:
-  explicit RecordingMaterialReader(std::string folder) : folder_(std::move(folder)) {}
+  RecordingMaterialReader(std::string folder, std::string objPath)
+      : folder_(std::move(folder)), objPath_(std::move(objPath)) {}
 
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* nameToIndex, std::string* warning,
@@ -207,15 +208,19 @@ class RecordingMaterialReader : public tinyobj::MaterialReader {
     // Joined as tinyobjloader's JoinPath joins them.
     const std::string path =
         folder_.empty() ? name : folder_ + (folder_.back() == '/' ? "" : "/") + name;
-    std::ifstream in(path, std::ios::binary);
-    if (!in || std::filesystem::is_directory(path)) {
+    std::string mtl;
+    const InputRead read = readInputFile(path, kMaxMaterialFileBytes, mtl);
+    if (read == InputRead::CannotOpen) {
       // The wording the missing-MTL check in loadObj looks for.
       *warning += "Material file [ " + name + " ] not found in a path : " + folder_ + "\n";
       return false;
     }
-    std::stringstream text;
-    text << in.rdbuf();
-    checkMtlLines(text.str(), path);
+    if (read != InputRead::Ok)
+      throw InputError(objPath_, "",
+                       "mtllib '" + name + "' (" + path + ") " +
+                           describeInputRead(read, kMaxMaterialFileBytes, "an MTL file"));
+    checkMtlLines(mtl, path);
+    std::istringstream text(mtl);
     tinyobj::LoadMtl(nameToIndex, materials, &text, warning, error);
     files.push_back(path);
     return true;
@@ -224,28 +229,32 @@ class RecordingMaterialReader : public tinyobj::MaterialReader {
   std::vector<std::string> files;
 
  private:
-  std::string folder_;
+  std::string folder_, objPath_;
 };
 
 }  // namespace
 
 TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
-  std::ifstream file(objPath, std::ios::binary);
-  if (!file || std::filesystem::is_directory(objPath))
+  std::string obj;
+  const InputRead read = readInputFile(objPath, kMaxMeshFileBytes, obj);
+  if (read == InputRead::CannotOpen)
     throw InputError(ref.sceneFile, ref.jsonPointer, "cannot open mesh file '" + objPath + "'",
                      ref.line);
-  std::stringstream buffer;
-  buffer << file.rdbuf();
+  if (read != InputRead::Ok)
+    throw InputError(
+        ref.sceneFile, ref.jsonPointer,
+        "mesh file '" + objPath + "' " + describeInputRead(read, kMaxMeshFileBytes, "an OBJ file"),
+        ref.line);
   const std::string context = ref.sceneFile + " " + ref.jsonPointer;
-  checkObjLines(buffer.str(), objPath, context);
+  checkObjLines(obj, objPath, context);
 
   // tinyobjloader's own reader, except that it records the MTL files it reads.
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warning, error;
-  RecordingMaterialReader mtlReader(std::filesystem::path(objPath).parent_path().string());
-  std::istringstream objText(buffer.str());
+  RecordingMaterialReader mtlReader(std::filesystem::path(objPath).parent_path().string(), objPath);
+  std::istringstream objText(obj);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &objText, &mtlReader,
                         /*triangulate=*/true, /*default_vcols_fallback=*/false))
     throw InputError(objPath, "", "cannot read OBJ: " + error);

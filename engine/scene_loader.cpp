@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/error.hpp"
+#include "engine/input_file.hpp"
 #include "engine/json_reader.hpp"
 #include "engine/mesh_loader.hpp"
 #include "engine/setting_ranges.hpp"
@@ -61,21 +62,10 @@ Transform readTransform(const JsonValue& value) {
   return t;
 }
 
-// Radiance and radii end up in float, where a finite double beyond about
-// 3.4e38 would become infinite.
-double fitFloat(const JsonValue& v, double x) {
-  if (std::fabs(x) > kFloatMax) v.fail(v.name() + " overflows single precision");
-  return x;
-}
 // World coordinates stay within float's range (the renderer's local frame
 // could hold more, but a scene file beyond it is almost surely a mistake).
 bool fitsFloat(const glm::dvec3& p) {
   return std::fabs(p.x) <= kFloatMax && std::fabs(p.y) <= kFloatMax && std::fabs(p.z) <= kFloatMax;
-}
-Color floatColor(const JsonValue& v, const Range& range) {
-  const glm::dvec3 c = v.asVec3(range);
-  for (int k = 0; k < 3; ++k) fitFloat(v, c[k]);
-  return Color(c);
 }
 
 std::string joinNames(const std::map<std::string, uint32_t>& names) {
@@ -188,7 +178,7 @@ class SceneReader {
       m.albedo = Color(o.vec3("albedo", kUnit));
     } else if (type == "emissive") {
       m.type = MaterialType::Emissive;
-      m.radiance = floatColor(o.get("radiance"), Range::atLeast(0.0));
+      m.radiance = Color(o.vec3("radiance", Range::closed(0.0, settings::kRadianceMax)));
       m.albedo = Color(o.vec3("albedo", glm::dvec3(0.0), kUnit));
     } else if (type == "mirror") {
       m.type = MaterialType::Mirror;
@@ -357,14 +347,14 @@ Scene parseScene(const std::string& jsonText, const std::string& fileName,
 }
 
 Scene loadScene(const std::string& path, const SceneChecks& checks) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file || std::filesystem::is_directory(path))
-    throw InputError(path, "", "cannot open scene file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
+  std::string text;
+  const InputRead read = readInputFile(path, kMaxSceneFileBytes, text);
+  if (read == InputRead::CannotOpen) throw InputError(path, "", "cannot open scene file");
+  if (read != InputRead::Ok)
+    throw InputError(path, "", describeInputRead(read, kMaxSceneFileBytes, "a scene file"));
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return parseScene(buffer.str(), path, baseDir, checks);
+  return parseScene(text, path, baseDir, checks);
 }
 
 }  // namespace gspm

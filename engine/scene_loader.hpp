@@ -37,7 +37,8 @@
 //             | {"type": "emissive",   "radiance": [r, g, b], "albedo": [r, g, b] (default 0)}
 //             | {"type": "mirror",     "albedo": [r, g, b] (default 1)}
 //             | {"type": "dielectric", "ior": 1.5, "albedo": [r, g, b] (default 1)}
-//     albedo components in [0, 1]; radiance components >= 0; ior in [1, 4].
+//     albedo components in [0, 1]; radiance components in [0, 1e15]
+//     (setting_ranges.hpp: brighter overflows float); ior in [1, 4].
 //   },
 //   "shapes": [                              optional; each entry one of
 //     {"type": "quad", "vertices": [p0, p1, p2, p3], "material": "<name>"}

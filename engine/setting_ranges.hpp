@@ -32,6 +32,12 @@ inline constexpr uint64_t kSeedMax = std::numeric_limits<uint64_t>::max();
 inline constexpr double kMaxRadiusLo = double(std::numeric_limits<float>::min());
 inline constexpr double kMaxRadiusHi = double(std::numeric_limits<float>::max());
 
+// Emitted radiance, each component, in the scene file ("radiance") and in
+// MTL files (Ke). Far above any physical light (the sun is about 2e9 cd/m^2),
+// and low enough that a light's power (radiance x area x pi, in float) and a
+// pixel's sum of samples stay finite: at 1e38 they overflowed to Inf.
+inline constexpr double kRadianceMax = 1e15;
+
 bool maxRadiusAllowed(double r);  // false for NaN
 // "0 (automatic) or in [1.17549435e-38, 3.40282347e+38]"
 std::string maxRadiusRangeText();

@@ -4,14 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "engine/error.hpp"
+#include "engine/input_file.hpp"
 #include "engine/json_reader.hpp"
 
 namespace gspm {
@@ -423,9 +427,9 @@ TEST(SceneLoaderErrors, MoreRangeAndTypeChecks) {
       {cam + R"(, "materials": {"g": {"type": "dielectric", "ior": 0.5}}})",
        "/materials/g/ior: ior must be in [1, 4], got 0.5"},
       {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [-1, 0, 0]}}})",
-       "/materials/l/radiance/0: radiance[0] must be >= 0"},
+       "/materials/l/radiance/0: radiance[0] must be in [0, 1e+15], got -1"},
       {cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [1e300, 0, 0]}}})",
-       "/materials/l/radiance: radiance overflows single precision"},
+       "/materials/l/radiance/0: radiance[0] must be in [0, 1e+15], got 1e+300"},
       {cam + R"(, "render": {"spp": 1e10}})", "/render/spp: spp must be in 1..1048576"},
       {cam + R"(, "render": {"samples": ""}})", "/render/samples: samples must not be empty"},
       {cam + R"(, "render": {"spp": "16"}})", "spp must be an integer, not a string"},
@@ -561,6 +565,107 @@ TEST(SceneLoaderObjErrors, ObjWithoutFacesIsAnError) {
   EXPECT_NE(none.find("no-faces.obj: has no faces (mesh of"), std::string::npos) << none;
   const std::string garbage = objError("garbage", "this is not an OBJ file\n\x01\x02\x03\n");
   EXPECT_NE(garbage.find("garbage.obj: has no faces"), std::string::npos) << garbage;
+}
+
+// ---- issue 14: input that took unbounded memory, time or precision ----------
+
+double secondsOf(const std::function<void()>& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// 10^5 levels took memory growing with the square of the depth (the line scan).
+TEST(SceneLoaderLimits, DeepNestingIsRefusedBeforeParsing) {
+  std::string e;
+  const double seconds =
+      secondsOf([&] { e = parseError(std::string(100000, '[') + std::string(100000, ']')); });
+  EXPECT_NE(e.find("inline.json:1: JSON nested deeper than 64 levels"), std::string::npos) << e;
+  EXPECT_LT(seconds, 1.0);
+  // 64 levels are read (and are then no scene), brackets inside strings do not count.
+  EXPECT_NE(parseError(std::string(64, '[') + std::string(64, ']'))
+                .find("scene must be an object, not an array"),
+            std::string::npos);
+  EXPECT_NE(parseError("{\"camera\": \"" + std::string(100, '[') + "\"}")
+                .find("camera must be an object"),
+            std::string::npos);
+}
+
+// /dev/zero as the scene or as a mesh read until memory ran out.
+TEST(SceneLoaderLimits, DevZeroAsSceneOrMeshFailsAtOnce) {
+  std::string scene, mesh;
+  const double seconds = secondsOf([&] {
+    scene = loadError("/dev/zero");
+    mesh = parseError(std::string("{") + kCamera +
+                      R"(, "shapes": [{"type": "obj", "file": "/dev/zero", "material": "m"}],
+                      "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}}})");
+  });
+  EXPECT_NE(scene.find("/dev/zero: has a NUL byte: it is not text, so not a scene file"),
+            std::string::npos)
+      << scene;
+  EXPECT_NE(mesh.find("/shapes/0/file: mesh file '/dev/zero' has a NUL byte"), std::string::npos)
+      << mesh;
+  EXPECT_LT(seconds, 1.0);
+}
+
+TEST(SceneLoaderLimits, InputFilesAreReadUpToTheirCap) {
+  const std::string path = ::testing::TempDir() + "/cap.txt";
+  std::ofstream(path) << "0123456789";
+  std::string text;
+  EXPECT_EQ(readInputFile(path, 10, text), InputRead::Ok);
+  EXPECT_EQ(text, "0123456789");
+  EXPECT_EQ(readInputFile(path, 9, text), InputRead::TooLarge);
+  EXPECT_EQ(text, "");
+  EXPECT_EQ(readInputFile(::testing::TempDir(), 9, text), InputRead::IsDirectory);
+  EXPECT_EQ(readInputFile(path + ".missing", 9, text), InputRead::CannotOpen);
+  EXPECT_EQ(describeInputRead(InputRead::TooLarge, kMaxSceneFileBytes, "a scene file"),
+            "is larger than 256 MiB, the limit for a scene file");
+}
+
+// "max_radius": 1e-400 read as 0, the automatic radius, without a word.
+TEST(SceneLoaderErrors, NumberThatUnderflowsToZeroIsRejected) {
+  const std::string cam = std::string("{") + kCamera;
+  const std::string e = parseError(cam + R"(, "render": {"max_radius": 1e-400}})");
+  EXPECT_NE(e.find("/render/max_radius: number 1e-400 underflows a double"), std::string::npos)
+      << e;
+  const std::string albedo = parseError(
+      cam + R"(, "materials": {"m": {"type": "diffuse", "albedo": [0.5, -25E-1000, 1]}}})");
+  EXPECT_NE(albedo.find("/materials/m/albedo/1: number -25E-1000 underflows"), std::string::npos)
+      << albedo;
+  // Zeros written any way are zeros; a subnormal reaches the range check.
+  EXPECT_EQ(parseScene(cam + R"(, "render": {"max_radius": 0e-400}})", "t.json", kData)
+                .settings.maxRadius,
+            0.0f);
+  EXPECT_NE(parseError(cam + R"(, "render": {"max_radius": 1e-310}})")
+                .find("max_radius must be 0 (automatic) or in"),
+            std::string::npos);
+}
+
+// Radiance 1e38 overflowed the light's power and the pixels to Inf.
+TEST(SceneLoaderErrors, RadianceThatWouldOverflowIsRejected) {
+  const std::string cam = std::string("{") + kCamera;
+  const std::string e =
+      parseError(cam + R"(, "materials": {"l": {"type": "emissive", "radiance": [1, 1e38, 1]}}})");
+  EXPECT_NE(e.find("/materials/l/radiance/1: radiance[1] must be in [0, 1e+15], got 1e+38"),
+            std::string::npos)
+      << e;
+  const std::string obj = std::string(kTriangle) + "usemtl m\nf 1 2 3\n";
+  const std::string ke = objError("ke-big", obj, "newmtl m\nKe 1e38 1 1\n");
+  EXPECT_NE(ke.find("ke-big.obj: MTL material 'm': Ke must be in [0, 1e+15], got "),
+            std::string::npos)
+      << ke;
+}
+
+// An mtllib that is a directory said "has no MTL material".
+TEST(SceneLoaderObjErrors, MtllibThatIsADirectoryIsNamed) {
+  const std::string dir = ::testing::TempDir() + "/obj-mtldir/";
+  std::filesystem::create_directories(dir + "d.mtl");
+  std::ofstream(dir + "m.obj") << "mtllib d.mtl\n" << kTriangle << "usemtl x\nf 1 2 3\n";
+  std::ofstream(dir + "scene.json")
+      << "{" << kCamera << R"(, "shapes": [{"type": "obj", "file": "m.obj"}]})";
+  const std::string e = loadError(dir + "scene.json");
+  EXPECT_NE(e.find("m.obj: mtllib 'd.mtl' ("), std::string::npos) << e;
+  EXPECT_NE(e.find("d.mtl) is a directory, not an MTL file"), std::string::npos) << e;
 }
 
 }  // namespace
