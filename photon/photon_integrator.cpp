@@ -164,6 +164,13 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
     if (!bs.valid) return Color(0.0f);
     throughput *= bs.weight;
     if (maxComponent(throughput) <= 0.0f) return Color(0.0f);
+    // Past the photons' free bounces, their roulette: a camera ray in a
+    // closed mirror box would bounce up to max_depth.
+    if (rouletteSurvival(1.0f, depth) < 1.0f) {
+      const float survive = rouletteSurvival(maxComponent(throughput), depth);
+      if (rng.uniform() >= survive) return Color(0.0f);
+      throughput /= survive;
+    }
     ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi, 0.0f, kInfinity};
   }
   return Color(0.0f);

@@ -69,7 +69,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       sawDiffuse = true;
       // Russian roulette on the largest component of the albedo: a grey
       // surface keeps the photon's power unchanged, a coloured one tints it.
-      const float survive = std::min(1.0f, maxComponent(m.albedo));
+      const float survive = rouletteSurvival(maxComponent(m.albedo), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
       power *= m.albedo / survive;
       ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
@@ -79,7 +79,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
     const SurfaceHit s = makeSurfaceHit(scene, ray, hit);
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) return;
-    const float survive = std::min(1.0f, maxComponent(bs.weight));
+    const float survive = rouletteSurvival(maxComponent(bs.weight), depth);
     if (survive <= 0.0f || rng.uniform() >= survive) return;
     power *= bs.weight / survive;
     ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};

@@ -8,6 +8,7 @@
 // concatenated in order, so the map is the same for any thread count.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,15 @@ struct PhotonTraceResult {
 // Traces `emitted` photons of pass `pass`. Each carries (in expectation) the
 // lights' total power / emitted. Uses TBB; the result does not depend on the
 // number of threads.
+// The probability that a path goes on after bounce `depth` (0-based) whose
+// reflectance is `reflectance`: the reflectance itself, capped at 1 for the
+// first 16 bounces and at 0.95 after. The cap ends every path in a closed
+// scene of albedo-1 surfaces, whose photons would otherwise each store one
+// photon a bounce up to max_depth (2^31-1 is allowed).
+inline float rouletteSurvival(float reflectance, int depth) {
+  return std::min(depth < 16 ? 1.0f : 0.95f, reflectance);
+}
+
 PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
                                const LightSampler& lights, PhotonPass pass, uint64_t emitted,
                                const PhotonSettings& settings);

@@ -7,7 +7,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
@@ -132,6 +134,32 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
   EXPECT_TRUE(integrator.globalMap().empty());
   EXPECT_TRUE(integrator.causticMap().empty());
   for (const PassRecord& p : stats.passes()) EXPECT_FALSE(p.ran) << p.name;
+}
+
+// Issue 14: a camera ray in a closed box of albedo-1 mirrors never reaches a
+// diffuse surface; with max_depth 2^31-1 it bounced 2^31 times. Roulette past
+// 16 bounces ends it.
+TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
+  Scene s;
+  const uint32_t mirror = testing::addMaterial(s, MaterialType::Mirror, Color(1.0f));
+  const uint32_t m[6] = {mirror, mirror, mirror, mirror, mirror, mirror};
+  testing::addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
+  s.finalize();
+  auto t = setUp(std::move(s));
+  RenderSettings rs = gatherNone(0);
+  rs.indirect = "none";
+  rs.maxDepth = std::numeric_limits<int32_t>::max();
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  enableFlushToZero();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 1000; ++i) {
+    Rng rng(3, RngDomain::Pixel, uint64_t(i));
+    EXPECT_EQ(integrator.radiance(Ray{Vec3(0.5f), glm::normalize(Vec3(0.3f, 0.5f, 0.7f))}, rng),
+              Color(0.0f));
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
 // Reference: a plain path tracer with next-event estimation.

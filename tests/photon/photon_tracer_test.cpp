@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "test_scenes.hpp"
 
@@ -44,6 +46,30 @@ TEST(PhotonTracer, ClosedBoxConservesPowerPerBounce) {
   const double relSigma = std::sqrt((1.0 - pmax) / (pmax * double(n)));
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(second[c] / (double(albedo[c]) * first[c]), 1.0, 5.0 * relSigma) << "channel " << c;
+}
+
+// Issue 14: with every surface of albedo 1 and max_depth 2^31-1, roulette
+// never ended a photon: each stored one photon a bounce until memory ran out.
+// Past 16 bounces survival is capped at 0.95, and the power stays unbiased.
+TEST(PhotonTracer, AlbedoOneBoxEndsEveryPathWithoutBias) {
+  auto t = setUp(testing::closedBoxWithLight(Color(1.0f), Color(1.0f)));
+  PhotonSettings settings;
+  settings.maxDepth = std::numeric_limits<int32_t>::max();
+  const uint64_t n = 20000;
+  const PhotonTraceResult r =
+      tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, n, settings);
+  // 16 free bounces, then 1 / (1 - 0.95) = 20 more on average.
+  EXPECT_LT(r.photons.size(), 40 * n);
+  EXPECT_GT(r.photons.size(), 30 * n);
+  double first = 0.0, late = 0.0;
+  for (const Photon& p : r.photons) {
+    if (p.bounce() == 1) first += double(p.power.g);
+    if (p.bounce() == 31) late += double(p.power.g);
+  }
+  // Bounce 31 is 14 roulette steps past the free ones: survivors ~ Binomial(n,
+  // 0.95^14 = 0.49), each carrying power / 0.49, so its mean power is the first's.
+  const double p = std::pow(0.95, 14);
+  EXPECT_NEAR(late / first, 1.0, 5.0 * std::sqrt((1.0 - p) / (p * double(n))));
 }
 
 TEST(PhotonTracer, SameMapForAnyThreadCount) {

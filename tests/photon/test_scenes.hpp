@@ -14,7 +14,8 @@ namespace gspm::testing {
 inline uint32_t addMaterial(Scene& s, MaterialType type, Color albedo, Color radiance = Color(0.0f),
                             float ior = 1.5f) {
   Material m;
-  m.name = "m" + std::to_string(s.materials.size());
+  m.name = "m";  // (appended: "m" + ... trips GCC 12's false -Wrestrict)
+  m.name += std::to_string(s.materials.size());
   m.type = type;
   m.albedo = albedo;
   m.radiance = radiance;
