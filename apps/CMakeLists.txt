@@ -3,6 +3,7 @@ add_executable(gspm
   main.cpp
   bench_command.cpp
   integrators.cpp
+  interrupt.cpp
   compare_command.cpp
   diff_command.cpp
   render_command.cpp

@@ -116,7 +116,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
 int runCompare(CompareArgs& a) {
   Scene scene = loadSceneWithFlags(a.scene, a.flags);
   // The same checks as gspm render's (-o must end in .exr or .png).
-  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
+  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
   if (!a.imagePath.empty()) checkImageOutput(a.imagePath, "-o");
   const auto samples = sampleSetFromSpec(scene.settings.samples);
   const int threads = effectiveThreads(a.flags.threads);

@@ -26,9 +26,11 @@ struct DiffArgs {
 };
 
 // readImage's failures are the user's file, not gspm's: exit code 2.
-Image readInput(const std::string& path) {
+// An image read (or its header), with a failure named by the file, once.
+template <typename Read>
+auto readInput(const std::string& path, Read read) {
   try {
-    return readImage(path);
+    return read(path);
   } catch (const std::runtime_error& e) {
     std::string why = e.what();
     if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // named once, in front
@@ -73,11 +75,16 @@ int runDiff(const DiffArgs& a) {
       throw InputError(
           "-o", "",
           "the difference image is a PNG: the name must end in .png, got '" + a.pngPath + "'");
-    checkOutputDirectory(a.pngPath, "-o");
+    checkOutputFile(a.pngPath, "-o");
   }
-  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
-  const Image image = readInput(a.image);
-  const Image reference = readInput(a.reference);
+  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
+  // The sizes from the headers first: images of different sizes (a short
+  // file claiming 16000x16000, say) are refused before either is decoded.
+  const auto imageSize = readInput(a.image, readImageSize);
+  const auto referenceSize = readInput(a.reference, readImageSize);
+  checkSameSize(imageSize, referenceSize, {a.image, a.reference});
+  const Image image = readInput(a.image, readImage);
+  const Image reference = readInput(a.reference, readImage);
   const ImageNames names{a.image, a.reference};
   checkComparable(image, reference, names);
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "engine/atomic_file.hpp"
 #include "engine/error.hpp"
 
 namespace gspm::app {
@@ -11,13 +12,12 @@ void checkImageOutput(const std::string& path, const std::string& flag) {
   if (ext != ".exr" && ext != ".png")
     throw InputError(flag, "",
                      "output must end in .exr or .png (both are written), got '" + path + "'");
-  checkOutputDirectory(path, flag);
+  for (const std::string& file : imageOutputFiles(path)) checkOutputFile(file, flag);
 }
 
-void checkOutputDirectory(const std::string& path, const std::string& flag) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw InputError(flag, "", "directory '" + dir.string() + "' does not exist");
+void checkOutputFile(const std::string& path, const std::string& flag) {
+  const std::string why = whyNotWritable(path);
+  if (!why.empty()) throw InputError(flag, "", "cannot write '" + path + "': " + why);
 }
 
 namespace {

@@ -7,11 +7,13 @@
 
 namespace gspm::app {
 
-// An image output (render -o, compare -o): it must end in .exr or .png (both
-// are written, from the name without its extension) and its directory must exist.
+// An image output (render -o, compare -o): it must end in .exr or .png, and
+// both files (the name with .exr and with .png) must be writable as below.
 void checkImageOutput(const std::string& path, const std::string& flag);
-// Any other output (--stats, --json): its directory must exist.
-void checkOutputDirectory(const std::string& path, const std::string& flag);
+// Any output file (--stats, --json): its directory exists, it is no
+// directory, and a file can be created there under its name and its
+// temporary's (whyNotWritable: a read-only folder, /proc, a name too long).
+void checkOutputFile(const std::string& path, const std::string& flag);
 
 // A file the command reads or writes, and what it is ("the scene",
 // "--stats"), for the check below.

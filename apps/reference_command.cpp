@@ -28,7 +28,7 @@ int runReference(ReferenceArgs& a) {
   if (!a.output.empty()) {
     if (std::filesystem::path(a.output).extension() != ".exr")
       throw InputError("-o", "", "output must end in .exr, got '" + a.output + "'");
-    checkOutputDirectory(a.output, "-o");
+    checkOutputFile(a.output, "-o");
   }
   if (!a.resolution.empty())
     std::tie(a.settings.width, a.settings.height) = parseResolution(a.resolution);

@@ -1,6 +1,7 @@
 // gspm render: load a scene, run the integrator's passes, render the image,
-// write EXR + PNG (+ stats JSON) atomically. Ctrl-C keeps the finished tiles.
-#include <csignal>
+// write EXR + PNG (+ stats JSON) atomically, checking that they can be
+// written before the work. Ctrl-C or SIGTERM during the render keeps the
+// finished tiles.
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -9,6 +10,7 @@
 
 #include "apps/command.hpp"
 #include "apps/integrators.hpp"
+#include "apps/interrupt.hpp"
 #include "apps/output_checks.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
@@ -20,11 +22,6 @@
 namespace gspm::app {
 
 namespace {
-
-std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) {
-  gInterrupted.store(true);
-}
 
 struct RenderArgs {
   std::string scene;
@@ -46,16 +43,28 @@ std::string fixed(double v, int digits) {
 
 int runRender(RenderArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  // Ctrl-C or SIGTERM before the render ends gspm at once (nothing written
+  // yet); during the render and the write it keeps the finished tiles.
+  InterruptGuard interrupt("before the render");
   RenderStats stats;
   Scene scene = [&] {
     StageTimer t(stats, "load");
     return loadSceneWithFlags(a.scene, a.flags);
   }();
   const auto [width, height] = imageSize(scene, a.flags);
-  const bool defaultOut = a.output.empty();
-  if (defaultOut) a.output = defaultOutput(a.scene);
-  if (!defaultOut) checkImageOutput(a.output, "-o");
-  if (!a.statsPath.empty()) checkOutputDirectory(a.statsPath, "--stats");
+  if (a.output.empty()) {
+    a.output = defaultOutput(a.scene);
+    std::error_code ec;
+    const auto dir = std::filesystem::path(a.output).parent_path();
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+      throw InputError("-o", "",
+                       "cannot create '" + dir.string() + "' for the default output " + a.output +
+                           ": " + ec.message());
+  }
+  // Every output writable before any work, so none fails after the render.
+  checkImageOutput(a.output, "-o");
+  if (!a.statsPath.empty()) checkOutputFile(a.statsPath, "--stats");
   // No output may be an input, or another output.
   std::vector<NamedPath> inputs = {{a.scene, "the scene"}, {a.reference, "the --reference image"}};
   for (const std::string& mesh : scene.meshFiles)
@@ -71,15 +80,20 @@ int runRender(RenderArgs& a) {
   std::optional<Image> reference;
   if (!a.reference.empty()) {
     try {
+      // The size from the header first: decoding a large image only to
+      // refuse its size would take memory and time for nothing.
+      const auto [refWidth, refHeight] = readImageSize(a.reference);
+      if (refWidth != width || refHeight != height)
+        throw InputError("--reference", "",
+                         a.reference + " is " + std::to_string(refWidth) + "x" +
+                             std::to_string(refHeight) + ", the render is " +
+                             std::to_string(width) + "x" + std::to_string(height));
       reference = readImage(a.reference);
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
       throw InputError("--reference", "", e.what());
     }
-    if (reference->width != width || reference->height != height)
-      throw InputError("--reference", "",
-                       a.reference + " is " + std::to_string(reference->width) + "x" +
-                           std::to_string(reference->height) + ", the render is " +
-                           std::to_string(width) + "x" + std::to_string(height));
     checkFinite(*reference, a.reference);
   }
   const bool log = !a.flags.quiet;
@@ -106,9 +120,8 @@ int runRender(RenderArgs& a) {
   opt.seed = scene.settings.seed;
   opt.threads = threads;
   opt.quiet = a.flags.quiet;
-  opt.cancel = &gInterrupted;
-  gInterrupted = false;
-  auto previous = std::signal(SIGINT, onInterrupt);
+  opt.cancel = interrupt.flag();
+  interrupt.keepResults();
   if (!a.flags.quiet)
     std::fprintf(stderr, "gspm: rendering %dx%d, %d spp (Ctrl-C writes the finished tiles)\n",
                  width, height, opt.spp);
@@ -117,11 +130,9 @@ int runRender(RenderArgs& a) {
     StageTimer t(stats, "render");
     result = renderImage(Camera(scene, width, height), *integrator, opt);
   }
-  std::signal(SIGINT, previous);
   integrator->report(stats);
+  if (log) std::fprintf(stderr, "gspm: writing %s\n", a.output.c_str());
 
-  if (defaultOut)
-    std::filesystem::create_directories(std::filesystem::path(a.output).parent_path());
   ImageMetadata meta = {{"scene", a.scene},
                         {"integrator", integrator->name()},
                         {"spp", std::to_string(opt.spp)},
@@ -130,11 +141,6 @@ int runRender(RenderArgs& a) {
                         {"resolution", std::to_string(width) + "x" + std::to_string(height)},
                         {"render_time_s", fixed(stats.time("render"), 3)},
                         {"complete", result.cancelled ? "no" : "yes"}};
-  std::pair<std::string, std::string> written;
-  {
-    StageTimer t(stats, "write");
-    written = writeExrAndPng(a.output, result.image, meta);
-  }
   // Scored as gspm diff --scene scores (verify/image_metrics.hpp).
   std::optional<ImageMetrics> error;
   if (reference) {
@@ -143,6 +149,7 @@ int runRender(RenderArgs& a) {
   }
   stats.addTime("total",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::string statsText;
   if (!a.statsPath.empty()) {
     nlohmann::json j = stats.toJson();
     j["scene"] = a.scene;
@@ -160,8 +167,13 @@ int runRender(RenderArgs& a) {
       j["error"] = toJson(*error);
       j["error"]["reference"] = a.reference;
     }
-    writeTextAtomically(a.statsPath, j.dump(2) + "\n");
+    statsText = j.dump(2) + "\n";
   }
+  // EXR, PNG and stats in one batch: all are replaced, or (a full disk) none.
+  std::vector<FileContent> alongside;
+  if (!a.statsPath.empty()) alongside.push_back({a.statsPath, statsText});
+  const std::pair<std::string, std::string> written =
+      writeExrAndPng(a.output, result.image, meta, alongside);
   if (log && error)
     std::fprintf(stderr,
                  "gspm: against %s: rmse %.4g (%.4g without the %zu pixels that see a light), "
@@ -174,7 +186,11 @@ int runRender(RenderArgs& a) {
   if (result.cancelled) {
     std::fprintf(stderr, "gspm: interrupted: %d of %d tiles finished; the rest are black\n",
                  result.tilesDone, result.tilesTotal);
-    return 130;
+    return interrupt.exitCode();
+  }
+  if (interrupt.signal() != 0) {
+    std::fprintf(stderr, "gspm: interrupted after the render: its files were written in full\n");
+    return interrupt.exitCode();
   }
   return 0;
 }

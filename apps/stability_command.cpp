@@ -23,7 +23,7 @@ struct StabilityArgs {
 };
 
 int runStability(StabilityArgs& a) {
-  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
+  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
   if (!std::filesystem::is_directory(a.suite.cases.scenesDir))
     throw InputError("--scenes", "", "'" + a.suite.cases.scenesDir + "' is not a directory");
   const StabilityReport report = runStabilitySuite(a.suite);

@@ -25,7 +25,7 @@ struct TablesArgs {
 };
 
 int runTables(TablesArgs& a) {
-  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
+  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
   if (!std::filesystem::is_directory(a.tables.scenesDir))
     throw InputError("--scenes", "", "'" + a.tables.scenesDir + "' is not a directory");
   if (a.only == "1") a.tables.table2 = false;

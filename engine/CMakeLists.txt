@@ -1,6 +1,7 @@
 # engine: scene, Embree adapter, camera, film, materials, lights, the render
 # loop and the reference path tracer. Knows nothing of photons or gathers.
 add_library(gspm_engine
+  atomic_file.cpp
   bsdf.cpp
   camera.cpp
   direct_light.cpp

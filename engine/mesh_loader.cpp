@@ -82,6 +82,24 @@ void checkObjLines(const std::string& text, const std::string& objPath,
     const char* p = line.c_str() + std::strspn(line.c_str(), " \t");
     const bool isVertex = p[0] == 'v' && (p[1] == ' ' || p[1] == '\t');
     const bool isFace = p[0] == 'f' && (p[1] == ' ' || p[1] == '\t');
+    // tinyobjloader's skin weights "vw vid joint weight ...": gspm ignores
+    // them, but tinyobjloader casts each joint id to int (undefined beyond int).
+    const bool isWeight = p[0] == 'v' && p[1] == 'w' && (p[2] == ' ' || p[2] == '\t');
+    if (isWeight) {
+      const std::vector<std::string> tokens = tokensAfterKeyword(line);
+      for (size_t k = 0; k < tokens.size(); ++k) {
+        std::string bad = badNumber(tokens[k], "number");
+        const double x = bad.empty() ? std::strtod(tokens[k].c_str(), nullptr) : 0.0;
+        const bool id = k == 0 || k % 2 == 1;  // the vertex, then each joint
+        if (bad.empty() && id && !(x >= 0.0 && x <= INT_MAX && x == std::floor(x)))
+          bad = "an id '" + tokens[k] + "' that is not an integer in 0.." + std::to_string(INT_MAX);
+        if (!bad.empty())
+          throw InputError(objPath, "",
+                           "vertex weight line (vw) has " + bad + " (mesh of " + context + ")",
+                           lineNo);
+      }
+      continue;
+    }
     if (!isVertex && !isFace) continue;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::vector<std::string> tokens = tokensAfterKeyword(line);

@@ -2,8 +2,10 @@
 // a finalized Scene. Every problem in the input is an InputError naming the
 // file, the JSON pointer and the line; nothing is silently defaulted.
 //
-// Scene file format (every number must be finite; unknown keys and keys
-// given twice in one object are errors):
+// Scene file format (every number must be finite and a non-zero one must not
+// underflow to 0; unknown keys and keys given twice in one object are
+// errors; at most 64 levels of nesting; the file at most 256 MiB of text,
+// an OBJ 1 GiB, an MTL 64 MiB: engine/input_file.hpp):
 //
 // {
 //   "camera": {                              required ("/camera: missing camera")

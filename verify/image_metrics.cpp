@@ -16,10 +16,8 @@ std::string sizeOf(int w, int h) {
 
 void checkSameSize(const Image& image, const std::string& imageName, const Image& reference,
                    const std::string& referenceName) {
-  if (image.width != reference.width || image.height != reference.height)
-    throw InputError(imageName, "",
-                     "is " + sizeOf(image.width, image.height) + " but the reference " +
-                         referenceName + " is " + sizeOf(reference.width, reference.height));
+  gspm::checkSameSize({image.width, image.height}, {reference.width, reference.height},
+                      {imageName, referenceName});
 }
 
 void checkMask(const PixelMask* mask, const Image& reference, const std::string& referenceName) {
@@ -90,6 +88,14 @@ void checkFinite(const Image& image, const std::string& name) {
                 (std::isnan(c.r) || std::isnan(c.g) || std::isnan(c.b) ? "NaN" : "infinite") +
                 " (x from the left, y from the top)");
     }
+}
+
+void checkSameSize(std::pair<int, int> image, std::pair<int, int> reference,
+                   const ImageNames& names) {
+  if (image != reference)
+    throw InputError(names.image, "",
+                     "is " + sizeOf(image.first, image.second) + " but the reference " +
+                         names.reference + " is " + sizeOf(reference.first, reference.second));
 }
 
 void checkComparable(const Image& image, const Image& reference, const ImageNames& names) {

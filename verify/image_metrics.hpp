@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/film.hpp"
@@ -61,6 +62,11 @@ struct ImageNames {
 // Throws InputError naming `name` and the first pixel (x, y) that holds a
 // NaN or an infinity.
 void checkFinite(const Image& image, const std::string& name);
+
+// Throws InputError when the sizes (width, height) differ, naming both files
+// and sizes: for sizes read from image headers, before decoding.
+void checkSameSize(std::pair<int, int> image, std::pair<int, int> reference,
+                   const ImageNames& names);
 
 // Throws InputError when the sizes differ (naming both files and sizes) or a
 // pixel of either image is not finite: what measureError checks first.

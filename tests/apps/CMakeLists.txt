@@ -13,3 +13,7 @@ add_dependencies(sweep_command_test gspm)
 # `gspm reference`: bad input, a render then a cache hit, -o.
 gspm_test(reference_command_test reference_command_test.cpp LIBS gspm_engine)
 add_dependencies(reference_command_test gspm)
+# Outputs that cannot be written (found before the render), a full disk, and
+# Ctrl-C / SIGTERM before, during and after the render (issue 14).
+gspm_test(output_failure_test output_failure_test.cpp LIBS gspm_engine)
+add_dependencies(output_failure_test gspm)

@@ -3,8 +3,6 @@
 // does not depend on --threads; --help explains every flag.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,6 +15,7 @@
 #include "engine/film.hpp"
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/spawn_gspm.hpp"
 #include "verify/image_metrics.hpp"
 
 namespace gspm {
@@ -283,9 +282,10 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
        {"--integrator path", "--integrator photon --photons 20000 --gather projection",
         "--integrator photon --photons 20000 --gather rays"}) {
     for (int t : {1, 2}) {
-      const CommandRun r = gspm("render scenes/cornell-box.json " + integrator +
-                                " --spp 2 --resolution 40x40 -q --threads " + std::to_string(t) +
-                                " -o " + (d / ("t" + std::to_string(t) + ".exr")).string());
+      const CommandRun r =
+          gspm("render scenes/cornell-box.json " + integrator +
+               " --spp 2 --resolution 40x40 -q --threads " + std::to_string(t) + " -o " +
+               (d / (std::string("t") + std::to_string(t) + ".exr")).string());
       ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     const Image a = readImage((d / "t1.exr").string()), b = readImage((d / "t2.exr").string());
@@ -336,58 +336,17 @@ TEST(Cli, InterruptWritesFinishedTilesAndExitsNonZero) {
   const fs::path d = scratch("interrupt");
   const std::string out = (d / "part.exr").string(), stats = (d / "s.json").string();
   const std::string scene = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-  std::vector<std::string> args = {GSPM_GSPM_BINARY,
-                                   "render",
-                                   scene,
-                                   "--integrator",
-                                   "path",
-                                   "--spp",
-                                   "4096",
-                                   "--resolution",
-                                   "64x64",
-                                   "--threads",
-                                   "1",
-                                   "-o",
-                                   out,
-                                   "--stats",
-                                   stats};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> args = {"render",       scene,   "--integrator", "path", "--spp", "4096",
+                                   "--resolution", "64x64", "--threads",    "1",    "-o",    out,
+                                   "--stats",      stats};
   // Interrupt once the render has begun (its log line says so), however
   // long loading takes on a busy machine.
-  int pipeFds[2];
-  ASSERT_EQ(::pipe(pipeFds), 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(pipeFds[1]);
-  std::string log;
-  char buffer[256];
-  while (log.find("gspm: rendering") == std::string::npos) {
-    const ssize_t got = ::read(pipeFds[0], buffer, sizeof buffer);
-    if (got <= 0) break;
-    log.append(buffer, size_t(got));
-  }
-  ASSERT_NE(log.find("gspm: rendering"), std::string::npos) << log;
+  test::SpawnedGspm run(args);
+  ASSERT_TRUE(run.started());
+  ASSERT_TRUE(run.waitForLog("gspm: rendering")) << run.log();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ::kill(pid, SIGINT);
-  std::thread drain([fd = pipeFds[0]] {
-    char b[256];
-    while (::read(fd, b, sizeof b) > 0) {
-    }
-    ::close(fd);
-  });
-  int status = 0;
-  const pid_t waited = ::waitpid(pid, &status, 0);
-  drain.join();
-  ASSERT_EQ(waited, pid);
-  ASSERT_TRUE(WIFEXITED(status)) << "gspm must exit, not die, on Ctrl-C";
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  run.signal(SIGINT);
+  EXPECT_EQ(run.wait(), 130) << "gspm must exit, not die, on Ctrl-C: " << run.log();
   ASSERT_TRUE(fs::exists(out));
   ASSERT_TRUE(fs::exists(d / "part.png"));
   const auto j = nlohmann::json::parse(slurp(stats));

@@ -77,6 +77,32 @@ TEST(ImageIo, FailedWriteLeavesNoFileAndOldFileSurvives) {
   EXPECT_EQ(filesIn(d), 1u) << "the temporary file is removed";
 }
 
+// A batch replaces all of its files or none: here the second cannot be
+// written, so the first keeps its old content and no temporary is left.
+TEST(ImageIo, BatchThatFailsReplacesNone) {
+  const fs::path d = freshDir("batch");
+  const std::string first = (d / "a.txt").string();
+  writeTextAtomically(first, "old");
+  try {
+    writeFilesAtomically({{first, "new"}, {(d / "no" / "b.txt").string(), "new"}});
+    ADD_FAILURE() << "the batch wrote into a missing folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("b.txt: cannot write: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ifstream in(first);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "old");
+  EXPECT_EQ(filesIn(d), 1u);
+  EXPECT_EQ(whyNotWritable(first), "");
+  EXPECT_EQ(whyNotWritable(d.string()), "is a directory");
+  EXPECT_EQ(whyNotWritable("/dev/null"),
+            "is not a regular file (gspm replaces the file it writes)");
+  EXPECT_EQ(filesIn(d), 1u) << "the trial files are removed";
+}
+
 TEST(ImageIo, WriteIntoMissingDirectoryThrows) {
   const fs::path d = freshDir("missing");
   EXPECT_THROW(writeExr((d / "no" / "such" / "x.exr").string(), gradient(2, 2), {}),

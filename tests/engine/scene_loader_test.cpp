@@ -513,6 +513,19 @@ std::string objError(const std::string& name, const std::string& obj, const std:
 
 const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
+// Loads a scene of one OBJ with the text `obj`, all of it grey, from a fresh folder.
+Scene loadGreyObj(const std::string& name, const std::string& obj) {
+  const std::string dir = ::testing::TempDir() + "/obj-" + name + "/";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + name + ".obj") << obj;
+  std::ofstream(dir + "scene.json")
+      << "{" << kCamera
+      << R"(, "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+  "shapes": [{"type": "obj", "file": ")"
+      << name << R"(.obj", "material": "grey"}]})";
+  return loadScene(dir + "scene.json");
+}
+
 TEST(SceneLoaderObjErrors, OverflowingFaceIndexIsRejected) {
   // (20 digits: tinyobjloader wraps it into some index, maybe in range.)
   const std::string e =
@@ -526,14 +539,9 @@ TEST(SceneLoaderObjErrors, OverflowingFaceIndexIsRejected) {
   const std::string zero = objError("zero", std::string(kTriangle) + "f 0 1 2\n");
   EXPECT_NE(zero.find("zero.obj:4: face 1: '0' has index 0"), std::string::npos) << zero;
   // v/t/n, v//n and relative indices stay valid.
-  const std::string dir = ::testing::TempDir() + "/obj-forms/";
-  std::system(("mkdir -p '" + dir + "'").c_str());
-  std::ofstream(dir + "forms.obj") << kTriangle << "vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 -1\n";
-  std::ofstream(dir + "scene.json")
-      << "{" << kCamera
-      << R"(, "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
-  "shapes": [{"type": "obj", "file": "forms.obj", "material": "grey"}]})";
-  EXPECT_EQ(loadScene(dir + "scene.json").triangleCount(), 1u);
+  EXPECT_EQ(loadGreyObj("forms", std::string(kTriangle) + "vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 -1\n")
+                .triangleCount(),
+            1u);
 }
 
 TEST(SceneLoaderObjErrors, MtlNumbersThatAreNotNumbersAreRejected) {
@@ -654,6 +662,24 @@ TEST(SceneLoaderErrors, RadianceThatWouldOverflowIsRejected) {
   EXPECT_NE(ke.find("ke-big.obj: MTL material 'm': Ke must be in [0, 1e+15], got "),
             std::string::npos)
       << ke;
+}
+
+// Found by tests/fuzz (regressions/obj/vw-joint-id-overflows-int.obj):
+// tinyobjloader cast a skin-weight joint id of 1e39 to int, undefined behaviour.
+TEST(SceneLoaderObjErrors, VertexWeightIdsMustBeIntegers) {
+  const std::string e = objError("vw", std::string(kTriangle) + "vw 1 1e39 0.5\nf 1 2 3\n");
+  EXPECT_NE(e.find("vw.obj:4: vertex weight line (vw) has an id '1e39' that is not an integer in "
+                   "0..2147483647"),
+            std::string::npos)
+      << e;
+  const std::string word = objError("vw-word", std::string(kTriangle) + "vw 1 0z5 0.5\nf 1 2 3\n");
+  EXPECT_NE(
+      word.find("vw-word.obj:4: vertex weight line (vw) has a number '0z5' that is not a number"),
+      std::string::npos)
+      << word;
+  EXPECT_EQ(loadGreyObj("vw-ok", std::string(kTriangle) + "vw 1 0 0.25 2 0.75\nf 1 2 3\n")
+                .triangleCount(),
+            1u);
 }
 
 // An mtllib that is a directory said "has no MTL material".

@@ -18,7 +18,11 @@ namespace {
 struct Folder {
   std::string path;
   Folder() {
-    std::string pattern = std::filesystem::temp_directory_path() / "gspm-obj-fuzz-XXXXXX";
+    // In memory when the machine has /dev/shm: two file writes per input.
+    const std::filesystem::path base = std::filesystem::is_directory("/dev/shm")
+                                           ? "/dev/shm"
+                                           : std::filesystem::temp_directory_path();
+    std::string pattern = base / "gspm-obj-fuzz-XXXXXX";
     if (!mkdtemp(pattern.data())) std::abort();
     path = pattern;
   }

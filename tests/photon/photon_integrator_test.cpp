@@ -140,12 +140,7 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 // diffuse surface; with max_depth 2^31-1 it bounced 2^31 times. Roulette past
 // 16 bounces ends it.
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
-  Scene s;
-  const uint32_t mirror = testing::addMaterial(s, MaterialType::Mirror, Color(1.0f));
-  const uint32_t m[6] = {mirror, mirror, mirror, mirror, mirror, mirror};
-  testing::addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
-  s.finalize();
-  auto t = setUp(std::move(s));
+  auto t = setUp(testing::closedBox(MaterialType::Mirror, Color(1.0f)));
   RenderSettings rs = gatherNone(0);
   rs.indirect = "none";
   rs.maxDepth = std::numeric_limits<int32_t>::max();

@@ -127,12 +127,7 @@ TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
 }
 
 TEST(PhotonTracer, NoLightsNoPhotons) {
-  Scene s;
-  const uint32_t m = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
-  const uint32_t w[6] = {m, m, m, m, m, m};
-  testing::addBoxInward(s, Vec3(0.0f), Vec3(1.0f), w);
-  s.finalize();
-  auto t = setUp(std::move(s));
+  auto t = setUp(testing::closedBox(MaterialType::Diffuse, Color(0.5f)));
   const PhotonTraceResult r =
       tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
   EXPECT_TRUE(r.photons.empty());

@@ -59,6 +59,16 @@ inline void addBoxOutward(Scene& s, Vec3 lo, Vec3 hi, uint32_t mat) {
   addQuad(s, p[4], p[5], p[6], p[7], {0, 0, 1}, mat);
 }
 
+// Closed unit box, seen from inside, every wall of one material; no light.
+inline Scene closedBox(MaterialType type, Color albedo) {
+  Scene s;
+  const uint32_t m = addMaterial(s, type, albedo);
+  const uint32_t walls[6] = {m, m, m, m, m, m};
+  addBoxInward(s, Vec3(0.0f), Vec3(1.0f), walls);
+  s.finalize();
+  return s;
+}
+
 // Closed unit box, every surface of albedo `albedo` (the light too), with a
 // downward-facing square light of side `lightSize` just under the ceiling.
 inline Scene closedBoxWithLight(Color albedo, Color lightRadiance, float lightSize = 0.3f) {

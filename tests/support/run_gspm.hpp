@@ -38,8 +38,9 @@ inline CommandRun runGspm(const std::string& args) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("gspm-run-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path out = dir / ("o" + std::to_string(counter) + ".txt");
-  const fs::path err = dir / ("e" + std::to_string(counter++) + ".txt");
+  const std::string n = std::to_string(counter++);
+  const fs::path out = dir / (std::string("o") += n) += ".txt";
+  const fs::path err = dir / (std::string("e") += n) += ".txt";
   std::ostringstream cmd;  // (string + chains trip a false -Wrestrict in GCC 12)
   cmd << "cd " << GSPM_SOURCE_DIR << " && " << GSPM_GSPM_BINARY << " " << args << " >"
       << out.string() << " 2>" << err.string() << " </dev/null";
