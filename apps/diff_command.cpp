@@ -63,9 +63,13 @@ int runDiff(const DiffArgs& a) {
       throw InputError(
           "-o", "",
           "the difference image is a PNG: the name must end in .png, got '" + a.pngPath + "'");
-    checkOutputDirectory(a.pngPath, "-o");
+    checkOutputFile(a.pngPath, "-o");
   }
-  if (!a.jsonPath.empty()) checkOutputDirectory(a.jsonPath, "--json");
+  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
+  // The sizes from the headers first: images of different sizes (a short
+  // file claiming 16000x16000, say) are refused before either is decoded.
+  checkSameSize(readInputImageSize(a.image), readInputImageSize(a.reference),
+                {a.image, a.reference});
   const Image image = readInputImage(a.image);
   const Image reference = readInputImage(a.reference);
   const ImageNames names{a.image, a.reference};

@@ -2,12 +2,14 @@
 # loop and the reference path tracer. Knows nothing of photons or gathers.
 add_library(gspm_engine
   assimp_mesh.cpp
+  atomic_file.cpp
   bsdf.cpp
   camera.cpp
   direct_light.cpp
   embree_scene.cpp
   gltf_loader.cpp
   image_io.cpp
+  input_file.cpp
   json_reader.cpp
   light_sampler.cpp
   mesh_file.cpp

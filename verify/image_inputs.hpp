@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "engine/film.hpp"
 
@@ -13,10 +14,13 @@ namespace gspm {
 // ("--reference: a.exr: cannot read image: ..."), else by the file, named
 // once ("a.exr: cannot read image: ...").
 Image readInputImage(const std::string& path, const std::string& flag = "");
+// Its width and height from the header alone, failures as above.
+std::pair<int, int> readInputImageSize(const std::string& path, const std::string& flag = "");
 
 // The reference that renders of width x height are scored against, given by
 // `flag`: read as above, of that size, every pixel finite. `expected` ends
 // the size error's message, e.g. "the sweep renders 256x256 (--resolution)".
+// The size is read from the header, before the image is decoded.
 Image readReferenceImage(const std::string& path, const std::string& flag, int width, int height,
                          const std::string& expected);
 

@@ -15,3 +15,5 @@ gspm_test(shading_normal_test shading_normal_test.cpp LIBS gspm_engine)
 gspm_test(texture_test texture_test.cpp LIBS gspm_photon OpenImageIO::OpenImageIO)
 # The example interior's script and the scene it writes.
 gspm_test(interior_scene_test interior_scene_test.cpp LIBS gspm_engine)
+# The fuzz targets' seeds and findings (tests/fuzz/), replayed.
+gspm_test(fuzz_regression_test fuzz_regression_test.cpp LIBS gspm_engine)

@@ -14,7 +14,8 @@ namespace gspm::testing {
 inline uint32_t addMaterial(Scene& s, MaterialType type, Color albedo, Color radiance = Color(0.0f),
                             float ior = 1.5f) {
   Material m;
-  m.name = "m" + std::to_string(s.materials.size());
+  m.name = "m";  // (appended: "m" + ... trips GCC 12's false -Wrestrict)
+  m.name += std::to_string(s.materials.size());
   m.type = type;
   m.albedo = albedo;
   m.radiance = radiance;
@@ -56,6 +57,16 @@ inline void addBoxOutward(Scene& s, Vec3 lo, Vec3 hi, uint32_t mat) {
   addQuad(s, p[3], p[2], p[6], p[7], {0, 1, 0}, mat);
   addQuad(s, p[0], p[1], p[2], p[3], {0, 0, -1}, mat);
   addQuad(s, p[4], p[5], p[6], p[7], {0, 0, 1}, mat);
+}
+
+// Closed unit box, seen from inside, every wall of one material; no light.
+inline Scene closedBox(MaterialType type, Color albedo) {
+  Scene s;
+  const uint32_t m = addMaterial(s, type, albedo);
+  const uint32_t walls[6] = {m, m, m, m, m, m};
+  addBoxInward(s, Vec3(0.0f), Vec3(1.0f), walls);
+  s.finalize();
+  return s;
 }
 
 // Closed unit box, every surface of albedo `albedo` (the light too), with a
