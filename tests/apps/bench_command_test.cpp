@@ -49,8 +49,12 @@ TEST(BenchGather, QuickRunWritesRowsWithPositiveTimes) {
     EXPECT_EQ(row.at("samples"), "geodesic:145");
     seen.insert({row.at("scene").get<std::string>(), row.at("method").get<std::string>(),
                  row.at("lookup").get<bool>()});
-    if (row.at("scene") == "sphere-1k") EXPECT_EQ(row.at("triangles"), 38 + 960);
-    if (row.at("scene") == "cornell") EXPECT_EQ(row.at("triangles"), 38);
+    if (row.at("scene") == "sphere-1k") {
+      EXPECT_EQ(row.at("triangles"), 38 + 960);
+    }
+    if (row.at("scene") == "cornell") {
+      EXPECT_EQ(row.at("triangles"), 38);
+    }
   }
   EXPECT_EQ(seen.size(), 8u) << "each scene, method and lookup once";
   ASSERT_EQ(j.at("ratios").size(), 2u);
