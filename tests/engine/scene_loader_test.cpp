@@ -601,18 +601,33 @@ TEST(SceneLoaderLimits, DeepNestingIsRefusedBeforeParsing) {
 
 // /dev/zero as the scene or as a mesh read until memory ran out.
 TEST(SceneLoaderLimits, DevZeroAsSceneOrMeshFailsAtOnce) {
-  std::string scene, mesh;
+  std::string scene, mesh, named;
+  // (As zero.obj too: without an extension the mesh is refused for that
+  // first, before any read.)
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("gspm-devzero-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path link = dir / "zero.obj";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink("/dev/zero", link);
   const double seconds = secondsOf([&] {
     scene = loadError("/dev/zero");
     mesh = parseError(std::string("{") + kCamera +
                       R"(, "shapes": [{"type": "obj", "file": "/dev/zero", "material": "m"}],
                       "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}}})");
+    named = parseError(std::string("{") + kCamera + R"(, "shapes": [{"type": "mesh", "file": ")" +
+                       link.string() + R"(", "material": "m"}],
+                      "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}}})");
   });
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(mesh.find("/shapes/0/file: mesh file '/dev/zero' has extension ''"),
+            std::string::npos)
+      << mesh;
+  mesh = named;
   EXPECT_NE(scene.find("/dev/zero: has a NUL byte: it is not text, so not a scene file"),
             std::string::npos)
       << scene;
-  EXPECT_NE(mesh.find("/shapes/0/file: mesh file '/dev/zero' has a NUL byte"), std::string::npos)
-      << mesh;
+  EXPECT_NE(mesh.find("zero.obj' has a NUL byte"), std::string::npos) << mesh;
   EXPECT_LT(seconds, 1.0);
 }
 
