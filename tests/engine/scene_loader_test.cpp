@@ -620,8 +620,7 @@ TEST(SceneLoaderLimits, DevZeroAsSceneOrMeshFailsAtOnce) {
                       "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}}})");
   });
   std::filesystem::remove_all(dir);
-  EXPECT_NE(mesh.find("/shapes/0/file: mesh file '/dev/zero' has extension ''"),
-            std::string::npos)
+  EXPECT_NE(mesh.find("/shapes/0/file: mesh file '/dev/zero' has extension ''"), std::string::npos)
       << mesh;
   mesh = named;
   EXPECT_NE(scene.find("/dev/zero: has a NUL byte: it is not text, so not a scene file"),
