@@ -90,6 +90,8 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     runWithThreads(threads, [&] { integrator.prepare(stats); });
     RenderOptions opt;
     opt.spp = s.spp;
+    opt.sampler = s.sampler;
+    opt.gathersPerPixel = s.gathersPerPixel;
     opt.seed = s.seed;
     opt.threads = threads;
     opt.quiet = a.flags.quiet;

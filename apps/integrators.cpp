@@ -10,7 +10,7 @@ std::unique_ptr<Integrator> makeIntegrator(const Scene& scene, const EmbreeScene
                                            const LightSampler& lights, bool quiet) {
   const RenderSettings& s = scene.settings;
   if (s.integrator == "path")
-    return std::make_unique<PathTracer>(scene, embree, lights, s.maxDepth);
+    return std::make_unique<PathTracer>(scene, embree, lights, s.maxDepth, s.directLight == "mis");
   if (s.integrator == "photon") return makePhotonIntegrator(scene, embree, lights, s, quiet);
   throw InputError(scene.sourcePath, "/render/integrator",
                    "unknown integrator '" + s.integrator + "' (available: path, photon)");

@@ -118,6 +118,8 @@ int runRender(RenderArgs& a) {
 
   RenderOptions opt;
   opt.spp = scene.settings.spp;
+  opt.sampler = scene.settings.sampler;
+  opt.gathersPerPixel = scene.settings.gathersPerPixel;
   opt.seed = scene.settings.seed;
   opt.threads = threads;
   opt.quiet = a.flags.quiet;
@@ -137,6 +139,8 @@ int runRender(RenderArgs& a) {
   ImageMetadata meta = {{"scene", a.scene},
                         {"integrator", integrator->name()},
                         {"spp", std::to_string(opt.spp)},
+                        {"sampler", opt.sampler},
+                        {"gathers_per_pixel", std::to_string(effectiveGathersPerPixel(opt))},
                         {"seed", std::to_string(opt.seed)},
                         {"threads", std::to_string(threads)},
                         {"resolution", std::to_string(width) + "x" + std::to_string(height)},
@@ -160,6 +164,9 @@ int runRender(RenderArgs& a) {
     j["frame"] = {{"origin", {scene.frame.origin.x, scene.frame.origin.y, scene.frame.origin.z}},
                   {"scale", scene.frame.scale}};
     j["spp"] = opt.spp;
+    j["sampler"] = opt.sampler;
+    j["gathers_per_pixel"] = effectiveGathersPerPixel(opt);
+    j["direct_light"] = scene.settings.directLight;
     j["threads"] = threads;
     j["isa"] = isaName(activeIsa());  // of the gather's and the lookup's kernels
     j["seed"] = opt.seed;

@@ -56,6 +56,13 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
   cmd.add_option("--seed", f.seed,
                  "random seed; the same seed gives the same image for any --threads")
       ->transform(seedSetting());
+  cmd.add_option("--sampler", f.sampler,
+                 "camera-path random numbers: sobol (Owen-scrambled, default), stratified or "
+                 "independent")
+      ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
+  cmd.add_option("--direct-light", f.directLight,
+                 "direct light: mis (light and BSDF samples, power heuristic; default) or light")
+      ->check(CLI::IsMember({"mis", "light"}));
   cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
       ->transform(intSetting({0, 1024}));
   cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
@@ -69,6 +76,10 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
       ->check(CLI::IsMember({"projection", "rays", "none"}));
   cmd.add_option("--samples", f.samples,
                  "gather sample set, e.g. geodesic:2113 or geodesic:n=33; " + sampleSetSpecHelp());
+  cmd.add_option("--gathers-per-pixel", f.gathersPerPixel,
+                 "final gathers per pixel: the first G samples gather, weighted spp/G (0 = every "
+                 "sample; above --spp means --spp)")
+      ->transform(intSetting(settings::kGathersPerPixel));
   cmd.add_option("--photons", f.photons, "photons emitted for the global map")
       ->transform(intSetting(settings::kPhotons));
   cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")
@@ -102,6 +113,9 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   if (f.gather) s.gather = *f.gather;
   if (f.samples) s.samples = *f.samples;
   if (f.spp) s.spp = *f.spp;
+  if (f.sampler) s.sampler = *f.sampler;
+  if (f.directLight) s.directLight = *f.directLight;
+  if (f.gathersPerPixel) s.gathersPerPixel = *f.gathersPerPixel;
   if (f.k) s.k = *f.k;
   if (f.seed) s.seed = *f.seed;
   if (f.photons) s.photons = *f.photons;

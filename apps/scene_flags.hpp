@@ -12,8 +12,9 @@
 namespace gspm::app {
 
 struct SceneFlags {
-  std::optional<std::string> integrator, indirect, gather, samples, resolution;
-  std::optional<int> spp, k;
+  std::optional<std::string> integrator, indirect, gather, samples, resolution, sampler,
+      directLight;
+  std::optional<int> spp, k, gathersPerPixel;
   std::optional<uint64_t> seed;
   std::optional<int64_t> photons, causticPhotons;
   std::optional<double> maxRadius;

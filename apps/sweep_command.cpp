@@ -188,6 +188,8 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
     runWithThreads(c.threads, [&] { integrator->prepare(stats); });
     RenderOptions opt;
     opt.spp = st.spp;
+    opt.sampler = c.scene.settings.sampler;
+    opt.gathersPerPixel = c.scene.settings.gathersPerPixel;
     opt.seed = seed;
     opt.threads = c.threads;
     opt.quiet = true;  // the sweep's own bar is the one on screen

@@ -18,6 +18,7 @@ add_library(gspm_engine
   ply_loader.cpp
   progress.cpp
   renderer.cpp
+  sampler.cpp
   scene.cpp
   scene_loader.cpp
   setting_ranges.cpp

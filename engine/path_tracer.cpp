@@ -8,12 +8,13 @@
 namespace gspm {
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-                       int maxDepth)
+                       int maxDepth, bool mis)
     : scene_(scene),
       embree_(embree),
       lights_(lights),
       maxDepth_(maxDepth),
-      eps_(scene.surfaceEpsilon()) {}
+      eps_(scene.surfaceEpsilon()),
+      mis_(mis) {}
 
 void PathTracer::prepare(RenderStats& stats) {
   stats.addPass("path_trace", true, "reference integrator: paths with next-event estimation");
@@ -22,24 +23,44 @@ void PathTracer::prepare(RenderStats& stats) {
 }
 
 Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
+  IndependentSampler sampler(rng);
+  return radiance(cameraRay, sampler);
+}
+
+Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
+  Rng& rng = sampler.rng();
   Color L(0.0f), throughput(1.0f);
   Ray ray = cameraRay;
   bool countEmission = true;  // camera rays and specular bounces see emitters directly
+  float bsdfPdf = 0.0f;       // solid-angle pdf of the diffuse sample that made `ray`
   for (int depth = 0; depth < maxDepth_; ++depth) {
     const RayHit hit = embree_.intersect(ray);
     if (!hit.hit()) break;
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
-    if (countEmission) L += throughput * s.emitted();
-    if (s.material->isDiffuse()) L += throughput * directLight(embree_, lights_, s, eps_, rng);
+    if (countEmission) {
+      L += throughput * s.emitted();
+    } else if (mis_ && bsdfPdf > 0.0f && s.material->isEmissive()) {
+      // The BSDF half of the previous vertex's MIS (ray.dir is unit).
+      const float cosLight = -glm::dot(scene_.faceNormal[hit.triangle], ray.dir);
+      L += throughput * s.emitted() *
+           misWeightOfEmissionHit(lights_, bsdfPdf, hit.triangle, hit.t * hit.t, cosLight);
+    }
+    if (s.material->isDiffuse()) {
+      const float u0 = sampler.get1D();
+      const Vec2 u = sampler.get2D();
+      L += throughput * (mis_ ? directLightMisLight(embree_, lights_, s, eps_, u0, u.x, u.y)
+                              : directLight(embree_, lights_, s, eps_, u0, u.x, u.y));
+    }
 
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) break;
     throughput *= bs.weight;
-    countEmission = bs.specular;  // diffuse vertices got their emission by NEE
+    countEmission = bs.specular;  // diffuse vertices got their emission by NEE (and MIS)
+    bsdfPdf = bs.specular ? 0.0f : diffusePdf(s, bs.wi);
     // Russian roulette after a few bounces, on the throughput's largest channel.
     if (depth >= 3) {
       const float q = std::min(0.95f, maxComponent(throughput));
-      if (q <= 0.0f || rng.uniform() >= q) break;
+      if (q <= 0.0f || sampler.get1D() >= q) break;
       throughput /= q;
     }
     ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi};

@@ -11,11 +11,14 @@ namespace gspm {
 
 class PathTracer final : public Integrator {
  public:
+  // mis: direct light by light and BSDF sampling with the power heuristic
+  // (the continuation ray is the BSDF sample); else light sampling only.
   PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-             int maxDepth);
+             int maxDepth, bool mis = true);
   std::string name() const override { return "path"; }
   void prepare(RenderStats& stats) override;
   Color radiance(const Ray& ray, Rng& rng) const override;
+  Color radiance(const Ray& ray, Sampler& sampler) const override;
 
  private:
   const Scene& scene_;
@@ -23,6 +26,7 @@ class PathTracer final : public Integrator {
   const LightSampler& lights_;
   int maxDepth_;
   float eps_;
+  bool mis_;
 };
 
 }  // namespace gspm

@@ -1,6 +1,7 @@
 #include "engine/renderer.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
@@ -9,6 +10,7 @@
 
 #include "engine/embree_scene.hpp"
 #include "engine/progress.hpp"
+#include "engine/sampler.hpp"
 
 namespace gspm {
 
@@ -45,6 +47,11 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator,
   std::atomic<int> tilesDone{0};
   std::atomic<bool> cancelled{false};
   ProgressBar progress("render", result.tilesTotal, options.quiet);
+  const int gathers = effectiveGathersPerPixel(options);
+  const float gatherWeight = static_cast<float>(options.spp) / static_cast<float>(gathers);
+  // One sampler per worker thread; its values do not depend on which.
+  tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers(
+      [&] { return makeSampler(options.sampler, options.spp, options.seed, w); });
 
   runWithThreads(options.threads, [&] {
     // grain 1: one tile per task; the result does not depend on the split.
@@ -55,14 +62,16 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator,
           return;
         }
         const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
+        Sampler& sampler = *samplers.local();
         for (int y = y0; y < std::min(y0 + ts, h); ++y) {
           for (int x = x0; x < std::min(x0 + ts, w); ++x) {
-            // One stream per pixel, from the pixel's index: thread-count independent.
-            Rng rng(options.seed, RngDomain::Pixel, static_cast<uint64_t>(y) * w + x);
             Color sum(0.0f);
             for (int s = 0; s < options.spp; ++s) {
-              const float jx = rng.uniform(), jy = rng.uniform();
-              const Color L = integrator.radiance(camera.generateRay(x + jx, y + jy), rng);
+              // Every value from (seed, pixel, s, dimension): thread-count independent.
+              sampler.startPixelSample(x, y, s);
+              sampler.setGatherWeight(s < gathers ? gatherWeight : 0.0f);
+              const Vec2 j = sampler.getPixel2D();
+              const Color L = integrator.radiance(camera.generateRay(x + j.x, y + j.y), sampler);
               // A NaN or Inf sample would poison the pixel: drop it (counted as black).
               if (isFinite(L)) sum += L;
             }

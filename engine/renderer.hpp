@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "engine/camera.hpp"
 #include "engine/film.hpp"
@@ -14,6 +15,10 @@ namespace gspm {
 
 struct RenderOptions {
   int spp = 16;
+  // Final gathers per pixel, 1..spp (0: spp): the first G samples of each
+  // pixel gather, weighted spp / G, the others do not (Sampler::gatherWeight).
+  int gathersPerPixel = 0;
+  std::string sampler = "independent";  // samplerNames()
   uint64_t seed = 0;
   int threads = 0;  // 0: every core
   bool quiet = false;
@@ -22,6 +27,11 @@ struct RenderOptions {
   // what it has (unfinished tiles black).
   const std::atomic<bool>* cancel = nullptr;
 };
+
+// The G the render uses: gathersPerPixel in 1..spp, else spp.
+inline int effectiveGathersPerPixel(const RenderOptions& o) {
+  return o.gathersPerPixel > 0 && o.gathersPerPixel < o.spp ? o.gathersPerPixel : o.spp;
+}
 
 struct RenderResult {
   Image image;

@@ -57,10 +57,15 @@ struct RenderSettings {
   int spp = 16;
   uint64_t seed = 0;
   int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
+  std::string sampler = "sobol";    // independent | stratified | sobol (engine/sampler.hpp)
+  std::string directLight = "mis";  // mis (light + BSDF samples) | light (light samples only)
   // photon integrator
   std::string indirect = "photons";   // photons | single-bounce | none
   std::string gather = "projection";  // projection | rays | none
   std::string samples = "geodesic:145";
+  // Final gathers per pixel: the first min(G, spp) samples of a pixel gather,
+  // weighted spp / G; 0 gathers at every sample (docs/quality.md).
+  int gathersPerPixel = 4;
   int64_t photons = 200000;
   int64_t causticPhotons = 100000;
   int k = 64;

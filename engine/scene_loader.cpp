@@ -146,6 +146,11 @@ class SceneReader {
     // The ranges are the command line's too (setting_ranges.hpp).
     s.spp = int(o.integer("spp", s.spp, settings::kSpp.lo, settings::kSpp.hi));
     s.seed = o.uint64("seed", s.seed);
+    s.sampler = o.enumeration("sampler", s.sampler, {"independent", "stratified", "sobol"});
+    s.gathersPerPixel =
+        int(o.integer("gathers_per_pixel", s.gathersPerPixel, settings::kGathersPerPixel.lo,
+                      settings::kGathersPerPixel.hi));
+    s.directLight = o.enumeration("direct_light", s.directLight, {"mis", "light"});
     s.maxDepth =
         int(o.integer("max_depth", s.maxDepth, settings::kMaxDepth.lo, settings::kMaxDepth.hi));
     s.indirect = o.enumeration("indirect", s.indirect, {"photons", "single-bounce", "none"});

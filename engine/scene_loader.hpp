@@ -20,6 +20,10 @@
 //     "integrator": "path" | "photon",       default "path"
 //     "spp": 16,                             1..1048576
 //     "seed": 0,                             0..18446744073709551615
+//     "sampler": "sobol" | "stratified" | "independent",   camera-path random numbers
+//     "gathers_per_pixel": 4,                0..1048576: final gathers per pixel (0: every
+//                                            sample; above spp: spp), weighted spp / G
+//     "direct_light": "mis" | "light",       MIS of light and BSDF samples, or light only
 //     "max_depth": 64,                       1..2147483647
 //     "indirect": "photons" | "single-bounce" | "none",
 //     "gather": "projection" | "rays" | "none",

@@ -20,6 +20,8 @@ struct IntRange {
 namespace settings {
 
 inline constexpr IntRange kSpp{1, int64_t(1) << 20};
+// gathers_per_pixel: 0 (every sample) or 1..; above spp it means spp.
+inline constexpr IntRange kGathersPerPixel{0, int64_t(1) << 20};
 inline constexpr IntRange kMaxDepth{1, std::numeric_limits<int32_t>::max()};  // scene file only
 inline constexpr IntRange kPhotons{0, int64_t(1) << 34};  // photons and caustic_photons
 inline constexpr IntRange kK{1, 100000};

@@ -153,13 +153,19 @@ void PhotonIntegrator::report(RenderStats& stats) const {
 }
 
 Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
+  IndependentSampler sampler(rng);
+  return radiance(cameraRay, sampler);
+}
+
+Color PhotonIntegrator::radiance(const Ray& cameraRay, Sampler& sampler) const {
+  Rng& rng = sampler.rng();
   Ray ray = cameraRay;
   Color throughput(1.0f);
   for (int depth = 0; depth < settings_.maxDepth; ++depth) {
     const RayHit hit = embree_.intersect(ray);
     if (!hit.hit()) return Color(0.0f);
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
-    if (s.material->isDiffuse()) return throughput * shadeDiffuse(s, rng);
+    if (s.material->isDiffuse()) return throughput * shadeDiffuse(s, sampler);
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) return Color(0.0f);
     throughput *= bs.weight;
@@ -177,11 +183,26 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
 }
 
 Color PhotonIntegrator::shadeDiffuse(const SurfaceHit& s, Rng& rng) const {
-  return s.emitted() + direct(s, rng) + caustic(s) + indirect(s, rng);
+  IndependentSampler sampler(rng);
+  return shadeDiffuse(s, sampler);
+}
+
+Color PhotonIntegrator::shadeDiffuse(const SurfaceHit& s, Sampler& sampler) const {
+  return s.emitted() + direct(s, sampler) + caustic(s) + indirect(s, sampler);
 }
 
 Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
-  return directLight(embree_, lights_, s, eps_, rng);
+  IndependentSampler sampler(rng);
+  return direct(s, sampler);
+}
+
+Color PhotonIntegrator::direct(const SurfaceHit& s, Sampler& sampler) const {
+  const float u0 = sampler.get1D();
+  const Vec2 u = sampler.get2D();
+  if (render_.directLight != "mis") return directLight(embree_, lights_, s, eps_, u0, u.x, u.y);
+  const Vec2 ub = sampler.get2D();
+  return directLightMisLight(embree_, lights_, s, eps_, u0, u.x, u.y) +
+         directLightMisBsdf(embree_, lights_, s, eps_, ub.x, ub.y);
 }
 
 Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
@@ -191,13 +212,21 @@ Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
 }
 
 Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
+  IndependentSampler sampler(rng);
+  return indirect(s, sampler);
+}
+
+Color PhotonIntegrator::indirect(const SurfaceHit& s, Sampler& sampler) const {
   if (gather_) {
+    const float weight = sampler.gatherWeight();
+    if (weight <= 0.0f) return Color(0.0f);
+    const float rotation = sampler.get1D();
     ScopedNanos timer(gatherNanos_);
     GatherContext& ctx = gatherContexts_.local();
-    const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, rng);
+    const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, 2.0f * kPi * rotation);
     gather_->gather(frame, ctx);
-    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, rng);
-    return s.reflectance() * kInvPi * E;
+    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, sampler.rng());
+    return (weight * kInvPi) * s.reflectance() * E;
   }
   if (global_.empty() || plan_.finalGather.run) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);

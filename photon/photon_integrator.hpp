@@ -43,14 +43,25 @@ class PhotonIntegrator : public Integrator {
   // a gather will need it; records passes, times and stats.section("photons").
   void prepare(RenderStats& stats) override;
   Color radiance(const Ray& ray, Rng& rng) const override;
+  // Dimensions per diffuse hit: light pick (1D), light point (2D), with MIS
+  // the BSDF direction (2D), then the gather rotation (1D). The gather runs
+  // only where sampler.gatherWeight() > 0, and is scaled by it.
+  Color radiance(const Ray& ray, Sampler& sampler) const override;
 
-  // The terms at a diffuse hit x (s.material->isDiffuse()).
+  // The terms at a diffuse hit x (s.material->isDiffuse()). The Rng forms
+  // draw every value from rng (an IndependentSampler) and always gather.
   Color shadeDiffuse(const SurfaceHit& s, Rng& rng) const;  // Le + direct + caustic + indirect
+  Color shadeDiffuse(const SurfaceHit& s, Sampler& sampler) const;
   Color direct(const SurfaceHit& s, Rng& rng) const;
+  Color direct(const SurfaceHit& s, Sampler& sampler) const;
   Color caustic(const SurfaceHit& s) const;
   // Indirect light at x: the final gather, or with --gather none the global
   // map's k-NN estimate over the photons with a diffuse bounce before x.
   Color indirect(const SurfaceHit& s, Rng& rng) const;
+  // The same, the gather's rotation from the sampler, times gatherWeight()
+  // (0: no gather at this sample). The direct read of the map (no gather) is
+  // not random and runs at every sample, unweighted.
+  Color indirect(const SurfaceHit& s, Sampler& sampler) const;
 
   const PassPlan& plan() const { return plan_; }
   const PhotonSettings& settings() const { return settings_; }

@@ -17,3 +17,5 @@ gspm_test(texture_test texture_test.cpp LIBS gspm_photon OpenImageIO::OpenImageI
 gspm_test(interior_scene_test interior_scene_test.cpp LIBS gspm_engine)
 # The fuzz targets' seeds and findings (tests/fuzz/), replayed.
 gspm_test(fuzz_regression_test fuzz_regression_test.cpp LIBS gspm_engine)
+# Camera-path samplers: stratification, determinism, the gather-rate weights.
+gspm_test(sampler_test sampler_test.cpp LIBS gspm_engine)

@@ -5,3 +5,5 @@ gspm_test(pass_plan_test pass_plan_test.cpp LIBS gspm_photon)
 gspm_test(photon_integrator_test photon_integrator_test.cpp LIBS gspm_photon)
 gspm_test(photon_gather_radiance_test photon_gather_radiance_test.cpp LIBS gspm_photon)
 gspm_test(chart_table_test chart_table_test.cpp LIBS gspm_photon)
+# Samplers in the photon integrator: gather-rate weighting, MIS direct light, thread determinism.
+gspm_test(sample_rate_test sample_rate_test.cpp LIBS gspm_photon)
