@@ -60,8 +60,10 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
                  "camera-path random numbers: sobol (Owen-scrambled, default), stratified or "
                  "independent")
       ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
-  cmd.add_option("--direct-light", f.directLight,
-                 "direct light: mis (light and BSDF samples, power heuristic; default) or light")
+  cmd.add_option(
+         "--direct-light", f.directLight,
+         "direct light: light (light samples, default) or mis (light and BSDF samples, power "
+         "heuristic)")
       ->check(CLI::IsMember({"mis", "light"}));
   cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
       ->transform(intSetting({0, 1024}));

@@ -27,15 +27,19 @@ uint32_t sobol1(uint32_t index) {
 }
 
 uint32_t owenScramble(uint32_t v, uint32_t seed) {
-  // Nested uniform scrambling: bit b (from the top) is flipped by a hash of
-  // the bits above it, so every dyadic interval's two halves are swapped or
-  // not at random, independently (pbrt-v4's OwenScrambler).
-  if (seed & 1u) v ^= 1u << 31;
-  for (int b = 1; b < 32; ++b) {
-    const uint32_t mask = ~0u << (32 - b);
-    if (static_cast<uint32_t>(mix64((v & mask) ^ seed)) & (1u << b)) v ^= 1u << (31 - b);
-  }
-  return v;
+  // Nested uniform scrambling by hashing (Burley 2020, "Practical hash-based
+  // Owen scrambling"): in bit-reversed order, adding the seed and xor-ing
+  // with products by even constants changes each bit only as a function of
+  // the bits below it, i.e. of the bits above it in v. So every dyadic
+  // interval's two halves are swapped or not depending on the interval alone:
+  // an Owen scramble, at a few operations instead of a loop over 32 bits.
+  v = sobol0(v);  // bit reversal
+  v += seed;
+  v ^= v * 0x6c50b47cu;
+  v ^= v * 0xb82f1e52u;
+  v ^= v * 0xc7afe638u;
+  v ^= v * 0x8d22f6e6u;
+  return sobol0(v);
 }
 
 uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t p) {

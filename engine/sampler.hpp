@@ -146,9 +146,9 @@ std::unique_ptr<Sampler> makeSampler(const std::string& name, int spp, uint64_t 
 
 // The building blocks, for the tests.
 namespace sampling {
-uint32_t sobol0(uint32_t index);  // van der Corput, as 32 bits
-uint32_t sobol1(uint32_t index);  // Sobol's second dimension, as 32 bits
-uint32_t owenScramble(uint32_t v, uint32_t seed);
+uint32_t sobol0(uint32_t index);                   // van der Corput, as 32 bits
+uint32_t sobol1(uint32_t index);                   // Sobol's second dimension, as 32 bits
+uint32_t owenScramble(uint32_t v, uint32_t seed);  // nested uniform (hash-based)
 // A pseudo-random permutation of 0..n-1 chosen by `seed` (Kensler 2013), at i.
 uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t seed);
 // The top 24 bits as a float in [0, 1), never 1 (as Rng::uniform).

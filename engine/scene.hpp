@@ -57,8 +57,8 @@ struct RenderSettings {
   int spp = 16;
   uint64_t seed = 0;
   int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
-  std::string sampler = "sobol";    // independent | stratified | sobol (engine/sampler.hpp)
-  std::string directLight = "mis";  // mis (light + BSDF samples) | light (light samples only)
+  std::string sampler = "sobol";      // independent | stratified | sobol (engine/sampler.hpp)
+  std::string directLight = "light";  // light (light samples only) | mis (+ BSDF samples)
   // photon integrator
   std::string indirect = "photons";   // photons | single-bounce | none
   std::string gather = "projection";  // projection | rays | none

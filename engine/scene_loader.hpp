@@ -23,7 +23,7 @@
 //     "sampler": "sobol" | "stratified" | "independent",   camera-path random numbers
 //     "gathers_per_pixel": 4,                0..1048576: final gathers per pixel (0: every
 //                                            sample; above spp: spp), weighted spp / G
-//     "direct_light": "mis" | "light",       MIS of light and BSDF samples, or light only
+//     "direct_light": "light" | "mis",       light samples only, or MIS of light and BSDF samples
 //     "max_depth": 64,                       1..2147483647
 //     "indirect": "photons" | "single-bounce" | "none",
 //     "gather": "projection" | "rays" | "none",
