@@ -134,12 +134,16 @@ std::string findCached(const std::string& dir, const std::string& key) {
 Image renderReference(const Scene& scene, const ReferenceSettings& s, int threads, bool quiet) {
   EmbreeScene embree(scene, threads);
   LightSampler lights(scene);
-  PathTracer tracer(scene, embree, lights, s.maxDepth);
+  // What `gspm render --integrator path` renders with the scene's settings
+  // (sampler, direct light). Not part of the key: a reference cached with
+  // another sampler converges to the same image.
+  PathTracer tracer(scene, embree, lights, s.maxDepth, scene.settings.directLight == "mis");
   RenderStats unused;
   runWithThreads(threads, [&] { tracer.prepare(unused); });
   RenderOptions opt;
   opt.spp = s.spp;
   opt.seed = s.seed;
+  opt.sampler = scene.settings.sampler;
   opt.threads = threads;
   opt.quiet = quiet;
   return renderImage(Camera(scene, s.width, s.height), tracer, opt).image;
