@@ -16,6 +16,7 @@ add_library(gspm_engine
   mesh_loader.cpp
   path_tracer.cpp
   ply_loader.cpp
+  quad_pairs.cpp
   progress.cpp
   renderer.cpp
   scene.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/quad_pairs.hpp"
+
 namespace gspm {
 
 SceneFrame SceneFrame::around(const glm::dvec3& lo, const glm::dvec3& hi) {
@@ -81,6 +83,7 @@ void Scene::finalize() {
         static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
     faceNormal[i] = len > 0.0 ? Vec3(cr / len) : Vec3(0.0f, 0.0f, 1.0f);
   }
+  quadPartner = pairQuads(*this);
 }
 
 Vec3 Scene::pointOn(uint32_t tri, float b1, float b2) const {

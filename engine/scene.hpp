@@ -133,6 +133,10 @@ class Scene {
   std::vector<Vec3> faceNormal;
   std::vector<float> triangleArea;
   Bounds bounds;
+  // The triangle each is paired with into a convex planar quad, or itself
+  // (quad_pairs.hpp): one detector for the gather's polygons and the
+  // lookup's charts.
+  std::vector<uint32_t> quadPartner;
 
   // Adds a triangle, corners in world coordinates, of material `material`
   // belonging to shape `shape`.

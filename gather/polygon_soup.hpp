@@ -1,8 +1,9 @@
 // The polygons the projection gather projects: the scene's valid triangles
-// (finite, of non-zero area), with each pair of coplanar triangles that
-// share an edge and form a strictly convex quad merged into that quad, so a
-// mesh of quads costs half as many polygons (gradient_space_gather.hpp says
-// how a sample inside a quad gets the triangle on its side of the diagonal).
+// (finite, of non-zero area), with each of the scene's quads (two coplanar
+// triangles sharing an edge, forming a strictly convex quad: quad_pairs.hpp)
+// as one polygon, so a mesh of quads costs half as many polygons
+// (gradient_space_gather.hpp says how a sample inside a quad gets the
+// triangle on its side of the diagonal).
 #pragma once
 
 #include <cstdint>
@@ -23,8 +24,7 @@ struct SoupPolygon {
   uint32_t count;        // 3 or 4
 };
 
-// In scene order of each polygon's first triangle; merges greedily in that
-// order (deterministic). O(T log T).
+// In scene order of each polygon's first triangle. O(T).
 std::vector<SoupPolygon> buildPolygonSoup(const Scene& scene);
 
 }  // namespace gspm

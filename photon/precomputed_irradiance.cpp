@@ -81,17 +81,13 @@ struct Chart {
   bool parallelogram = false;
 };
 
-// Triangles t and t + 1 as one parallelogram chart (a quad or box face split
-// along a diagonal, as the loader and most meshes do): same material and
-// shape, a shared diagonal d0 d1, and the two other corners x, y with
-// x + y = d0 + d1. The chart then has origin d0 and edges x - d0, y - d0.
+// Triangle t and its quad partner u (Scene::quadPartner, u > t: same shape
+// and material) as one parallelogram chart, if the two corners x, y off
+// the shared diagonal d0 d1 have x + y = d0 + d1 (the chart is affine).
+// The chart then has origin d0 and edges x - d0, y - d0.
 std::optional<Chart> parallelogram(const Scene& scene, uint32_t t) {
-  if (t + 1 >= scene.triangleCount()) return std::nullopt;
-  const uint32_t u = t + 1;
-  if (scene.triangleMaterial[t] != scene.triangleMaterial[u] ||
-      scene.triangleShape[t] != scene.triangleShape[u] ||
-      glm::dot(scene.faceNormal[t], scene.faceNormal[u]) < 0.99999f)
-    return std::nullopt;
+  const uint32_t u = scene.quadPartner[t];
+  if (u <= t) return std::nullopt;
   for (int i = 0; i < 3; ++i)      // x = corner i of t, not shared
     for (int j = 0; j < 3; ++j) {  // y = corner j of u, not shared
       const Vec3 x = scene.vertex(t, i), y = scene.vertex(u, j);
@@ -128,8 +124,8 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
     Chart chart;
     if (auto pair = parallelogram(scene, t)) {
       chart = *pair;
-      partner_[t] = t + 1;
-      partner_[t + 1] = t;
+      partner_[t] = scene.quadPartner[t];
+      partner_[scene.quadPartner[t]] = t;
     } else {
       chart = {scene.vertex(t, 0), scene.vertex(t, 1) - scene.vertex(t, 0),
                scene.vertex(t, 2) - scene.vertex(t, 0), false};

@@ -5,6 +5,8 @@ gspm_test(scene_loader_test scene_loader_test.cpp LIBS gspm_engine)
 gspm_test(embree_scene_test embree_scene_test.cpp LIBS gspm_engine)
 gspm_test(path_tracer_test path_tracer_test.cpp LIBS gspm_engine)
 gspm_test(image_io_test image_io_test.cpp LIBS gspm_engine)
+# The one quad detector the gather and the lookup share.
+gspm_test(quad_pairs_test quad_pairs_test.cpp LIBS gspm_engine)
 gspm_test(scene_frame_test scene_frame_test.cpp LIBS gspm_engine)
 gspm_test(setting_ranges_test setting_ranges_test.cpp LIBS gspm_engine)
 # PLY and glTF against OBJ, glTF nodes and materials, bad mesh files.

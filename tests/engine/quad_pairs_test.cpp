@@ -1,0 +1,72 @@
+// The scene's one quad detector (engine/quad_pairs.hpp): which triangle pairs
+// the projection gather takes as one polygon and the lookup as one chart.
+#include "engine/quad_pairs.hpp"
+
+#include <gtest/gtest.h>
+
+#include "engine/scene_loader.hpp"
+#include "tests/support/test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+Scene twoMaterials() {
+  Scene s = test::sceneWithOneMaterial("a");
+  s.materials.push_back(s.materials[0]);
+  s.materials[1].name = "other";
+  s.shapeNames.push_back("b");
+  return s;
+}
+
+TEST(QuadPairs, AQuadSplitAlongItsDiagonalIsOnePair) {
+  Scene s = twoMaterials();
+  test::addQuad(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0);
+  s.finalize();
+  EXPECT_EQ(s.quadPartner, (std::vector<uint32_t>{1, 0}));
+}
+
+TEST(QuadPairs, NotAcrossMaterialsShapesOrAFold) {
+  // The same square four times over: the second triangle of another
+  // material, of another shape, folded out of the plane, and concave.
+  auto pair = [](uint32_t material, uint32_t shape, glm::dvec3 fourth) {
+    Scene s = twoMaterials();
+    s.addTriangle(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(1, 1, 0), 0, 0);
+    s.addTriangle(glm::dvec3(0, 0, 0), glm::dvec3(1, 1, 0), fourth, material, shape);
+    s.finalize();
+    return s.quadPartner[0];
+  };
+  EXPECT_EQ(pair(0, 0, {0, 1, 0}), 1u);
+  EXPECT_EQ(pair(0, 0, {0.2, 0.8, 0}), 1u);  // convex, not a parallelogram
+  EXPECT_EQ(pair(1, 0, {0, 1, 0}), 0u);
+  EXPECT_EQ(pair(0, 1, {0, 1, 0}), 0u);
+  EXPECT_EQ(pair(0, 0, {0, 1, 1e-3}), 0u);
+  EXPECT_EQ(pair(0, 0, {2, 3, 0}), 0u);  // concave: R_A-R_B crosses the diagonal's line past Q
+}
+
+TEST(QuadPairs, DegenerateTrianglesArePairedWithNothing) {
+  Scene s = twoMaterials();
+  s.addTriangle(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), 0, 0);
+  test::addQuad(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0);
+  s.finalize();
+  EXPECT_EQ(s.quadPartner, (std::vector<uint32_t>{0, 2, 1}));
+  EXPECT_FALSE(isProjectableTriangle(s, 0));
+}
+
+TEST(QuadPairs, TheCornellBoxIsQuadsAndItsLightIsApartFromTheCeiling) {
+  const Scene s = loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json");
+  size_t paired = 0;
+  for (uint32_t t = 0; t < s.triangleCount(); ++t) {
+    const uint32_t u = s.quadPartner[t];
+    EXPECT_EQ(s.quadPartner[u], t);
+    if (u == t) continue;
+    ++paired;
+    EXPECT_EQ(s.triangleMaterial[u], s.triangleMaterial[t]);
+    EXPECT_EQ(s.triangleShape[u], s.triangleShape[t]);
+  }
+  // Every face of the box and its blocks is a quad; the ceiling has a hole
+  // for the light, so two of its triangles stay single.
+  EXPECT_EQ(paired, s.triangleCount() - 2);
+}
+
+}  // namespace
+}  // namespace gspm
