@@ -6,7 +6,6 @@
 //   gather_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <memory>
 
 #include "engine/scene_loader.hpp"
@@ -26,8 +25,7 @@ struct Fixture {
   std::unique_ptr<EmissionOnlyRadiance> emission;
 
   Fixture() {
-    const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-    scene = std::filesystem::exists(path) ? loadScene(path) : test::cornellBox();
+    scene = test::cornellBox();
     embree = std::make_unique<EmbreeScene>(scene);
     for (const GatherPoint& p : randomSurfacePoints(scene, 1024, 0))
       frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi));

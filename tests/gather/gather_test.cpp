@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
@@ -22,23 +21,14 @@ namespace {
 using test::compare;
 using test::Tally;
 
-class CornellGather : public ::testing::Test {
+class CornellGather : public test::CornellBoxSuite<> {
  protected:
-  static void SetUpTestSuite() {
-    enableFlushToZero();
-    scene_ = new Scene(test::cornellBox());
-    embree_ = new EmbreeScene(*scene_, 1);
-  }
-  static void TearDownTestSuite() {
-    delete embree_;
-    delete scene_;
-  }
   // Both gathers at each frame; returns the tally.
   static Tally run(const std::string& spec, const std::vector<GatherFrame>& frames,
                    const char* a = "projection", const char* b = "rays",
                    double heightTolerance = 1e-3) {
     const auto set = sampleSetFromSpec(spec);
-    const auto ga = makeGather(a, *embree_, set), gb = makeGather(b, *embree_, set);
+    const auto ga = makeGather(a, embree(), set), gb = makeGather(b, embree(), set);
     GatherContext ca, cb;
     Tally t;
     for (const GatherFrame& f : frames) {
@@ -50,23 +40,19 @@ class CornellGather : public ::testing::Test {
   }
   static std::vector<GatherFrame> randomFrames(size_t count, uint64_t seed) {
     std::vector<GatherFrame> frames;
-    for (const GatherPoint& p : randomSurfacePoints(*scene_, count, seed))
-      frames.push_back(GatherFrame::at(p.x, p.n, scene_->surfaceEpsilon(), p.phi));
+    for (const GatherPoint& p : randomSurfacePoints(scene(), count, seed))
+      frames.push_back(GatherFrame::at(p.x, p.n, scene().surfaceEpsilon(), p.phi));
     return frames;
   }
   // `rotations` frames at x with normal n, angles evenly spread.
   static std::vector<GatherFrame> spun(const Vec3& x, const Vec3& n, int rotations) {
     std::vector<GatherFrame> frames;
     for (int r = 0; r < rotations; ++r)
-      frames.push_back(GatherFrame::at(x, n, scene_->surfaceEpsilon(),
+      frames.push_back(GatherFrame::at(x, n, scene().surfaceEpsilon(),
                                        2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
     return frames;
   }
-  static Scene* scene_;
-  static EmbreeScene* embree_;
 };
-Scene* CornellGather::scene_ = nullptr;
-EmbreeScene* CornellGather::embree_ = nullptr;
 
 TEST_F(CornellGather, ProjectionAgreesWithRaysAtRandomPoints) {
   // (145: one regrouped family of short lines; 365 to 2113: two families of
@@ -91,7 +77,7 @@ TEST_F(CornellGather, FloatMatchesDouble) {
 }
 
 TEST_F(CornellGather, ExtremeCasesAgree) {
-  const float eps = scene_->surfaceEpsilon();
+  const float eps = scene().surfaceEpsilon();
   const Vec3 up(0, 1, 0), down(0, -1, 0);
   struct Case {
     const char* what;
@@ -150,10 +136,10 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
 TEST_F(CornellGather, DomeIsRegroupedOnlyWhereItAddsFewLines) {
   // At 145 (n = 9) the two families' 17 + 14 lines become 37 vertical ones
   // (at most a quarter more); at 365 (n = 14) 27 + 24 would become 71.
-  const GradientSpaceGather<float> small(*scene_, sampleSetFromSpec("geodesic:145"));
+  const GradientSpaceGather<float> small(scene(), sampleSetFromSpec("geodesic:145"));
   EXPECT_EQ(small.lineCount(0), 37);
   EXPECT_EQ(small.lineCount(1), 0);
-  const GradientSpaceGather<float> larger(*scene_, sampleSetFromSpec("geodesic:365"));
+  const GradientSpaceGather<float> larger(scene(), sampleSetFromSpec("geodesic:365"));
   EXPECT_EQ(larger.lineCount(0), 27);
   EXPECT_EQ(larger.lineCount(1), 24);
 }
@@ -172,7 +158,7 @@ TEST_F(CornellGather, UnevenLinesGiveTheSameHits) {
   for (auto& fam : *desc.lines)
     for (SampleLine& l : fam.lines) l.step = 0.0f;
   const auto uneven = std::make_shared<const SampleSet>(std::move(desc));
-  const GradientSpaceGather<float> a(*scene_, even), b(*scene_, uneven);
+  const GradientSpaceGather<float> a(scene(), even), b(scene(), uneven);
   GatherContext ca, cb;
   Tally t;
   for (const GatherFrame& f : randomFrames(200, 10)) {
@@ -198,9 +184,7 @@ TEST_F(CornellGather, LargeFrequenciesAndShapesWork) {
 
 TEST(Gather, CornellSceneFileAgreement) {
   // The must-show of `gspm compare` on the shipped scene, on fewer points.
-  const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " missing";
-  const Scene scene = loadScene(path);
+  const Scene scene = test::cornellBox();
   const EmbreeScene embree(scene, 1);
   const GatherComparison c = compareGathers(embree, sampleSetFromSpec("geodesic:2113"),
                                             randomSurfacePoints(scene, 2000, 0));

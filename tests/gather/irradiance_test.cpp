@@ -24,12 +24,13 @@ struct Stats {
 TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
   enableFlushToZero();
   // The box without its blocks: every interior point sees all of the light.
-  const Scene scene = test::cornellBox(false);
+  const Scene scene = test::emptyCornellBox();
   const EmbreeScene embree(scene, 1);
   const EmissionOnlyRadiance emission(scene);
   const float eps = scene.surfaceEpsilon();
-  const auto light = test::cornellLightQuad();
-  const float le = test::cornellLightRadiance().r;
+  const test::CornellLight cornellLight = test::cornellLight(scene);
+  const auto& light = cornellLight.corner;
+  const float le = cornellLight.radiance.r;
   // The dome's quadrature error for this light: it covers ~2 samples at 145
   // and ~30 at 2113, so per point the relative error is of the order of
   // 1/sqrt(samples covered) (measured RMS: 0.67 and 0.093), while over many
@@ -123,7 +124,7 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
 TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
   // Inside a closed box whose every face emits 1 toward the inside, E = pi
   // exactly at every point, for either gather and both weight kinds.
-  Scene s = test::cornellBox(false);
+  Scene s = test::emptyCornellBox();
   test::addQuad(s, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)},
                 0);
   for (Material& m : s.materials) {

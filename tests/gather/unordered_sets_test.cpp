@@ -29,35 +29,20 @@ std::shared_ptr<const SampleSet> unorderedCopy(const SampleSet& set) {
   return std::make_shared<const SampleSet>(std::move(desc));
 }
 
-class UnorderedSets : public ::testing::TestWithParam<int> {
- protected:
-  static void SetUpTestSuite() {
-    enableFlushToZero();
-    scene_ = new Scene(test::cornellBox());
-    embree_ = new EmbreeScene(*scene_, 1);
-  }
-  static void TearDownTestSuite() {
-    delete embree_;
-    delete scene_;
-  }
-  static Scene* scene_;
-  static EmbreeScene* embree_;
-};
-Scene* UnorderedSets::scene_ = nullptr;
-EmbreeScene* UnorderedSets::embree_ = nullptr;
+class UnorderedSets : public test::CornellBoxSuite<::testing::TestWithParam<int>> {};
 
 TEST_P(UnorderedSets, SameHitsAsTheLinesAndTheRays) {
   const auto ordered = sampleSetFromSpec("geodesic:" + std::to_string(GetParam()));
   const auto unordered = unorderedCopy(*ordered);
   ASSERT_FALSE(unordered->lineOrdered());
   ASSERT_EQ(unordered->window(), ordered->window());
-  const GradientSpaceGather<float> lines(*scene_, ordered), bins(*scene_, unordered);
-  const auto rays = makeGather("rays", *embree_, unordered);
-  const auto binsDouble = makeGather("projection-double", *embree_, unordered);
+  const GradientSpaceGather<float> lines(scene(), ordered), bins(scene(), unordered);
+  const auto rays = makeGather("rays", embree(), unordered);
+  const auto binsDouble = makeGather("projection-double", embree(), unordered);
   GatherContext cl, cb, cr, cd;
   Tally vsLines, vsRays, vsDouble;
-  for (const GatherPoint& p : randomSurfacePoints(*scene_, 300, 7)) {
-    const GatherFrame f = GatherFrame::at(p.x, p.n, scene_->surfaceEpsilon(), p.phi);
+  for (const GatherPoint& p : randomSurfacePoints(scene(), 300, 7)) {
+    const GatherFrame f = GatherFrame::at(p.x, p.n, scene().surfaceEpsilon(), p.phi);
     lines.gather(f, cl);
     bins.gather(f, cb);
     rays->gather(f, cr);
