@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -119,21 +120,18 @@ class RadianceLookup {
     uint32_t resolution = 0;  // texels per barycentric axis; 0: not diffuse
   };
 
+  // The texel of point p on the side of n: the nearest-texel read of the
+  // gather (irradiance(GatherView, ...)), from the point instead of the
+  // sample's direction and height.
   Color irradianceAt(const Tri& t, const Vec3& p, const Vec3& n) const {
     const Vec3 d = p - t.origin;
-    const int res = static_cast<int>(t.resolution);
-    const float fr = static_cast<float>(res);
-    const float x = std::clamp(glm::dot(d, t.dual1) * fr - 0.5f, 0.0f, fr - 1.0f);
-    const float y = std::clamp(glm::dot(d, t.dual2) * fr - 0.5f, 0.0f, fr - 1.0f);
-    const int x0 = std::min(static_cast<int>(x), res - 1),
-              y0 = std::min(static_cast<int>(y), res - 1);
-    const int x1 = std::min(x0 + 1, res - 1), y1 = std::min(y0 + 1, res - 1);
-    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const float fr = static_cast<float>(t.resolution);
+    const float maxCoord = std::nextafter(fr, 0.0f);  // int(maxCoord) = res - 1
+    const float x = std::min(std::max(0.0f, glm::dot(d, t.dual1) * fr), maxCoord);
+    const float y = std::min(std::max(0.0f, glm::dot(d, t.dual2) * fr), maxCoord);
     const uint32_t side = glm::dot(n, t.normal) >= 0.0f ? 0u : t.resolution * t.resolution;
     const Color* texel = texels_.data() + t.offset + side;
-    const Color a = texel[y0 * res + x0], b = texel[y0 * res + x1];
-    const Color c = texel[y1 * res + x0], e = texel[y1 * res + x1];
-    return (1.0f - fy) * ((1.0f - fx) * a + fx * b) + fy * ((1.0f - fx) * c + fx * e);
+    return texel[static_cast<uint32_t>(y) * t.resolution + static_cast<uint32_t>(x)];
   }
 
   std::vector<Tri> tris_;  // per triangle; both halves of a parallelogram hold its chart

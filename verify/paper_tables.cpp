@@ -260,7 +260,6 @@ PaperTablesReport runPaperTables(const PaperTablesOptions& options) {
 nlohmann::json toJson(const PaperTablesReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const PaperTableRow& r : report.rows) {
-    const bool present = r.missing.empty();
     nlohmann::json j = {{"table", r.table},
                         {"scheme", r.scheme},
                         {"weights", r.weights},
@@ -272,15 +271,14 @@ nlohmann::json toJson(const PaperTablesReport& report) {
                         {"stddev_residual", nullptr},
                         {"rmse_analytic", nullptr},
                         {"bias", nullptr},
-                        {"ms_per_point", nullptr},
-                        {"missing", present ? nlohmann::json() : nlohmann::json(r.missing)}};
-    if (present && r.table == 1) {
+                        {"ms_per_point", nullptr}};
+    if (r.table == 1) {
       j["stddev"] = r.stddev;
       j["stddev_residual"] = r.stddevResidual;
       j["rmse_analytic"] = r.rmseAnalytic;
       j["bias"] = r.bias;
     }
-    if (present && r.table == 2) j["ms_per_point"] = r.msPerPoint;
+    if (r.table == 2) j["ms_per_point"] = r.msPerPoint;
     rows.push_back(std::move(j));
   }
   return {{"table1_points", report.table1Points},
@@ -305,7 +303,7 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
         counts.push_back(r.samples);
       const std::string key = r.scheme + " | " + r.weights + (byGather ? " | " + r.gather : "");
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-      cells[key][r.samples] = r.missing.empty() ? fixed(value(r), digits) : "missing";
+      cells[key][r.samples] = fixed(value(r), digits);
       actual[key][r.samples] = r.actualSamples;
     }
     if (keys.empty()) return;
@@ -318,7 +316,7 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
       out += "| " + key + " |";
       for (int c : counts) {
         std::string cell = cells[key].count(c) ? cells[key][c] : "";
-        if (actual[key].count(c) && actual[key][c] != c && cell != "missing")
+        if (actual[key].count(c) && actual[key][c] != c)
           cell += " (" + std::to_string(actual[key][c]) + ")";
         out += " " + cell + " |";
       }

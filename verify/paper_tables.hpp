@@ -42,9 +42,8 @@ struct PaperTableRow {
   std::string weights;  // pi/N | exact | plain
   int samples = 0;      // the column: the paper's count
   int actualSamples = 0;
-  std::string set;      // canonical spec of the set used
-  std::string gather;   // projection | rays
-  std::string missing;  // why the measurement is absent; empty when it was made
+  std::string set;     // canonical spec of the set used
+  std::string gather;  // projection | rays
   // Table 1, intensities I = 255 E / Emax (Emax: the largest exact E in the frame)
   double stddev = 0.0;          // of I over the frame, as the paper reports
   double stddevResidual = 0.0;  // of I - I_exact: the noise alone
@@ -68,7 +67,7 @@ PaperTablesReport runPaperTables(const PaperTablesOptions& options);
 // {"table1_points", "table2_points", "emax", "exact_stddev", "seconds",
 //  "rows": [{"table", "scheme", "weights", "samples", "stddev", "rmse_analytic",
 //            "ms_per_point", "gather", "actual_samples", "set", "stddev_residual",
-//            "bias", "missing"}]}; figures that do not apply are null.
+//            "bias"}]}; figures that do not apply are null.
 nlohmann::json toJson(const PaperTablesReport& report);
 
 // Both tables as Markdown, laid out like the paper's (schemes by counts).

@@ -273,8 +273,6 @@ TEST(RadianceLookup, CloseToDirectEstimate) {
 }  // namespace
 }  // namespace gspm
 
-#include <filesystem>
-
 #include "engine/scene_loader.hpp"
 
 namespace gspm {
@@ -282,10 +280,8 @@ namespace {
 
 // The shipped Cornell box (diffuse only): no caustic pass, with its reason.
 TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
-  const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not there yet";
-  auto t = setUp(loadScene(path));
-  if (t->scene.hasSpecular()) GTEST_SKIP() << "the Cornell box has specular surfaces";
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
+  ASSERT_FALSE(t->scene.hasSpecular()) << "the shipped Cornell box is meant to be diffuse only";
   RenderSettings rs = gatherNone(200000);
   rs.gather = "projection";  // also times the precomputation
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);

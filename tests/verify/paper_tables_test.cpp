@@ -73,7 +73,6 @@ TEST(PaperTables, Table1RowsCompleteAndTheGathersAgree) {
   ASSERT_EQ(report.rows.size(), 12u);  // 6 schemes x 2 counts
   std::set<std::string> schemes;
   for (const PaperTableRow& r : report.rows) {
-    EXPECT_TRUE(r.missing.empty()) << r.set;
     EXPECT_TRUE(std::isfinite(r.stddev) && std::isfinite(r.rmseAnalytic)) << r.set;
     EXPECT_GT(r.rmseAnalytic, 0.0) << r.set;
     EXPECT_LE(r.stddevResidual, r.rmseAnalytic * (1 + 1e-9)) << r.set;
@@ -139,11 +138,7 @@ TEST(PaperTables, Table2AndTheJsonRows) {
   for (const PaperTableRow& r : report.rows) {
     if (r.table != 2) continue;
     ++table2;
-    if (r.missing.empty())
-      EXPECT_GT(r.msPerPoint, 0.0) << r.set << " " << r.gather;
-    else
-      EXPECT_EQ(r.gather, "projection")
-          << r.set;  // only the projection may be missing, and says why
+    EXPECT_GT(r.msPerPoint, 0.0) << r.set << " " << r.gather;
   }
   EXPECT_EQ(table2, 6u);  // poisson, sillion-puech, geodesic x projection, rays
   const nlohmann::json j = toJson(report);
