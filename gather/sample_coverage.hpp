@@ -296,16 +296,27 @@ class SampleCoverage {
   }
 
   void updateFarthest(Real* farthest, int cBegin, int cEnd, const Real* depth) const {
-    for (int c = cBegin; c <= cEnd; ++c) {
-      const int end = start_[size_t(c) + 1];
-      if (start_[size_t(c)] == end) continue;
-      Real m = std::numeric_limits<Real>::max();
-      for (int i = start_[size_t(c)]; i < end; ++i) m = depth[i] < m ? depth[i] : m;
-      farthest[c] = m;
-    }
+    for (int c = cBegin; c <= cEnd; ++c) farthest[c] = farthestOf(depth, c);
   }
 
  private:
+  // The smallest w of cell c's copies (an empty cell: the largest Real, so it
+  // is never looked into): its first kBlock at once, any more one by one.
+  Real farthestOf(const Real* depth, int c) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    const int begin = start_[size_t(c)], n = start_[size_t(c) + 1] - begin;
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    V m = simd::load<V>(depth + begin);  // (the copies are padded by kBlock)
+    m = lanes < typename simd::Lanes<Real>::I{} + n ? m : V{} + std::numeric_limits<Real>::max();
+    const V half = __builtin_shufflevector(m, m, 4, 5, 6, 7, 0, 1, 2, 3);
+    m = m < half ? m : half;
+    const V quarter = __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5);
+    m = m < quarter ? m : quarter;
+    Real r = m[0] < m[1] ? m[0] : m[1];
+    for (int i = begin + simd::kBlock; i < begin + n; ++i) r = depth[i] < r ? depth[i] : r;
+    return r;
+  }
   // Sample `at` of the z-buffer won at depth w by triangle `seen`.
   static void writeSample(int32_t at, Real w, uint32_t seen, Real* zbuffer, uint32_t* ids) {
     zbuffer[at] = w;
