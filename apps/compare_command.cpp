@@ -83,8 +83,8 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
   const char* names[2] = {"projection", "rays"};
   for (int i = 0; i < 2; ++i) {
     RenderSettings s = scene.settings;
-    s.integrator = "photon";
-    s.gather = names[i];
+    s.integrator = IntegratorKind::Photon;
+    s.gather = *enumFromName<GatherMethod>(names[i]);
     PhotonIntegrator integrator(scene, embree, lights, s, /*quiet=*/true);
     RenderStats stats;
     runWithThreads(threads, [&] { integrator.prepare(stats); });

@@ -9,11 +9,13 @@ namespace gspm::app {
 std::unique_ptr<Integrator> makeIntegrator(const Scene& scene, const EmbreeScene& embree,
                                            const LightSampler& lights, bool quiet) {
   const RenderSettings& s = scene.settings;
-  if (s.integrator == "path")
-    return std::make_unique<PathTracer>(scene, embree, lights, s.maxDepth);
-  if (s.integrator == "photon") return makePhotonIntegrator(scene, embree, lights, s, quiet);
-  throw InputError(scene.sourcePath, "/render/integrator",
-                   "unknown integrator '" + s.integrator + "' (available: path, photon)");
+  switch (s.integrator) {
+    case IntegratorKind::Path:
+      return std::make_unique<PathTracer>(scene, embree, lights, s.maxDepth);
+    case IntegratorKind::Photon:
+      return makePhotonIntegrator(scene, embree, lights, s, quiet);
+  }
+  throw InputError(scene.sourcePath, "/render/integrator", "unknown integrator");
 }
 
 }  // namespace gspm::app

@@ -163,6 +163,7 @@ int runRender(RenderArgs& a) {
     j["threads"] = threads;
     j["isa"] = isaName(activeIsa());  // of the gather's and the lookup's kernels
     j["seed"] = opt.seed;
+    j["settings"] = renderSettingsJson(scene.settings);  // every render setting as it ran
     j["complete"] = !result.cancelled;
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
     if (error) {

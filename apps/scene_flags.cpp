@@ -34,50 +34,31 @@ CLI::Validator seedSetting() {
       "in " + settings::seedRangeText());
 }
 
-CLI::Validator maxRadiusSetting() {
+// The setting's own check (loadSceneWithFlags reads the text again into the value).
+CLI::Validator settingCheck(const SettingDescription& d) {
   return CLI::Validator(
-      [](std::string& text) {
-        double v = 0.0;
-        return parseMaxRadiusSetting(text, v);
+      [&d](const std::string& text) {
+        SettingValue v;
+        return d.parse(text, v);
       },
-      settings::maxRadiusRangeText());
+      d.rangeText());
 }
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
-  if (renderOnly)
-    cmd.add_option("--integrator", f.integrator, "path (reference path tracer) or photon")
-        ->check(CLI::IsMember({"path", "photon"}));
-  {
-    cmd.add_option("--spp", f.spp, "samples per pixel (overrides the scene's render.spp)")
-        ->transform(intSetting(settings::kSpp));
-    cmd.add_option("--resolution", f.resolution,
-                   "image size WxH, e.g. 512x512 (overrides the camera)");
+  for (const SettingDescription& d : renderSettingDescriptions()) {
+    if (d.renderOnly && !renderOnly) continue;
+    std::string help = d.help + " (overrides render." + d.key + ")";
+    if (d.key == "samples") help += "; " + sampleSetSpecHelp();
+    CLI::Option* option = cmd.add_option(d.flag(), f.settings[d.key], help);
+    // The sample set is checked at load, naming the flag (loadSceneWithFlags).
+    if (d.type != SettingType::Text) option->check(settingCheck(d));
+    if (d.key == "spp")
+      cmd.add_option("--resolution", f.resolution,
+                     "image size WxH, e.g. 512x512 (overrides the camera)");
   }
-  cmd.add_option("--seed", f.seed,
-                 "random seed; the same seed gives the same image for any --threads")
-      ->transform(seedSetting());
   cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
       ->transform(intSetting({0, 1024}));
   cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
-  cmd.add_option("--indirect", f.indirect,
-                 "photon integrator's indirect light: photons, single-bounce (gather direct light "
-                 "at the hits, no photon pass) or none (direct + caustics only)")
-      ->check(CLI::IsMember({"photons", "single-bounce", "none"}));
-  cmd.add_option("--gather", f.gather,
-                 "final gather: projection (gradient space, default), rays (Embree, same "
-                 "directions) or none (read the global photon map directly)")
-      ->check(CLI::IsMember({"projection", "rays", "none"}));
-  cmd.add_option("--samples", f.samples,
-                 "gather sample set, e.g. geodesic:2113 or geodesic:n=33; " + sampleSetSpecHelp());
-  cmd.add_option("--photons", f.photons, "photons emitted for the global map")
-      ->transform(intSetting(settings::kPhotons));
-  cmd.add_option("--caustic-photons", f.causticPhotons, "photons emitted for the caustic map")
-      ->transform(intSetting(settings::kPhotons));
-  cmd.add_option("--k", f.k, "photons per density estimate (k nearest)")
-      ->transform(intSetting(settings::kK));
-  cmd.add_option("--max-radius", f.maxRadius,
-                 "largest photon search radius in scene units (0 = 5% of the scene's diagonal)")
-      ->transform(maxRadiusSetting());
 }
 
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
@@ -89,24 +70,22 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   // Like the no-light warning: printed even with --quiet, since it is about the input.
   for (const std::string& w : scene.loadWarnings)
     std::fprintf(stderr, "gspm: warning: %s\n", w.c_str());
-  if (f.samples) {
+  const auto samples = f.settings.find("samples");
+  if (samples != f.settings.end() && samples->second) {
     try {
-      checkSampleSetSpec(*f.samples);
+      checkSampleSetSpec(*samples->second);
     } catch (const InputError& e) {
       throw InputError("--samples", "", e.what());
     }
   }
-  RenderSettings& s = scene.settings;
-  if (f.integrator) s.integrator = *f.integrator;
-  if (f.indirect) s.indirect = *f.indirect;
-  if (f.gather) s.gather = *f.gather;
-  if (f.samples) s.samples = *f.samples;
-  if (f.spp) s.spp = *f.spp;
-  if (f.k) s.k = *f.k;
-  if (f.seed) s.seed = *f.seed;
-  if (f.photons) s.photons = *f.photons;
-  if (f.causticPhotons) s.causticPhotons = *f.causticPhotons;
-  if (f.maxRadius) s.maxRadius = float(*f.maxRadius);  // in float's range (maxRadiusSetting)
+  for (const auto& [key, text] : f.settings) {
+    if (!text) continue;
+    const SettingDescription& d = *findRenderSetting(key);
+    SettingValue v;
+    const std::string error = d.parse(*text, v);  // checked by the flag already
+    if (!error.empty()) throw InputError(d.flag(), "", error);
+    d.set(scene.settings, v);
+  }
   return scene;
 }
 

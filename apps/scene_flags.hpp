@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -12,23 +13,24 @@
 namespace gspm::app {
 
 struct SceneFlags {
-  std::optional<std::string> integrator, indirect, gather, samples, resolution;
-  std::optional<int> spp, k;
-  std::optional<uint64_t> seed;
-  std::optional<int64_t> photons, causticPhotons;
-  std::optional<double> maxRadius;
+  // The render settings given on the command line, by key (render_settings.hpp),
+  // as text already checked against the setting's range.
+  std::map<std::string, std::optional<std::string>> settings;
+  std::optional<std::string> resolution;
   int threads = 0;
   bool quiet = false;
 };
 
-// CLI11 checks from the ranges the scene file uses too (engine/setting_ranges.hpp),
-// e.g. "--spp: must be an integer in 1..1048576, got 'abc'". The integer ones
-// rewrite an integral number such as 2e5 to 200000, as the scene file reads it.
+// CLI11 checks from a range the scene file uses too (engine/setting_ranges.hpp),
+// e.g. "--threads: must be an integer in 0..1024, got 'abc'"; they rewrite an
+// integral number such as 2e5 to 200000, as the scene file reads it.
 CLI::Validator intSetting(const IntRange& range);
 CLI::Validator seedSetting();
-CLI::Validator maxRadiusSetting();
 
-// Adds the flags; `renderOnly` adds --integrator (commands that choose their own leave it out).
+// Adds one flag per render setting (renderSettingDescriptions(), checked by
+// the setting's own parse(), e.g. "--spp: must be in 1..1048576, got 0"),
+// --resolution, --threads and --quiet; `renderOnly` adds the settings marked
+// so (--integrator: commands that choose their own leave it out).
 void addSceneFlags(CLI::App& cmd, SceneFlags& flags, bool renderOnly);
 // Loads the scene and applies the flags over its settings (throws InputError).
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& flags);

@@ -174,11 +174,12 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
   run.seed = seed;
   try {
     RenderSettings& s = c.scene.settings;
-    s.integrator = st.integrator;
-    if (st.integrator == "photon") {
+    // The names were checked when the plan was made (makePlan).
+    s.integrator = *enumFromName<IntegratorKind>(st.integrator);
+    if (s.integrator == IntegratorKind::Photon) {
       s.photons = st.photons;
       s.samples = st.samples;
-      s.gather = st.gather;
+      s.gather = *enumFromName<GatherMethod>(st.gather);
     }
     s.spp = st.spp;
     s.seed = seed;

@@ -12,11 +12,17 @@ add_library(gspm_engine
   input_file.cpp
   json_reader.cpp
   light_sampler.cpp
+  material_table.cpp
+  materials/dielectric.cpp
+  materials/diffuse.cpp
+  materials/emissive.cpp
+  materials/mirror.cpp
   mesh_file.cpp
   mesh_loader.cpp
   path_tracer.cpp
   ply_loader.cpp
   progress.cpp
+  render_settings.cpp
   renderer.cpp
   scene.cpp
   scene_loader.cpp

@@ -95,7 +95,7 @@ int convertMaterial(const std::string& path, const aiMaterial& in, unsigned inde
           path, "",
           "material '" + name + "': emissiveFactor must be >= 0, got " + formatNumber(double(c)));
   if (!isBlack(emissive)) {
-    m.type = MaterialType::Emissive;
+    m.kind = &materialKind("emissive");
     m.radiance = Color(emissive.r, emissive.g, emissive.b);
   }
 

@@ -429,6 +429,10 @@ std::string JsonValue::asString() const {
 }
 
 std::string JsonValue::asEnum(std::initializer_list<std::string_view> allowed) const {
+  return asEnum(std::vector<std::string_view>(allowed));
+}
+
+std::string JsonValue::asEnum(const std::vector<std::string_view>& allowed) const {
   const std::string s = asString();
   for (const std::string_view a : allowed)
     if (s == a) return s;

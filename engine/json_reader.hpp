@@ -79,6 +79,7 @@ class JsonValue {
   std::string asString() const;
   // A string that must be one of `allowed` ("integrator must be one of path, photon").
   std::string asEnum(std::initializer_list<std::string_view> allowed) const;
+  std::string asEnum(const std::vector<std::string_view>& allowed) const;
   bool asBool() const;
   // [x, y, z], each component finite and in `range`.
   glm::dvec3 asVec3(const Range& range = {}) const;

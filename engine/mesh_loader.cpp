@@ -203,15 +203,15 @@ Material convertMaterial(const tinyobj::material_t& m, const std::string& objPat
   out.albedo = toColor(m.diffuse);
   out.textureScale = Color(1.0f);  // map_Kd replaces Kd
   if (!isBlack(m.emission)) {
-    out.type = MaterialType::Emissive;
+    out.kind = &materialKind("emissive");
     out.radiance = toColor(m.emission);
   } else if (m.illum == 5) {
     checkColor(m.specular, "Ks", 1.0, m, objPath);
-    out.type = MaterialType::Mirror;
+    out.kind = &materialKind("mirror");
     out.albedo = isBlack(m.specular) ? Color(1.0f) : toColor(m.specular);
   } else if (m.illum == 4 || m.illum == 6 || m.illum == 7) {
     checkColor(m.transmittance, "Tf", 1.0, m, objPath);
-    out.type = MaterialType::Dielectric;
+    out.kind = &materialKind("dielectric");
     out.albedo = isBlack(m.transmittance) ? Color(1.0f) : toColor(m.transmittance);
     // tinyobjloader reports an absent Ni as 1, which would make invisible glass.
     const double ior = double(m.ior) == 1.0 ? 1.5 : double(m.ior);

@@ -10,34 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/material.hpp"
 #include "engine/math.hpp"
+#include "engine/render_settings.hpp"
 #include "engine/texture.hpp"
 
 namespace gspm {
-
-enum class MaterialType { Diffuse, Emissive, Mirror, Dielectric };
-
-struct Material {
-  std::string name;
-  MaterialType type = MaterialType::Diffuse;
-  Color albedo{0.0f};  // diffuse reflectance (textured: its mean); mirror/dielectric tint
-  // A textured diffuse albedo: textureScale * Scene::textures[texture] at
-  // the point's uv (Scene::albedoAt); -1 none.
-  int texture = -1;
-  Color textureScale{1.0f};
-  Color radiance{0.0f};  // emitted radiance (Emissive only), front side only
-  float ior = 1.5f;      // Dielectric only
-
-  bool isSpecular() const {
-    return type == MaterialType::Mirror || type == MaterialType::Dielectric;
-  }
-  bool isEmissive() const {
-    return type == MaterialType::Emissive && maxComponent(radiance) > 0.0f;
-  }
-  // Surfaces where light is stored and gathered (diffuse reflection; emitters reflect diffusely
-  // too).
-  bool isDiffuse() const { return type == MaterialType::Diffuse || type == MaterialType::Emissive; }
-};
 
 // Position and target in world coordinates (double, like the scene file); the
 // Camera maps them into the scene's frame.
@@ -48,23 +26,6 @@ struct CameraDesc {
   float fovYDegrees = 40.0f;  // vertical field of view
   int width = 512;
   int height = 512;
-};
-
-// Settings a scene may carry under "render"; command-line flags override them.
-// Later passes (photons, gather, sweeps) read their knobs from here.
-struct RenderSettings {
-  std::string integrator = "path";  // path | photon
-  int spp = 16;
-  uint64_t seed = 0;
-  int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
-  // photon integrator
-  std::string indirect = "photons";   // photons | single-bounce | none
-  std::string gather = "projection";  // projection | rays | none
-  std::string samples = "geodesic:145";
-  int64_t photons = 200000;
-  int64_t causticPhotons = 100000;
-  int k = 64;
-  float maxRadius = 0.0f;  // world units; 0: relative to scene size (photon map decides)
 };
 
 struct Bounds {

@@ -20,7 +20,6 @@ namespace gspm {
 namespace {
 
 constexpr double kFloatMax = double(std::numeric_limits<float>::max());
-const Range kUnit = Range::closed(0.0, 1.0);
 
 // Scale, then rotate about +y, then translate; in double so a scene moved to
 // 1e6 or shrunk to 1e-4 loses nothing before the final rounding to float.
@@ -139,39 +138,19 @@ class SceneReader {
     scene_.camera = cam;
   }
 
+  // Every key through its description (render_settings.cpp), whose ranges
+  // the command line shares.
   void readRender(const JsonValue& value) {
     JsonObject o = value.asObject();
-    RenderSettings& s = scene_.settings;
-    s.integrator = o.enumeration("integrator", s.integrator, {"path", "photon"});
-    // The ranges are the command line's too (setting_ranges.hpp).
-    s.spp = int(o.integer("spp", s.spp, settings::kSpp.lo, settings::kSpp.hi));
-    s.seed = o.uint64("seed", s.seed);
-    s.maxDepth =
-        int(o.integer("max_depth", s.maxDepth, settings::kMaxDepth.lo, settings::kMaxDepth.hi));
-    s.indirect = o.enumeration("indirect", s.indirect, {"photons", "single-bounce", "none"});
-    s.gather = o.enumeration("gather", s.gather, {"projection", "rays", "none"});
-    if (auto samples = o.find("samples")) {
-      s.samples = samples->asString();
-      if (s.samples.empty()) samples->fail("samples must not be empty");
-      if (checks_.samples) {
+    for (const SettingDescription& d : renderSettingDescriptions()) d.readJson(o, scene_.settings);
+    if (checks_.samples)
+      if (auto samples = o.find("samples")) {
         try {
-          checks_.samples(s.samples);
+          checks_.samples(scene_.settings.samples);
         } catch (const InputError& e) {
           samples->fail(e.what());  // "sample set \"geodesic:150\": 150 is not ..."
         }
       }
-    }
-    s.photons = o.integer("photons", s.photons, settings::kPhotons.lo, settings::kPhotons.hi);
-    s.causticPhotons = o.integer("caustic_photons", s.causticPhotons, settings::kPhotons.lo,
-                                 settings::kPhotons.hi);
-    s.k = int(o.integer("k", s.k, settings::kK.lo, settings::kK.hi));
-    if (auto r = o.find("max_radius")) {
-      const double radius = r->asNumber();
-      if (!settings::maxRadiusAllowed(radius))
-        r->fail("max_radius must be " + settings::maxRadiusRangeText() + ", got " +
-                formatNumber(radius));
-      s.maxRadius = float(radius);
-    }
     o.finish();
   }
 
@@ -180,32 +159,19 @@ class SceneReader {
     for (auto& [name, entry] : table.members()) addMaterial(readMaterial(name, entry));
   }
 
+  // The kind from the name table (material_table.cpp), its keys read by the kind itself.
   Material readMaterial(const std::string& name, const JsonValue& value) {
     JsonObject o = value.asObject();
     Material m;
     m.name = name;
-    const std::string type = o.enumeration("type", {"diffuse", "emissive", "mirror", "dielectric"});
-    if (type == "diffuse") {
-      m.type = MaterialType::Diffuse;
-      // With a texture, albedo scales it (default 1); without, it is required.
-      const bool textured = o.has("texture");
-      m.albedo =
-          Color(textured ? o.vec3("albedo", glm::dvec3(1.0), kUnit) : o.vec3("albedo", kUnit));
-      if (textured) setTexture(m, o.get("texture"));
-    } else if (type == "emissive") {
-      m.type = MaterialType::Emissive;
-      m.radiance = Color(o.vec3("radiance", Range::closed(0.0, settings::kRadianceMax)));
-      const bool textured = o.has("texture");
-      m.albedo = Color(o.vec3("albedo", glm::dvec3(textured ? 1.0 : 0.0), kUnit));
-      if (textured) setTexture(m, o.get("texture"));
-    } else if (type == "mirror") {
-      m.type = MaterialType::Mirror;
-      m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), kUnit));
-    } else {
-      m.type = MaterialType::Dielectric;
-      m.ior = float(o.number("ior", 1.5, Range::closed(1.0, 4.0)));
-      m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), kUnit));
-    }
+    std::vector<std::string_view> names;
+    for (const MaterialKind* kind : materialKinds()) names.push_back(kind->name);
+    m.kind = &materialKind(o.get("type").asEnum(names));
+    MaterialJsonContext context;
+    context.setTexture = [this](Material& textured, const JsonValue& texture) {
+      setTexture(textured, texture);
+    };
+    m.kind->readJson(o, m, context);
     o.finish();
     return m;
   }

@@ -16,24 +16,9 @@
 //     "resolution": [w, h]                   each 1..16384, default [512, 512]
 //   (the ranges below are engine/setting_ranges.hpp's, which the flags share)
 //   },
-//   "render": {                              optional; defaults are RenderSettings'
-//     "integrator": "path" | "photon",       default "path"
-//     "spp": 16,                             1..1048576
-//     "seed": 0,                             0..18446744073709551615
-//     "max_depth": 64,                       1..2147483647
-//     "indirect": "photons" | "single-bounce" | "none",
-//     "gather": "projection" | "rays" | "none",
-//     "samples": "geodesic:145",             non-empty; checked at load by
-//                                            SceneChecks::samples when given (the apps
-//                                            give the sample-set factory's check)
-//     "photons": 200000,                     0..17179869184 (2^34; integral floats like 2e5
-//                                            are accepted, here and for every integer)
-//     "caustic_photons": 100000,             0..17179869184
-//     "k": 64,                               1..100000
-//     "max_radius": 0                        0 lets the photon map choose (5% of the scene's
-//                                            diagonal); else in [1.17549435e-38, 3.40282347e+38]
-//                                            (float's normal range: no value rounds to 0)
-//   },
+//   "render": {...}                          optional; every key, its range and default
+//                                            are in docs/settings.md, generated from
+//                                            engine/render_settings.cpp (the flags share them)
 //   "materials": {                           optional; name -> material
 //     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required
 //             | {"type": "diffuse",    "texture": "wood.png", "albedo": [r, g, b] (default 1)}

@@ -10,19 +10,20 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
     plan.globalPhotons.why = plan.causticPhotons.why = plan.irradiancePrecompute.why = why;
     return plan;
   };
-  if (settings.indirect == "none") {
+  if (settings.indirect == IndirectMode::None) {
     plan.finalGather.why = "--indirect none: no indirect light to gather";
     return skipAll("--indirect none: no indirect light, so no photons");
   }
-  if (settings.gather == "none") {
+  if (settings.gather == GatherMethod::None) {
     plan.finalGather.why = "--gather none: indirect light is read from the global map directly";
   } else {
     plan.finalGather.run = true;
     plan.finalGather.why =
-        settings.gather + " gather over " + settings.samples + ", Lo(y) from " +
-        (settings.indirect == "single-bounce" ? "direct light at the hits" : "the photon map");
+        nameOf(settings.gather) + " gather over " + settings.samples + ", Lo(y) from " +
+        (settings.indirect == IndirectMode::SingleBounce ? "direct light at the hits"
+                                                         : "the photon map");
   }
-  if (settings.indirect == "single-bounce")
+  if (settings.indirect == IndirectMode::SingleBounce)
     return skipAll(
         "--indirect single-bounce: the gather reads direct light at its hits, no photons");
   if (!scene.hasEmitters()) return skipAll("the scene has no emitters");
@@ -45,7 +46,7 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
 
   if (!plan.globalPhotons.run) {
     plan.irradiancePrecompute.why = "no global photon map";
-  } else if (settings.gather == "none") {
+  } else if (settings.gather == GatherMethod::None) {
     plan.irradiancePrecompute.why = "--gather none reads the global map directly";
   } else {
     plan.irradiancePrecompute.run = true;

@@ -136,14 +136,14 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
 void PhotonIntegrator::prepareGather() {
   if (!plan_.finalGather.run) return;
-  if (render_.indirect == "single-bounce") {
+  if (render_.indirect == IndirectMode::SingleBounce) {
     hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_, eps_);
   } else if (!lookup_.empty()) {
     hitRadiance_ = std::make_unique<PhotonMapRadiance>(lookup_);
   } else {
     return;  // no photons stored: nothing to gather (checkMap warned)
   }
-  gather_ = makeGather(render_.gather, embree_, sampleSetFromSpec(render_.samples));
+  gather_ = makeGather(nameOf(render_.gather), embree_, sampleSetFromSpec(render_.samples));
 }
 
 void PhotonIntegrator::report(RenderStats& stats) const {

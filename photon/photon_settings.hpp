@@ -37,14 +37,16 @@ struct PhotonSettings {
 
   static PhotonSettings fromRender(const RenderSettings& rs, const Scene& scene,
                                    bool quiet = false) {
+    // No clamping here: the values are in the ranges of their descriptions
+    // (engine/render_settings.cpp), which the scene file and the flags both check.
     PhotonSettings s;
-    s.globalPhotons = rs.photons < 0 ? 0 : rs.photons;
-    s.causticPhotons = rs.causticPhotons < 0 ? 0 : rs.causticPhotons;
-    s.k = rs.k < 1 ? 1 : rs.k;
+    s.globalPhotons = rs.photons;
+    s.causticPhotons = rs.causticPhotons;
+    s.k = rs.k;
     // The setting is in world units, the photon map in the scene's frame.
     s.maxRadius = rs.maxRadius > 0.0f ? float(double(rs.maxRadius) / scene.frame.scale)
                                       : defaultMaxRadius(scene);
-    s.maxDepth = rs.maxDepth < 1 ? 1 : rs.maxDepth;
+    s.maxDepth = rs.maxDepth;
     s.seed = rs.seed;
     s.quiet = quiet;
     return s;

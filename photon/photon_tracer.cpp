@@ -13,19 +13,6 @@ namespace gspm {
 
 namespace {
 
-// Cosine-distributed direction about n without trigonometry: a uniform
-// point of the unit disc by rejection (on average 2.5 uniforms), lifted to
-// the hemisphere (Malley). Cheaper than sincos on the photon hot path.
-inline Vec3 cosineDirection(const Vec3& n, Rng& rng) {
-  float x, y, r2;
-  do {
-    x = 2.0f * rng.uniform() - 1.0f;
-    y = 2.0f * rng.uniform() - 1.0f;
-    r2 = x * x + y * y;
-  } while (r2 >= 1.0f);
-  return Frame::fromNormal(n).toWorld(Vec3(x, y, std::sqrt(1.0f - r2)));
-}
-
 struct BatchResult {
   std::vector<Photon> photons;
   uint64_t rays = 0;
@@ -54,7 +41,8 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       const Vec3 p = ray.origin + hit.t * ray.dir;
       const Vec3 ng = scene.faceNormal[hit.triangle];
       const Vec3 wo = -ray.dir;
-      const Vec3 n = glm::dot(ng, wo) >= 0.0f ? ng : -ng;
+      const bool frontFace = glm::dot(ng, wo) >= 0.0f;
+      const Vec3 n = frontFace ? ng : -ng;
       ++diffuseBounces;
       const PhotonPath path = sawDiffuse    ? PhotonPath::Indirect
                               : sawSpecular ? PhotonPath::Caustic
@@ -67,18 +55,31 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       stored.setNormalAndPath(n, path, diffuseBounces);
       if (pass == PhotonPass::Caustic) return;  // a caustic path ends at its first diffuse surface
       sawDiffuse = true;
-      // Russian roulette on the largest component of the albedo: a grey
-      // surface keeps the photon's power unchanged, a coloured one tints it.
-      const Color albedo = m.texture < 0 ? m.albedo : scene.albedoAt(hit.triangle, hit.b1, hit.b2);
-      const float survive = rouletteSurvival(maxComponent(albedo), depth);
+      // What a diffuse BSDF reads of the hit: no shading normal (photons
+      // leave about the face normal, TransportMode::Importance).
+      SurfaceHit s;
+      s.p = p;
+      s.n = n;
+      s.wo = wo;
+      s.triangle = hit.triangle;
+      s.material = &m;
+      s.frontFace = frontFace;
+      if (m.texture >= 0) s.texturedAlbedo = scene.albedoAt(hit.triangle, hit.b1, hit.b2);
+      // Russian roulette on the largest component of the albedo, before the
+      // direction: a diffuse sample's weight is the albedo whatever the
+      // direction. A grey surface keeps the photon's power unchanged, a
+      // coloured one tints it.
+      const float survive = rouletteSurvival(maxComponent(s.reflectance()), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
-      power *= albedo / survive;
-      ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
+      const BsdfSample bs = sampleBsdf(s, rng, TransportMode::Importance);
+      if (!bs.valid) return;
+      power *= bs.weight / survive;
+      ray = Ray{p + eps * n, bs.wi, 0.0f, kInfinity};
       continue;
     }
     sawSpecular = true;
     const SurfaceHit s = makeSurfaceHit(scene, ray, hit);
-    const BsdfSample bs = sampleBsdf(s, rng);
+    const BsdfSample bs = sampleBsdf(s, rng, TransportMode::Importance);
     if (!bs.valid) return;
     const float survive = rouletteSurvival(maxComponent(bs.weight), depth);
     if (survive <= 0.0f || rng.uniform() >= survive) return;

@@ -42,7 +42,7 @@ class SceneBuilder {
   uint32_t emitter(float radiance) {
     Material m;
     m.name = "emitter-" + std::to_string(scene_.materials.size());
-    m.type = MaterialType::Emissive;
+    m.kind = &materialKind("emissive");
     m.radiance = Color(radiance);
     m.albedo = Color(0.5f);
     scene_.materials.push_back(m);
@@ -470,9 +470,9 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     StabilityCase c = gatherCase(std::move(name), std::move(stresses), std::move(scene));
     c.kind = StabilityCaseKind::Photon;
     c.photon = RenderSettings{};
-    c.photon.integrator = "photon";
-    c.photon.indirect = "photons";
-    c.photon.gather = "projection";
+    c.photon.integrator = IntegratorKind::Photon;
+    c.photon.indirect = IndirectMode::Photons;
+    c.photon.gather = GatherMethod::Projection;
     c.photon.photons = photons;
     c.photon.causticPhotons = 0;
     c.photon.k = k;

@@ -17,3 +17,5 @@ add_dependencies(reference_command_test gspm)
 # Ctrl-C / SIGTERM before, during and after the render (issue 14).
 gspm_test(output_failure_test output_failure_test.cpp LIBS gspm_engine)
 add_dependencies(output_failure_test gspm)
+# Every render setting's range, the same from the scene file and the flags (issue 15).
+gspm_test(settings_test settings_test.cpp LIBS gspm_scene_flags)

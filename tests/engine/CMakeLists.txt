@@ -7,6 +7,8 @@ gspm_test(path_tracer_test path_tracer_test.cpp LIBS gspm_engine)
 gspm_test(image_io_test image_io_test.cpp LIBS gspm_engine)
 gspm_test(scene_frame_test scene_frame_test.cpp LIBS gspm_engine)
 gspm_test(setting_ranges_test setting_ranges_test.cpp LIBS gspm_engine)
+gspm_test(render_settings_test render_settings_test.cpp LIBS gspm_engine)
+gspm_test(material_test material_test.cpp LIBS gspm_engine)
 # PLY and glTF against OBJ, glTF nodes and materials, bad mesh files.
 gspm_test(mesh_formats_test mesh_formats_test.cpp LIBS gspm_engine)
 # Shading normals: interpolation, transforms, and the guards against light leaks.

@@ -191,7 +191,7 @@ TEST(GltfMaterials, BaseColourAndEmissiveFactorsBecomeMaterials) {
   const Scene s = loadWithMesh("lamp.gltf", false);
   const Material& m = s.materialOf(0);
   EXPECT_EQ(m.name, "lamp.gltf:lamp");
-  EXPECT_EQ(m.type, MaterialType::Emissive);
+  EXPECT_EQ(m.kind->name, "emissive");
   EXPECT_EQ(m.albedo, Color(0.25f, 0.5f, 0.75f));
   EXPECT_EQ(m.radiance, Color(1.0f, 0.5f, 0.0f));
   EXPECT_TRUE(s.loadWarnings.empty());
@@ -203,7 +203,7 @@ TEST(GltfMaterials, WhatIsNotReadIsAWarningNamingTheFile) {
       {{{"name", "steel"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}}}}});
   test::writeGltf((scratch() / "steel.gltf").string(), oneTriangle(), o);
   const Scene s = loadWithMesh("steel.gltf", false);
-  EXPECT_EQ(s.materialOf(0).type, MaterialType::Diffuse);
+  EXPECT_EQ(s.materialOf(0).kind->name, "diffuse");
   ASSERT_EQ(s.loadWarnings.size(), 1u);
   EXPECT_NE(s.loadWarnings[0].find("steel.gltf: material 'steel': ignored metallicFactor 1"),
             std::string::npos)

@@ -76,7 +76,7 @@ TEST(SceneLoaderCornellBox, Loads) {
     const Material& m = s.materialOf(t);
     if (m.name == "light") {
       ++emissiveTriangles;
-      EXPECT_EQ(m.type, MaterialType::Emissive);
+      EXPECT_EQ(m.kind->name, "emissive");
       EXPECT_EQ(m.radiance, Color(17, 12, 4));
       EXPECT_EQ(m.albedo, Color(0.78f));
       // Emission is front-face only: the light must face down into the room.
@@ -137,13 +137,13 @@ TEST(SceneLoaderMesh, ObjAndMtl) {
       if (m.name == n) return m;
     throw std::runtime_error("no material " + n);
   };
-  EXPECT_EQ(byName("tiny.obj:matte").type, MaterialType::Diffuse);
+  EXPECT_EQ(byName("tiny.obj:matte").kind->name, "diffuse");
   EXPECT_EQ(byName("tiny.obj:matte").albedo, Color(0.5f, 0.25f, 0.125f));
-  EXPECT_EQ(byName("tiny.obj:lamp").type, MaterialType::Emissive);
+  EXPECT_EQ(byName("tiny.obj:lamp").kind->name, "emissive");
   EXPECT_EQ(byName("tiny.obj:lamp").radiance, Color(2, 3, 4));
-  EXPECT_EQ(byName("tiny.obj:glass").type, MaterialType::Dielectric);
+  EXPECT_EQ(byName("tiny.obj:glass").kind->name, "dielectric");
   EXPECT_FLOAT_EQ(byName("tiny.obj:glass").ior, 1.33f);
-  EXPECT_EQ(byName("tiny.obj:chrome").type, MaterialType::Mirror);
+  EXPECT_EQ(byName("tiny.obj:chrome").kind->name, "mirror");
   EXPECT_EQ(byName("tiny.obj:chrome").albedo, Color(0.9f));
   EXPECT_TRUE(s.hasEmitters());
   EXPECT_TRUE(s.hasSpecular());
@@ -193,12 +193,12 @@ TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
       "k": 8, "max_radius": 0.25}})",
                              "inline.json", kData);
   const RenderSettings& r = s.settings;
-  EXPECT_EQ(r.integrator, "photon");
+  EXPECT_EQ(r.integrator, IntegratorKind::Photon);
   EXPECT_EQ(r.spp, 3);
   EXPECT_EQ(r.seed, 7u);
   EXPECT_EQ(r.maxDepth, 5);
-  EXPECT_EQ(r.indirect, "single-bounce");
-  EXPECT_EQ(r.gather, "rays");
+  EXPECT_EQ(r.indirect, IndirectMode::SingleBounce);
+  EXPECT_EQ(r.gather, GatherMethod::Rays);
   EXPECT_EQ(r.samples, "uniform:64");
   EXPECT_EQ(r.photons, 200000);
   EXPECT_EQ(r.causticPhotons, 0);

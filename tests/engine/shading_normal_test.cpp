@@ -30,7 +30,7 @@ Material diffuse(float albedo) {
 Material light(float radiance) {
   Material m;
   m.name = "light";
-  m.type = MaterialType::Emissive;
+  m.kind = &materialKind("emissive");
   m.radiance = Color(radiance);
   return m;
 }
@@ -149,7 +149,7 @@ TEST(ShadingNormalGuards, DirectLightTakesTheShadingNormalsCosine) {
 TEST(ShadingNormalGuards, DiffuseAndMirrorDirectionsNeverGoBelowTheGeometricSurface) {
   const Material grey = diffuse(0.5f);
   Material mirror;
-  mirror.type = MaterialType::Mirror;
+  mirror.kind = &materialKind("mirror");
   mirror.albedo = Color(1.0f);
   Rng rng(1, RngDomain::Test, 0);
   int diffuseValid = 0, diffuseTotal = 0;

@@ -272,8 +272,8 @@ double photonFurnaceMean(const Scene& s) {
   const EmbreeScene embree(s, 0);
   const LightSampler lights(s);
   RenderSettings rs;
-  rs.integrator = "photon";
-  rs.gather = "none";
+  rs.integrator = IntegratorKind::Photon;
+  rs.gather = GatherMethod::None;
   rs.photons = 200000;
   rs.causticPhotons = 0;
   PhotonIntegrator integrator(s, embree, lights, rs, true);

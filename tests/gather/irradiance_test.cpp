@@ -127,7 +127,7 @@ TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
   test::addQuad(s, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)},
                 0);
   for (Material& m : s.materials) {
-    m.type = MaterialType::Emissive;
+    m.kind = &materialKind("emissive");
     m.radiance = Color(1.0f);
   }
   s.finalize();

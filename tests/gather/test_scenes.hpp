@@ -39,7 +39,7 @@ inline Scene cornellBox(bool withBlocks = true) {
   s.materials.push_back(diffuse("red", Color(0.63f, 0.065f, 0.05f)));
   s.materials.push_back(diffuse("green", Color(0.14f, 0.45f, 0.091f)));
   Material light = diffuse("light", Color(0.78f));
-  light.type = MaterialType::Emissive;
+  light.kind = &materialKind("emissive");
   light.radiance = cornellLightRadiance();
   s.materials.push_back(light);
   const uint32_t white = 0, red = 1, green = 2, lightM = 3;

@@ -10,13 +10,13 @@ namespace {
 
 RenderSettings photonSettings() {
   RenderSettings rs;
-  rs.integrator = "photon";
+  rs.integrator = IntegratorKind::Photon;
   return rs;
 }
 
 TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
   RenderSettings rs = photonSettings();
-  rs.gather = "none";
+  rs.gather = GatherMethod::None;
   const PassPlan plan = planPhotonPasses(testing::cornellRoom(false), rs);
   EXPECT_TRUE(plan.globalPhotons.run);
   EXPECT_FALSE(plan.causticPhotons.run);
@@ -35,7 +35,7 @@ TEST(PassPlan, GlassOrMirrorGetsCausticMap) {
 TEST(PassPlan, IndirectNoneAndSingleBounceRunNoPhotonPass) {
   for (const char* mode : {"none", "single-bounce"}) {
     RenderSettings rs = photonSettings();
-    rs.indirect = mode;
+    rs.indirect = *enumFromName<IndirectMode>(mode);
     const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), rs);
     EXPECT_FALSE(plan.globalPhotons.run) << mode;
     EXPECT_FALSE(plan.causticPhotons.run) << mode;

@@ -22,8 +22,8 @@ using testing::setUp;
 
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
-  rs.integrator = "photon";
-  rs.gather = "none";
+  rs.integrator = IntegratorKind::Photon;
+  rs.gather = GatherMethod::None;
   rs.photons = photons;
   rs.causticPhotons = photons / 2;
   return rs;
@@ -87,8 +87,8 @@ TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
 // A single upward-facing light with nothing above: every photon escapes.
 TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
   Scene s;
-  const uint32_t floor = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
-  const uint32_t light = testing::addMaterial(s, MaterialType::Emissive, Color(0.0f), Color(5.0f));
+  const uint32_t floor = testing::addMaterial(s, "diffuse", Color(0.5f));
+  const uint32_t light = testing::addMaterial(s, "emissive", Color(0.0f), Color(5.0f));
   testing::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
   testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
                    {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
@@ -127,7 +127,7 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
 TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
   auto t = setUp(testing::cornellRoom(true));
   RenderSettings rs = gatherNone(10000);
-  rs.indirect = "none";
+  rs.indirect = IndirectMode::None;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -140,9 +140,9 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 // diffuse surface; with max_depth 2^31-1 it bounced 2^31 times. Roulette past
 // 16 bounces ends it.
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
-  auto t = setUp(testing::closedBox(MaterialType::Mirror, Color(1.0f)));
+  auto t = setUp(testing::closedBox("mirror", Color(1.0f)));
   RenderSettings rs = gatherNone(0);
-  rs.indirect = "none";
+  rs.indirect = IndirectMode::None;
   rs.maxDepth = std::numeric_limits<int32_t>::max();
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
@@ -247,7 +247,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 TEST(RadianceLookup, CloseToDirectEstimate) {
   auto t = setUp(testing::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
-  rs.gather = "projection";
+  rs.gather = GatherMethod::Projection;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -287,7 +287,7 @@ TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
   auto t = setUp(loadScene(path));
   if (t->scene.hasSpecular()) GTEST_SKIP() << "the Cornell box has specular surfaces";
   RenderSettings rs = gatherNone(200000);
-  rs.gather = "projection";  // also times the precomputation
+  rs.gather = GatherMethod::Projection;  // also times the precomputation
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

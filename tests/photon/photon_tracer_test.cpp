@@ -127,7 +127,7 @@ TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
 }
 
 TEST(PhotonTracer, NoLightsNoPhotons) {
-  auto t = setUp(testing::closedBox(MaterialType::Diffuse, Color(0.5f)));
+  auto t = setUp(testing::closedBox("diffuse", Color(0.5f)));
   const PhotonTraceResult r =
       tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
   EXPECT_TRUE(r.photons.empty());

@@ -11,12 +11,12 @@
 
 namespace gspm::testing {
 
-inline uint32_t addMaterial(Scene& s, MaterialType type, Color albedo, Color radiance = Color(0.0f),
-                            float ior = 1.5f) {
+inline uint32_t addMaterial(Scene& s, std::string_view kind, Color albedo,
+                            Color radiance = Color(0.0f), float ior = 1.5f) {
   Material m;
   m.name = "m";  // (appended: "m" + ... trips GCC 12's false -Wrestrict)
   m.name += std::to_string(s.materials.size());
-  m.type = type;
+  m.kind = &materialKind(kind);
   m.albedo = albedo;
   m.radiance = radiance;
   m.ior = ior;
@@ -60,9 +60,9 @@ inline void addBoxOutward(Scene& s, Vec3 lo, Vec3 hi, uint32_t mat) {
 }
 
 // Closed unit box, seen from inside, every wall of one material; no light.
-inline Scene closedBox(MaterialType type, Color albedo) {
+inline Scene closedBox(std::string_view kind, Color albedo) {
   Scene s;
-  const uint32_t m = addMaterial(s, type, albedo);
+  const uint32_t m = addMaterial(s, kind, albedo);
   const uint32_t walls[6] = {m, m, m, m, m, m};
   addBoxInward(s, Vec3(0.0f), Vec3(1.0f), walls);
   s.finalize();
@@ -73,8 +73,8 @@ inline Scene closedBox(MaterialType type, Color albedo) {
 // downward-facing square light of side `lightSize` just under the ceiling.
 inline Scene closedBoxWithLight(Color albedo, Color lightRadiance, float lightSize = 0.3f) {
   Scene s;
-  const uint32_t wall = addMaterial(s, MaterialType::Diffuse, albedo);
-  const uint32_t light = addMaterial(s, MaterialType::Emissive, albedo, lightRadiance);
+  const uint32_t wall = addMaterial(s, "diffuse", albedo);
+  const uint32_t light = addMaterial(s, "emissive", albedo, lightRadiance);
   const uint32_t m[6] = {wall, wall, wall, wall, wall, wall};
   addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
   const float h = 0.5f * lightSize, y = 0.999f;
@@ -88,7 +88,7 @@ inline Scene closedBoxWithLight(Color albedo, Color lightRadiance, float lightSi
 // radiance everywhere inside is Le / (1 - a).
 inline Scene furnaceBox(float Le, float a) {
   Scene s;
-  const uint32_t m0 = addMaterial(s, MaterialType::Emissive, Color(a), Color(Le));
+  const uint32_t m0 = addMaterial(s, "emissive", Color(a), Color(Le));
   const uint32_t m[6] = {m0, m0, m0, m0, m0, m0};
   addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
   s.finalize();
@@ -99,18 +99,17 @@ inline Scene furnaceBox(float Le, float a) {
 // with a glass cube and a mirror cube standing on the floor.
 inline Scene cornellRoom(bool specularObjects) {
   Scene s;
-  const uint32_t white = addMaterial(s, MaterialType::Diffuse, Color(0.75f));
-  const uint32_t red = addMaterial(s, MaterialType::Diffuse, Color(0.65f, 0.06f, 0.05f));
-  const uint32_t green = addMaterial(s, MaterialType::Diffuse, Color(0.12f, 0.45f, 0.09f));
-  const uint32_t light =
-      addMaterial(s, MaterialType::Emissive, Color(0.78f), Color(17.0f, 12.0f, 4.0f));
+  const uint32_t white = addMaterial(s, "diffuse", Color(0.75f));
+  const uint32_t red = addMaterial(s, "diffuse", Color(0.65f, 0.06f, 0.05f));
+  const uint32_t green = addMaterial(s, "diffuse", Color(0.12f, 0.45f, 0.09f));
+  const uint32_t light = addMaterial(s, "emissive", Color(0.78f), Color(17.0f, 12.0f, 4.0f));
   const uint32_t m[6] = {red, green, white, white, white, white};
   addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
   addQuad(s, {0.38f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.62f},
           {0.38f, 0.999f, 0.62f}, {0, -1, 0}, light);
   if (specularObjects) {
-    const uint32_t glass = addMaterial(s, MaterialType::Dielectric, Color(1.0f), Color(0.0f), 1.5f);
-    const uint32_t mirror = addMaterial(s, MaterialType::Mirror, Color(0.95f));
+    const uint32_t glass = addMaterial(s, "dielectric", Color(1.0f), Color(0.0f), 1.5f);
+    const uint32_t mirror = addMaterial(s, "mirror", Color(0.95f));
     addBoxOutward(s, {0.15f, 0.001f, 0.2f}, {0.4f, 0.3f, 0.45f}, glass);
     addBoxOutward(s, {0.6f, 0.001f, 0.55f}, {0.85f, 0.5f, 0.8f}, mirror);
   } else {

@@ -32,7 +32,7 @@ inline Scene makeFurnaceBox(float albedo, float Le, float size = 1.0f) {
   Scene s;
   Material m;
   m.name = "furnace";
-  m.type = MaterialType::Emissive;
+  m.kind = &materialKind("emissive");
   m.albedo = Color(albedo);
   m.radiance = Color(Le);
   s.materials.push_back(m);

@@ -1,0 +1,30 @@
+// The name table of material kinds: the scene file's "type" names, and the
+// names the mesh loaders map MTL and glTF materials to. One line per kind;
+// each is defined in engine/materials/<name>.cpp.
+#include <stdexcept>
+
+#include "engine/material.hpp"
+
+namespace gspm {
+
+const MaterialKind& emissiveMaterial();
+const MaterialKind& mirrorMaterial();
+const MaterialKind& dielectricMaterial();
+
+const std::vector<const MaterialKind*>& materialKinds() {
+  static const std::vector<const MaterialKind*> kinds = {
+      &diffuseMaterial(),
+      &emissiveMaterial(),
+      &mirrorMaterial(),
+      &dielectricMaterial(),
+  };
+  return kinds;
+}
+
+const MaterialKind& materialKind(std::string_view name) {
+  for (const MaterialKind* kind : materialKinds())
+    if (kind->name == name) return *kind;
+  throw std::invalid_argument("no material kind named '" + std::string(name) + "'");
+}
+
+}  // namespace gspm

@@ -1,0 +1,68 @@
+// "dielectric": smooth glass, Fresnel-weighted reflection or refraction,
+// tinted by its albedo (default 1), index of refraction "ior" in [1, 4].
+#include <algorithm>
+#include <cmath>
+
+#include "engine/bsdf.hpp"
+#include "engine/json_reader.hpp"
+
+namespace gspm {
+
+namespace {
+
+// Reflection or refraction at a smooth dielectric about unit normal m on the
+// side of wo, chosen with probability F by u.
+Vec3 scatterDielectric(const SurfaceHit& s, const Vec3& m, float u, bool& reflected) {
+  // Stored normals point outside: the front face is the outside.
+  const float etaI = s.frontFace ? 1.0f : s.material->ior;
+  const float etaT = s.frontFace ? s.material->ior : 1.0f;
+  const float cosI = glm::dot(s.wo, m);
+  reflected = u < fresnelDielectric(cosI, etaI, etaT);
+  if (reflected) return reflect(s.wo, m);
+  const float eta = etaI / etaT;
+  const float cosT = std::sqrt(std::max(0.0f, 1.0f - eta * eta * (1.0f - cosI * cosI)));
+  return glm::normalize(-eta * s.wo + (eta * cosI - cosT) * m);
+}
+
+class DielectricBsdf : public Bsdf {
+ public:
+  constexpr DielectricBsdf()
+      : Bsdf(BsdfFlags::SpecularReflection | BsdfFlags::SpecularTransmission) {}
+
+  // The weight is the albedo whether the path reflects or refracts, in both
+  // transport modes: radiance is NOT scaled by (eta_i/eta_t)^2 across the
+  // boundary (pbrt-v4 does so in TransportMode::Radiance). Both modes use
+  // the convention that is right for power, the photons'; for radiance the
+  // factors of a path that enters and leaves a closed object cancel, and
+  // only a camera path that ends on a diffuse surface inside glass (a
+  // medium gspm's scenes do not have) would be off by eta^2.
+  // Directions come from the shading normal, unless the chosen one lies on
+  // the wrong side of the geometric surface: then from n, with the same u.
+  BsdfSample sample(const SurfaceHit& s, Rng& rng, TransportMode) const override {
+    BsdfSample out;
+    const float u = rng.uniform();
+    bool reflected = false;
+    out.wi = scatterDielectric(s, s.shadingNormal(), u, reflected);
+    if ((glm::dot(out.wi, s.n) > 0.0f) != reflected)
+      out.wi = scatterDielectric(s, s.n, u, reflected);
+    out.weight = s.material->albedo;
+    out.specular = true;
+    out.valid = true;
+    return out;
+  }
+};
+
+void readDielectric(JsonObject& o, Material& m, const MaterialJsonContext&) {
+  m.ior = float(o.number("ior", 1.5, Range::closed(1.0, 4.0)));
+  m.albedo = Color(o.vec3("albedo", glm::dvec3(1.0), Range::closed(0.0, 1.0)));
+}
+
+}  // namespace
+
+const MaterialKind& dielectricMaterial() {
+  static const DielectricBsdf bsdf;
+  static const MaterialKind kind{"dielectric", bsdf, readDielectric};
+  return kind;
+}
+
+}  // namespace gspm
