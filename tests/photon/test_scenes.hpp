@@ -14,8 +14,11 @@ namespace gspm::testing {
 inline uint32_t addMaterial(Scene& s, std::string_view kind, Color albedo,
                             Color radiance = Color(0.0f), float ior = 1.5f) {
   Material m;
-  m.name = "m";  // (appended: "m" + ... trips GCC 12's false -Wrestrict)
-  m.name += std::to_string(s.materials.size());
+  // Built apart and moved in: assigning "m" to m.name, then appending, trips
+  // GCC 12's false -Wrestrict once the kind is looked up by name.
+  std::string name = std::to_string(s.materials.size());
+  name.insert(name.begin(), 'm');
+  m.name = std::move(name);
   m.kind = &materialKind(kind);
   m.albedo = albedo;
   m.radiance = radiance;
