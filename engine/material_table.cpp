@@ -12,12 +12,15 @@ const MaterialKind& mirrorMaterial();
 const MaterialKind& dielectricMaterial();
 
 const std::vector<const MaterialKind*>& materialKinds() {
+  // One line per kind.
+  // clang-format off
   static const std::vector<const MaterialKind*> kinds = {
       &diffuseMaterial(),
       &emissiveMaterial(),
       &mirrorMaterial(),
       &dielectricMaterial(),
   };
+  // clang-format on
   return kinds;
 }
 
