@@ -107,15 +107,8 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
     StageTimer timer(stats, "irradiance_precompute");
     precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
                        std::move(precomputeSites));
-    // Texels about as far apart as the precomputed points: the k-NN radius
-    // from the mean photon density on diffuse surfaces, shrunk by sqrt(stride).
-    double area = 0.0;
-    for (uint32_t t = 0; t < scene_.triangleCount(); ++t)
-      if (scene_.materialOf(t).isDiffuse()) area += double(scene_.triangleArea[t]);
-    const double knnRadius =
-        std::sqrt(double(settings_.k) * area / (double(kPi) * double(global_.size())));
-    const float texel = static_cast<float>(
-        std::min<double>(settings_.maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
+    const float texel = RadianceLookup::texelSizeFor(scene_, global_.size(), settings_.k, stride,
+                                                     settings_.maxRadius);
     lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();

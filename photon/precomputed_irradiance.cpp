@@ -108,6 +108,16 @@ std::optional<Chart> parallelogram(const Scene& scene, uint32_t t) {
 
 }  // namespace
 
+float RadianceLookup::texelSizeFor(const Scene& scene, size_t storedPhotons, int k, int stride,
+                                   float maxRadius) {
+  double area = 0.0;
+  for (uint32_t t = 0; t < scene.triangleCount(); ++t)
+    if (scene.materialOf(t).isDiffuse()) area += double(scene.triangleArea[t]);
+  const double knnRadius = std::sqrt(double(k) * area / (double(kPi) * double(storedPhotons)));
+  return static_cast<float>(
+      std::min<double>(maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
+}
+
 void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
                            float searchRadius, float normalCosine) {
   constexpr uint32_t kMaxResolution = 64;

@@ -51,6 +51,13 @@ class RadianceLookup {
   // passed to PrecomputedIrradiance::nearest when filling texels.
   void build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
              float searchRadius, float normalCosine);
+  // The atlas' texel size for a global map of `storedPhotons` photons
+  // estimated with k of them and precomputed at one photon in `stride`:
+  // texels about as far apart as the precomputed points, i.e. the k-NN
+  // radius from the mean photon density on diffuse surfaces, shrunk by
+  // sqrt(stride); at most maxRadius.
+  static float texelSizeFor(const Scene& scene, size_t storedPhotons, int k, int stride,
+                            float maxRadius);
 
   bool empty() const { return tris_.empty(); }
   size_t triangleCount() const { return tris_.size(); }
