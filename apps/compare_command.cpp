@@ -38,7 +38,7 @@ std::vector<GatherPoint> pixelPoints(const Scene& scene, const EmbreeScene& embr
       if (!h.hit()) continue;
       const SurfaceHit s = makeSurfaceHit(scene, r, h);
       if (!s.material->isDiffuse()) continue;
-      out.push_back({s.p, s.n, 2.0f * kPi * rng.uniform()});
+      out.push_back({s.p, s.n, 2.0f * kPi * rng.uniform(), s.triangle});
     }
   return out;
 }
@@ -140,7 +140,7 @@ int runCompare(CompareArgs& a) {
         preparePhotonRadiance(scene, embree, lights, scene.settings, threads, a.flags.quiet, stats);
     radiance = std::move(photons.radiance);
   } else if (a.radiance == "direct") {
-    radiance = std::make_unique<DirectLightRadiance>(embree, lights, scene.surfaceEpsilon());
+    radiance = std::make_unique<DirectLightRadiance>(embree, lights);
   }
 
   GatherComparisonOptions opt;

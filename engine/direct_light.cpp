@@ -1,23 +1,23 @@
 #include "engine/direct_light.hpp"
 
 #include "engine/bsdf.hpp"
+#include "engine/ray_offset.hpp"
 
 namespace gspm {
 
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, Rng& rng) {
+                  Rng& rng) {
   const float u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
-  return directLight(embree, lights, s, eps, u0, u1, u2);
+  return directLight(embree, lights, s, u0, u1, u2);
 }
 
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, float u0, float u1, float u2) {
+                  float u0, float u1, float u2) {
   if (lights.empty() || !s.material->isDiffuse()) return Color(0.0f);
   const LightSample ls = lights.sample(u0, u1, u2);
-  const Vec3 origin = s.p + eps * s.n;
-  const Vec3 toLight = ls.p - origin;
+  const Vec3 toLight = ls.p - s.p;
   const float dist2 = glm::dot(toLight, toLight);
-  if (dist2 <= 0.0f) return Color(0.0f);
+  if (!(dist2 > 0.0f)) return Color(0.0f);
   const float dist = std::sqrt(dist2);
   const Vec3 wi = toLight / dist;
   // The cosine is the shading normal's, but light from behind the geometric
@@ -25,10 +25,10 @@ Color directLight(const EmbreeScene& embree, const LightSampler& lights, const S
   const float cosSurface = glm::dot(s.shadingNormal(), wi);
   const float cosLight = -glm::dot(ls.n, wi);  // front face only
   if (glm::dot(s.n, wi) <= 0.0f || cosSurface <= 0.0f || cosLight <= 0.0f) return Color(0.0f);
-  // Stop short of the light's plane by the surface offset too: far from the
-  // origin 1e-4 * dist is less than float's spacing and would hit the light.
-  Ray shadow{origin, wi, 0.0f, std::min(dist * (1.0f - 1e-4f), dist - eps)};
-  if (shadow.tfar <= 0.0f) return Color(0.0f);
+  // Both ends lifted off their own surfaces by their own offsets, so a
+  // light far away or a scene of any size neither blocks nor reaches it.
+  const Ray shadow =
+      shadowRayBetween(s.p, s.n, s.offset, ls.p, ls.n, embree.scene().surfaceOffset(ls.triangle));
   if (embree.occluded(shadow)) return Color(0.0f);
   const float geometry = cosSurface * cosLight / dist2;
   return diffuseBrdf(s) * ls.radiance * (geometry / ls.pdfArea);

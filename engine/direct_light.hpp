@@ -12,11 +12,13 @@ namespace gspm {
 
 // Outgoing radiance toward s.wo due to light arriving straight from emitters
 // (diffuse part only). One light sample; unbiased.
+// The shadow ray leaves s lifted by s.offset and ends lifted off the light by
+// the light triangle's offset (engine/ray_offset.hpp).
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, Rng& rng);
+                  Rng& rng);
 
 // The same with caller-provided uniforms (u0 picks the light, u1, u2 the point).
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, float u0, float u1, float u2);
+                  float u0, float u1, float u2);
 
 }  // namespace gspm

@@ -9,11 +9,7 @@ namespace gspm {
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                        int maxDepth)
-    : scene_(scene),
-      embree_(embree),
-      lights_(lights),
-      maxDepth_(maxDepth),
-      eps_(scene.surfaceEpsilon()) {}
+    : scene_(scene), embree_(embree), lights_(lights), maxDepth_(maxDepth) {}
 
 void PathTracer::prepare(RenderStats& stats) {
   stats.addPass("path_trace", true, "reference integrator: paths with next-event estimation");
@@ -30,7 +26,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
     if (!hit.hit()) break;
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
     if (countEmission) L += throughput * s.emitted();
-    if (s.material->isDiffuse()) L += throughput * directLight(embree_, lights_, s, eps_, rng);
+    if (s.material->isDiffuse()) L += throughput * directLight(embree_, lights_, s, rng);
 
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) break;
@@ -42,7 +38,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
       if (q <= 0.0f || rng.uniform() >= q) break;
       throughput /= q;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi};
   }
   return L;
 }

@@ -22,7 +22,6 @@ class PathTracer final : public Integrator {
   const EmbreeScene& embree_;
   const LightSampler& lights_;
   int maxDepth_;
-  float eps_;
 };
 
 }  // namespace gspm

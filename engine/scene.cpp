@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/ray_offset.hpp"
+
 namespace gspm {
 
 SceneFrame SceneFrame::around(const glm::dvec3& lo, const glm::dvec3& hi) {
@@ -10,7 +12,14 @@ SceneFrame SceneFrame::around(const glm::dvec3& lo, const glm::dvec3& hi) {
   const double diagonal = glm::length(hi - lo);
   if (!(diagonal > 0.0) || !std::isfinite(diagonal)) return f;
   const int e = std::ilogb(diagonal);
-  if (e > 30 || e < -30) f.scale = std::ldexp(1.0, e + 1);
+  // Large scenes are scaled only down to a diagonal of 2^29..2^30, not to
+  // 1: float's products of three coordinates (Embree's triangle test) then
+  // stay below 2^93, while a room beside a 1e15 triangle keeps coordinates
+  // near 2^-22 rather than 2^-52, where the same products (~2^-150 at the
+  // ray offset) fall below float's normal range and flush to zero. Tiny
+  // scenes have nothing large in them and are brought up to 0.5..1.
+  if (e > 30) f.scale = std::ldexp(1.0, e - 29);
+  if (e < -30) f.scale = std::ldexp(1.0, e + 1);
   const double grid = std::ldexp(1.0, e + 3);
   f.origin = glm::round(0.5 * (lo + hi) / grid) * grid;
   return f;
@@ -69,6 +78,7 @@ void Scene::finalize() {
 
   faceNormal.resize(triangles.size());
   triangleArea.resize(triangles.size());
+  triangleOffset.resize(triangles.size());
   bounds = Bounds{};
   for (const Vec3& p : positions) bounds.extend(p);
   for (size_t i = 0; i < triangles.size(); ++i) {
@@ -80,6 +90,9 @@ void Scene::finalize() {
     triangleArea[i] =
         static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
     faceNormal[i] = len > 0.0 ? Vec3(cr / len) : Vec3(0.0f, 0.0f, 1.0f);
+    triangleOffset[i] = rayOffset(std::max(coordinateMagnitude(vertex(uint32_t(i), 0)),
+                                           std::max(coordinateMagnitude(vertex(uint32_t(i), 1)),
+                                                    coordinateMagnitude(vertex(uint32_t(i), 2)))));
   }
 }
 
@@ -129,15 +142,9 @@ Color Scene::meanAlbedo(uint32_t tri) const {
   return sum / float(count);
 }
 
-float Scene::surfaceEpsilon() const {
-  if (bounds.empty()) return 1e-4f;
-  // 1e-5 of the scene's size, but never below 4 float ulps of the largest
-  // coordinate: a box translated by 1e6 needs an offset float can resolve
-  // there (0.25), not a multiple of its magnitude (docs/stability.md).
-  const Vec3 m = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
-  const float largest = std::max(m.x, std::max(m.y, m.z));
-  const float ulp = std::nextafter(largest, kInfinity) - largest;
-  return std::max(1e-5f * bounds.diagonal(), 4.0f * ulp);
+float Scene::surfaceOffsetBound() const {
+  if (bounds.empty()) return rayOffset(1.0f);
+  return rayOffset(std::max(coordinateMagnitude(bounds.lo), coordinateMagnitude(bounds.hi)));
 }
 
 bool Scene::hasSpecular() const {

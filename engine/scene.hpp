@@ -94,7 +94,8 @@ struct SceneFrame {
 
   // The frame for geometry within [lo, hi]: the origin is the centre rounded
   // to a multiple of 2^(floor(log2 diagonal) + 3), so a scene around 0 keeps
-  // origin 0; the scale is 1 unless the diagonal is outside 2^-30..2^30.
+  // origin 0; the scale is 1 unless the diagonal is outside 2^-30..2^30,
+  // then it brings a large diagonal to 2^29..2^30 and a tiny one to 0.5..1.
   static SceneFrame around(const glm::dvec3& lo, const glm::dvec3& hi);
 
   bool identity() const { return origin == glm::dvec3(0.0) && scale == 1.0; }
@@ -129,9 +130,11 @@ class Scene {
   std::optional<CameraDesc> camera;
   RenderSettings settings;
 
-  // Derived by finalize(): unit face normals (from the winding), areas, bounds (local).
+  // Derived by finalize(): unit face normals (from the winding), areas, bounds (local),
+  // and each triangle's ray offset (engine/ray_offset.hpp: from its corners' magnitude).
   std::vector<Vec3> faceNormal;
   std::vector<float> triangleArea;
+  std::vector<float> triangleOffset;
   Bounds bounds;
 
   // Adds a triangle, corners in world coordinates, of material `material`
@@ -166,9 +169,14 @@ class Scene {
   // it): for who looks the albedo up per triangle, not per point.
   Color meanAlbedo(uint32_t tri) const;
   float size() const { return bounds.diagonal(); }  // local units
-  // Offset that lifts a point off a surface: relative to the scene's extent
-  // and position so it works from 1e-4 to 1e6 scale (DESIGN.md §2).
-  float surfaceEpsilon() const;
+  // How far a ray leaving a point of triangle `tri` starts off its surface
+  // (engine/ray_offset.hpp): local to the triangle, so far or huge geometry
+  // elsewhere does not change it.
+  float surfaceOffset(uint32_t tri) const { return triangleOffset[tri]; }
+  // An offset valid at every point of the scene (that of its largest
+  // coordinates): for measurement code that places gather points of its own
+  // rather than on a hit triangle. Rendering uses surfaceOffset(tri).
+  float surfaceOffsetBound() const;
   bool hasSpecular() const;
   bool hasEmitters() const;
 

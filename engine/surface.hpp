@@ -6,6 +6,7 @@
 
 #include "engine/embree_scene.hpp"
 #include "engine/math.hpp"
+#include "engine/ray_offset.hpp"
 #include "engine/scene.hpp"
 
 namespace gspm {
@@ -22,6 +23,9 @@ struct SurfaceHit {
   // material's (reflectance()).
   std::optional<Color> texturedAlbedo;
   uint32_t triangle = kNoTriangle;
+  // How far rays leaving p start off the surface: the triangle's
+  // Scene::surfaceOffset (engine/ray_offset.hpp).
+  float offset = 0.0f;
   const Material* material = nullptr;
   bool frontFace = true;  // wo is on the side the stored face normal points to
 
@@ -37,6 +41,7 @@ struct SurfaceHit {
 inline SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit) {
   SurfaceHit s;
   s.triangle = hit.triangle;
+  s.offset = scene.surfaceOffset(hit.triangle);
   s.p = scene.pointOn(hit.triangle, hit.b1, hit.b2);
   s.wo = -glm::normalize(ray.dir);
   const Vec3 ng = scene.faceNormal[hit.triangle];
@@ -52,9 +57,9 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHi
   return s;
 }
 
-// Origin for rays leaving the surface on the side of `n` (offset = scene epsilon).
-inline Vec3 offsetOrigin(const SurfaceHit& s, const Vec3& dir, float eps) {
-  return s.p + (glm::dot(dir, s.n) >= 0.0f ? eps : -eps) * s.n;
+// Origin for rays leaving the surface toward `dir` (on the side of n it points to).
+inline Vec3 offsetOrigin(const SurfaceHit& s, const Vec3& dir) {
+  return offsetRayOrigin(s.p, s.n, s.offset, dir);
 }
 
 }  // namespace gspm

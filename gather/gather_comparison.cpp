@@ -24,6 +24,7 @@ std::vector<GatherPoint> randomSurfacePoints(const Scene& scene, size_t count, u
     p.x = scene.pointOn(tri, b.b0, b.b2);
     p.n = scene.faceNormal[tri];
     p.phi = 2.0f * kPi * rng.uniform();
+    p.triangle = tri;
     points.push_back(p);
   }
   return points;
@@ -72,7 +73,6 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
                                 const GatherComparisonOptions& options) {
   enableFlushToZero();
   const Scene& scene = embree.scene();
-  const float eps = scene.surfaceEpsilon();
   const auto projection = makeGather("projection", embree, samples);
   const auto rays = makeGather("rays", embree, samples);
   const EmissionOnlyRadiance emission(scene);
@@ -87,7 +87,8 @@ GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const
 
   std::vector<GatherFrame> frames;
   frames.reserve(points.size());
-  for (const GatherPoint& p : points) frames.push_back(GatherFrame::at(p.x, p.n, eps, p.phi));
+  for (const GatherPoint& p : points)
+    frames.push_back(GatherFrame::at(p.x, p.n, gatherOffset(scene, p), p.phi));
 
   // Comparison pass.
   GatherContext pc, rc;

@@ -21,7 +21,15 @@ struct GatherPoint {
   Vec3 x{0.0f};
   Vec3 n{0.0f, 0.0f, 1.0f};  // unit; the side gathered from
   float phi = 0.0f;          // the frame's rotation about n
+  // The triangle x lies on (its Scene::surfaceOffset lifts the origin), or
+  // kNoTriangle for a point placed by itself (then surfaceOffsetBound()).
+  uint32_t triangle = kNoTriangle;
 };
+
+// The offset of p's gather origin o = x + offset n.
+inline float gatherOffset(const Scene& scene, const GatherPoint& p) {
+  return p.triangle != kNoTriangle ? scene.surfaceOffset(p.triangle) : scene.surfaceOffsetBound();
+}
 
 // `count` points uniform by area over the scene's diffuse triangles, normal
 // = face normal, phi uniform; deterministic from seed (RngDomain::GatherPoints,

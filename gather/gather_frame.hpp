@@ -1,4 +1,4 @@
-// Where a final gather looks from: the origin o = x + eps n shared by the
+// Where a final gather looks from: the origin o = x + offset n shared by the
 // projection and the ray gather (DESIGN.md 2), and the tangent frame turned
 // by a random angle about n for each gather point (paper section 5).
 #pragma once
@@ -9,20 +9,21 @@
 namespace gspm {
 
 struct GatherFrame {
-  Vec3 origin{0.0f};  // o = x + eps n
+  Vec3 origin{0.0f};  // o = x + offset n
   Frame frame;        // (t, b, n); n is the unit normal the gather is around
 
   // x on a surface with unit normal n (the side to gather from), lifted by
-  // eps (the scene's surfaceEpsilon()), frame turned by phi about n.
-  static GatherFrame at(const Vec3& x, const Vec3& n, float eps, float phi) {
+  // `offset` (the triangle's Scene::surfaceOffset, engine/ray_offset.hpp),
+  // frame turned by phi about n.
+  static GatherFrame at(const Vec3& x, const Vec3& n, float offset, float phi) {
     GatherFrame g;
-    g.origin = x + eps * n;
+    g.origin = x + offset * n;
     g.frame = Frame::fromNormal(n).rotated(phi);
     return g;
   }
   // The same with phi drawn from the caller's stream (the pixel's seed).
-  static GatherFrame at(const Vec3& x, const Vec3& n, float eps, Rng& rng) {
-    return at(x, n, eps, 2.0f * kPi * rng.uniform());
+  static GatherFrame at(const Vec3& x, const Vec3& n, float offset, Rng& rng) {
+    return at(x, n, offset, 2.0f * kPi * rng.uniform());
   }
 
   // World direction of gradient-space sample (u, v), not normalised: a ray

@@ -37,11 +37,12 @@ Color DirectLightRadiance::radiance(uint32_t triangle, const Vec3& point, const 
   s.p = point;
   s.wo = towardOrigin;
   s.triangle = triangle;
+  s.offset = scene.surfaceOffset(triangle);
   s.material = &scene.materialOf(triangle);
   const Vec3 ng = scene.faceNormal[triangle];
   s.frontFace = glm::dot(ng, towardOrigin) >= 0.0f;
   s.n = s.frontFace ? ng : -ng;
-  return directLight(embree_, lights_, s, eps_, rng);
+  return directLight(embree_, lights_, s, rng);
 }
 
 }  // namespace gspm

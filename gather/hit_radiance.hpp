@@ -83,16 +83,16 @@ class EmissionOnlyRadiance final : public HitRadiance {
 // left out: the light seen directly from x is x's own direct term.
 class DirectLightRadiance final : public HitRadiance {
  public:
-  // All three must outlive this; eps is the scene's surfaceEpsilon().
-  DirectLightRadiance(const EmbreeScene& embree, const LightSampler& lights, float eps)
-      : embree_(embree), lights_(lights), eps_(eps) {}
+  // Both must outlive this. Shadow rays leave each hit by its triangle's
+  // Scene::surfaceOffset.
+  DirectLightRadiance(const EmbreeScene& embree, const LightSampler& lights)
+      : embree_(embree), lights_(lights) {}
   Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
                  Rng& rng) const override;
 
  private:
   const EmbreeScene& embree_;
   const LightSampler& lights_;
-  float eps_;
 };
 
 }  // namespace gspm

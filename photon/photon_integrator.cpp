@@ -58,8 +58,7 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeScene& embree
       embree_(embree),
       lights_(lights),
       render_(settings),
-      settings_(PhotonSettings::fromRender(settings, scene, quiet)),
-      eps_(scene.surfaceEpsilon()) {}
+      settings_(PhotonSettings::fromRender(settings, scene, quiet)) {}
 
 EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
   EstimateParams p;
@@ -137,7 +136,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 void PhotonIntegrator::prepareGather() {
   if (!plan_.finalGather.run) return;
   if (render_.indirect == "single-bounce") {
-    hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_, eps_);
+    hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_);
   } else if (!lookup_.empty()) {
     hitRadiance_ = std::make_unique<PhotonMapRadiance>(lookup_);
   } else {
@@ -171,7 +170,7 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
       if (rng.uniform() >= survive) return Color(0.0f);
       throughput /= survive;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
   return Color(0.0f);
 }
@@ -181,7 +180,7 @@ Color PhotonIntegrator::shadeDiffuse(const SurfaceHit& s, Rng& rng) const {
 }
 
 Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
-  return directLight(embree_, lights_, s, eps_, rng);
+  return directLight(embree_, lights_, s, rng);
 }
 
 Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
@@ -194,7 +193,7 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
   if (gather_) {
     ScopedNanos timer(gatherNanos_);
     GatherContext& ctx = gatherContexts_.local();
-    const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, rng);
+    const GatherFrame frame = GatherFrame::at(s.p, s.n, s.offset, rng);
     gather_->gather(frame, ctx);
     const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, rng);
     return s.reflectance() * kInvPi * E;

@@ -82,7 +82,6 @@ class PhotonIntegrator : public Integrator {
   PrecomputedIrradiance precomputed_;
   RadianceLookup lookup_;
   uint32_t indirectMask_ = PhotonFilter::kIndirectOnly;
-  float eps_;
   mutable std::atomic<uint64_t> estimateNanos_{0};
   // The final gather (absent with --gather none), what it collects at its
   // hits, and one scratch context per thread.

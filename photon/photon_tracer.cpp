@@ -32,13 +32,13 @@ struct BatchResult {
 };
 
 void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-                    PhotonPass pass, float invEmitted, float eps, int maxDepth, Rng& rng,
-                    BatchResult& out) {
+                    PhotonPass pass, float invEmitted, int maxDepth, Rng& rng, BatchResult& out) {
   const LightSample ls = lights.sample(rng.uniform(), rng.uniform(), rng.uniform());
   if (ls.pdfArea <= 0.0f) return;
   // Lambertian emitter: power pi L per unit area, cosine-distributed directions.
   Color power = ls.radiance * (kPi * invEmitted / ls.pdfArea);
-  Ray ray{ls.p + eps * ls.n, cosineDirection(ls.n, rng), 0.0f, kInfinity};
+  Ray ray{ls.p + scene.surfaceOffset(ls.triangle) * ls.n, cosineDirection(ls.n, rng), 0.0f,
+          kInfinity};
 
   bool sawDiffuse = false, sawSpecular = false;
   uint32_t diffuseBounces = 0;
@@ -48,10 +48,12 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
     if (!hit.hit()) return;
     const Material& m = scene.materialOf(hit.triangle);
     if (m.isDiffuse()) {
-      // The hot path, without the general SurfaceHit: ray.dir is unit, the
-      // hit point is origin + t dir, the normal the face normal turned
-      // toward where the photon came from.
-      const Vec3 p = ray.origin + hit.t * ray.dir;
+      // The hot path, without the general SurfaceHit: the hit point from
+      // the barycentrics (as makeSurfaceHit: off the plane by the rounding
+      // its offset bounds; origin + t dir is off by the rounding of the
+      // whole path length), the normal the face normal turned toward where
+      // the photon came from.
+      const Vec3 p = scene.pointOn(hit.triangle, hit.b1, hit.b2);
       const Vec3 ng = scene.faceNormal[hit.triangle];
       const Vec3 wo = -ray.dir;
       const Vec3 n = glm::dot(ng, wo) >= 0.0f ? ng : -ng;
@@ -73,7 +75,8 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       const float survive = rouletteSurvival(maxComponent(albedo), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
       power *= albedo / survive;
-      ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
+      ray =
+          Ray{p + scene.surfaceOffset(hit.triangle) * n, cosineDirection(n, rng), 0.0f, kInfinity};
       continue;
     }
     sawSpecular = true;
@@ -83,7 +86,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
     const float survive = rouletteSurvival(maxComponent(bs.weight), depth);
     if (survive <= 0.0f || rng.uniform() >= survive) return;
     power *= bs.weight / survive;
-    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
 }
 
@@ -101,7 +104,6 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
   const RngDomain domain =
       pass == PhotonPass::Global ? RngDomain::Photon : RngDomain::CausticPhoton;
   const float invEmitted = static_cast<float>(1.0 / static_cast<double>(emitted));
-  const float eps = scene.surfaceEpsilon();
   std::vector<BatchResult> batches(batchCount);
 
   tbb::parallel_for(
@@ -115,8 +117,7 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
           BatchResult& out = batches[b];
           out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
           for (uint64_t i = first; i < last; ++i)
-            traceOnePhoton(scene, embree, lights, pass, invEmitted, eps, settings.maxDepth, rng,
-                           out);
+            traceOnePhoton(scene, embree, lights, pass, invEmitted, settings.maxDepth, rng, out);
         }
       });
 

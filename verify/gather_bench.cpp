@@ -188,10 +188,9 @@ GatherBenchReport runGatherBench(const GatherBenchOptions& options) {
     stage("gathers", t0);
 
     t0 = Clock::now();
-    const float eps = scene.surfaceEpsilon();
     std::vector<GatherFrame> frames;
     for (const GatherPoint& p : randomSurfacePoints(scene, options.points, options.seed))
-      frames.push_back(GatherFrame::at(p.x, p.n, eps, p.phi));
+      frames.push_back(GatherFrame::at(p.x, p.n, gatherOffset(scene, p), p.phi));
     if (frames.empty()) throw std::runtime_error(name + ": no diffuse surface to gather at");
     info.points = frames.size();
     // Untimed: every context's scratch and the lookup's per-thread caches

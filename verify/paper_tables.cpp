@@ -75,7 +75,6 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   const EmbreeScene embree(scene, 1);
   const int res = opt.resolution;
   const Camera camera(scene, res, res);
-  const float eps = scene.surfaceEpsilon();
 
   // One gather point per pixel centre that sees a diffuse surface.
   std::vector<FramePoint> points;
@@ -88,7 +87,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       if (!s.material->isDiffuse()) continue;
       const int pixel = y * res + x;
       Rng rng(opt.seed, RngDomain::GatherPoints, uint64_t(pixel));
-      points.push_back({GatherFrame::at(s.p, s.n, eps, rng), pixel, 0.0});
+      points.push_back({GatherFrame::at(s.p, s.n, s.offset, rng), pixel, 0.0});
     }
   if (points.empty())
     throw InputError(scene.sourcePath, "/camera", "the camera sees no diffuse surface");
@@ -185,7 +184,7 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
   const Scene scene = loadScene(opt.scenesDir + "/paper/cornell-box.json");
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
-  const float eps = scene.surfaceEpsilon();
+  const float eps = scene.surfaceOffsetBound();
   std::vector<GatherFrame> frames;
   for (const GatherPoint& p : randomSurfacePoints(scene, opt.table2Points, opt.seed))
     frames.push_back(GatherFrame::at(p.x, p.n, eps, p.phi));

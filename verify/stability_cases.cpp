@@ -122,7 +122,7 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
                    "(the wall covers up to half the hemisphere)",
                    build());
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     const float ds[] = {1e-7f, 0.5f * eps, eps, 2.0f * eps, 1e-4f, 1e-3f, 1e-2f, 0.1f, 0.5f, 1.0f};
     Rng rng(opt.seed, RngDomain::Test, 1);
     for (float d : ds)
@@ -159,7 +159,7 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
                    "(two walls' edges on the horizon)",
                    b.finish({1.5f, 1.2f, 1.5f}, {0, 0, 0}));
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     Rng rng(opt.seed, RngDomain::Test, 3);
     const float ds[] = {1e-7f, eps, 1e-3f, 0.05f, 0.3f};
     for (float d1 : ds)
@@ -198,7 +198,7 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
                        "the angle and twice it above o's horizon (u, v of the strip ~ 1/angle)",
                    b.finish({0, 0.5f, -0.9f}, {0, 0.3f, 1}));
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     Rng rng(opt.seed, RngDomain::Test, 10 + uint64_t(index++));
     c.points.push_back({{0, -eps, 0}, {0, 1, 0}, 0.0f});
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
@@ -218,7 +218,7 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
                    "corners reach 1e30; eps ~ 20",
                    b.finish({0, 1, -10}, {0, 1, 1}));
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     Rng rng(opt.seed, RngDomain::Test, 20);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
       c.points.push_back({{20.0f * rng.uniform() - 10.0f, -eps, 20.0f * rng.uniform() - 10.0f},
@@ -233,10 +233,10 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     StabilityCase c = gatherCase(
         "far-1e30",
         "a wall 1e30 away and 1e30 tall (coordinates near float's range; the scene frame "
-        "scales by 2^-101)",
+        "scales by 2^-72)",
         b.finish({0, 0, -1e29f}, {0, 1e29f, 1e30f}));
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     Rng rng(opt.seed, RngDomain::Test, 21);
     for (size_t i = 0; i < opt.pointsPerCase; ++i)
       c.points.push_back({c.scene.frame.toLocal({1e28 * (rng.uniformDouble() - 0.5), 0.0,
@@ -334,7 +334,7 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
                    "straddles o's horizon",
                    b.finish({0, 1, -2}, {0, 0, 1}));
     c.analytic = true;
-    const float eps = c.scene.surfaceEpsilon();
+    const float eps = c.scene.surfaceOffsetBound();
     Rng rng(opt.seed, RngDomain::Test, 33);
     for (float d : {0.0f, 1e-7f, eps, 1e-3f, 0.1f, 0.9f})
       for (int k = 0; k < 3; ++k)

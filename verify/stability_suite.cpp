@@ -143,7 +143,7 @@ std::string fmt(const char* f, double x) {
 class EmissionPlusDirect final : public HitRadiance {
  public:
   EmissionPlusDirect(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights)
-      : emission_(scene), direct_(embree, lights, scene.surfaceEpsilon()) {}
+      : emission_(scene), direct_(embree, lights) {}
   Color radiance(uint32_t triangle, const Vec3& point, const Vec3& towardOrigin,
                  Rng& rng) const override {
     return emission_.radiance(triangle, point, towardOrigin, rng) +
@@ -215,9 +215,9 @@ class Suite {
   }
 
   std::vector<GatherFrame> framesOf(const StabilityCase& c) const {
-    const float eps = c.scene.surfaceEpsilon();
     std::vector<GatherFrame> frames;
-    for (const GatherPoint& p : c.points) frames.push_back(GatherFrame::at(p.x, p.n, eps, p.phi));
+    for (const GatherPoint& p : c.points)
+      frames.push_back(GatherFrame::at(p.x, p.n, gatherOffset(c.scene, p), p.phi));
     return frames;
   }
 

@@ -30,7 +30,7 @@ struct Fixture {
     scene = std::filesystem::exists(path) ? loadScene(path) : test::cornellBox();
     embree = std::make_unique<EmbreeScene>(scene);
     for (const GatherPoint& p : randomSurfacePoints(scene, 1024, 0))
-      frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi));
+      frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceOffsetBound(), p.phi));
     emission = std::make_unique<EmissionOnlyRadiance>(scene);
   }
   static Fixture& get() {

@@ -51,7 +51,7 @@ struct World {
     RenderStats stats;
     integrator->prepare(stats);
     for (const GatherPoint& p : randomSurfacePoints(scene, kPoints, 0))
-      frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi));
+      frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceOffsetBound(), p.phi));
   }
   static World& get() {
     static World w;

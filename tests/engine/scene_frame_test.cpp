@@ -41,9 +41,13 @@ TEST(SceneFrame, ExtremeSizesArePowerOfTwoScaled) {
     const SceneFrame f = SceneFrame::around(glm::dvec3(0), glm::dvec3(size));
     int e = 0;
     EXPECT_EQ(std::frexp(f.scale, &e), 0.5) << size;  // a power of two
+    // Large ones down to 2^29..2^30 (products of three coordinates stay in
+    // float's range, and small parts beside them stay above its normal
+    // range), tiny ones up to 0.5..1.
     const double local = std::sqrt(3.0) * size / f.scale;
-    EXPECT_GE(local, 0.5) << size;
-    EXPECT_LT(local, 1.0) << size;
+    const double lo = size > 1.0 ? std::ldexp(1.0, 29) : 0.5;
+    EXPECT_GE(local, lo) << size;
+    EXPECT_LT(local, 2.0 * lo) << size;
     // Exact both ways for a float local point.
     const Vec3 q(0.25f, -0.375f, 0.1f);
     EXPECT_EQ(f.toLocal(f.toWorld(q)), q) << size;

@@ -111,7 +111,7 @@ TEST(ShadingNormalGuards, NoDirectLightFromBelowTheGeometricSurface) {
   EXPECT_GT(below.scene.faceNormal[1].y, 0.0f) << "the light faces up, toward the floor's back";
   const EmbreeScene embree(below.scene, 1);
   const LightSampler lights(below.scene);
-  const float eps = below.scene.surfaceEpsilon();
+  const float eps = below.hit.offset;
   // Tilted toward the light below the floor: it "sees" it at cos > 0.
   below.hit.ns = glm::normalize(Vec3(1.0f, 0.3f, 0.0f));
   int unoccluded = 0;
@@ -124,7 +124,7 @@ TEST(ShadingNormalGuards, NoDirectLightFromBelowTheGeometricSurface) {
     ASSERT_LT(glm::dot(below.hit.n, wi), 0.0f);
     // Only the guard stops it: the shadow ray passes beside the floor.
     unoccluded += !embree.occluded(Ray{origin, wi, 0.0f, 0.999f * glm::length(ls.p - origin)});
-    EXPECT_EQ(directLight(embree, lights, below.hit, eps, 0.5f, u1, u2), Color(0.0f));
+    EXPECT_EQ(directLight(embree, lights, below.hit, 0.5f, u1, u2), Color(0.0f));
   }
   EXPECT_EQ(unoccluded, 64);
 }
@@ -133,14 +133,14 @@ TEST(ShadingNormalGuards, DirectLightTakesTheShadingNormalsCosine) {
   FloorAndLight above(1.0f);
   const EmbreeScene embree(above.scene, 1);
   const LightSampler lights(above.scene);
-  const float eps = above.scene.surfaceEpsilon();
-  const Color flat = directLight(embree, lights, above.hit, eps, 0.5f, 0.3f, 0.6f);
+  const float eps = above.hit.offset;
+  const Color flat = directLight(embree, lights, above.hit, 0.5f, 0.3f, 0.6f);
   ASSERT_GT(flat.g, 0.0f);
   const LightSample ls = lights.sample(0.5f, 0.3f, 0.6f);
-  const Vec3 wi = glm::normalize(ls.p - (above.hit.p + eps * above.hit.n));
+  const Vec3 wi = glm::normalize(ls.p - above.hit.p);
   for (const Vec3 tilt : {Vec3(1, 1, 0), Vec3(-1, 2, 0), Vec3(0, 1, 1)}) {
     above.hit.ns = glm::normalize(tilt);
-    const Color smooth = directLight(embree, lights, above.hit, eps, 0.5f, 0.3f, 0.6f);
+    const Color smooth = directLight(embree, lights, above.hit, 0.5f, 0.3f, 0.6f);
     const float ratio = std::max(0.0f, glm::dot(above.hit.ns, wi)) / glm::dot(above.hit.n, wi);
     EXPECT_NEAR(smooth.g, flat.g * ratio, 1e-5f * flat.g) << tilt.x << " " << tilt.y;
   }

@@ -60,7 +60,7 @@ CullingResult runCulling(const Scene& scene, const std::string& spec,
 std::vector<GatherFrame> framesAt(const Scene& scene, const std::vector<GatherPoint>& points) {
   std::vector<GatherFrame> frames;
   for (const GatherPoint& p : points)
-    frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi));
+    frames.push_back(GatherFrame::at(p.x, p.n, scene.surfaceOffsetBound(), p.phi));
   return frames;
 }
 

@@ -51,14 +51,14 @@ class CornellGather : public ::testing::Test {
   static std::vector<GatherFrame> randomFrames(size_t count, uint64_t seed) {
     std::vector<GatherFrame> frames;
     for (const GatherPoint& p : randomSurfacePoints(*scene_, count, seed))
-      frames.push_back(GatherFrame::at(p.x, p.n, scene_->surfaceEpsilon(), p.phi));
+      frames.push_back(GatherFrame::at(p.x, p.n, scene_->surfaceOffsetBound(), p.phi));
     return frames;
   }
   // `rotations` frames at x with normal n, angles evenly spread.
   static std::vector<GatherFrame> spun(const Vec3& x, const Vec3& n, int rotations) {
     std::vector<GatherFrame> frames;
     for (int r = 0; r < rotations; ++r)
-      frames.push_back(GatherFrame::at(x, n, scene_->surfaceEpsilon(),
+      frames.push_back(GatherFrame::at(x, n, scene_->surfaceOffsetBound(),
                                        2.0f * kPi * (float(r) + 0.37f) / float(rotations)));
     return frames;
   }
@@ -91,7 +91,7 @@ TEST_F(CornellGather, FloatMatchesDouble) {
 }
 
 TEST_F(CornellGather, ExtremeCasesAgree) {
-  const float eps = scene_->surfaceEpsilon();
+  const float eps = scene_->surfaceOffsetBound();
   const Vec3 up(0, 1, 0), down(0, -1, 0);
   struct Case {
     const char* what;
@@ -137,7 +137,7 @@ TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
   GatherContext ctx;
   uint64_t projMisses = 0, rayMisses = 0;
   for (const GatherPoint& p : randomSurfacePoints(closed, 200, 9)) {
-    const GatherFrame f = GatherFrame::at(p.x, p.n, closed.surfaceEpsilon(), p.phi);
+    const GatherFrame f = GatherFrame::at(p.x, p.n, closed.surfaceOffsetBound(), p.phi);
     proj->gather(f, ctx);
     for (uint32_t t : ctx.hits.triangle) projMisses += t == kNoTriangle;
     rays->gather(f, ctx);

@@ -27,7 +27,7 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
   const Scene scene = test::cornellBox(false);
   const EmbreeScene embree(scene, 1);
   const EmissionOnlyRadiance emission(scene);
-  const float eps = scene.surfaceEpsilon();
+  const float eps = scene.surfaceOffsetBound();
   const auto light = test::cornellLightQuad();
   const float le = test::cornellLightRadiance().r;
   // The dome's quadrature error for this light: it covers ~2 samples at 145
@@ -96,7 +96,7 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
   const Scene scene = test::cornellBox();
   const EmbreeScene embree(scene, 1);
   const LightSampler lights(scene);
-  const DirectLightRadiance direct(embree, lights, scene.surfaceEpsilon());
+  const DirectLightRadiance direct(embree, lights);
   GatherComparisonOptions options;
   options.radiance = &direct;
   const auto points = randomSurfacePoints(scene, 150, 12);
@@ -142,7 +142,7 @@ TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
       const auto g = makeGather(method, embree, set);
       GatherContext ctx;
       for (const GatherPoint& p : randomSurfacePoints(s, 50, 13)) {
-        const GatherFrame f = GatherFrame::at(p.x, p.n, s.surfaceEpsilon(), p.phi);
+        const GatherFrame f = GatherFrame::at(p.x, p.n, s.surfaceOffsetBound(), p.phi);
         g->gather(f, ctx);
         Rng rng(0, RngDomain::Test, 0);
         EXPECT_NEAR(ones.irradiance(f, *set, ctx, rng).r, kPi, 2e-5f) << method << " " << spec;

@@ -38,7 +38,7 @@ TEST_P(IsaKernels, FindTheSameHits) {
                                       std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json");
   std::vector<GatherFrame> frames;
   for (const GatherPoint& p : randomSurfacePoints(s.scene, 100, 5))
-    frames.push_back(GatherFrame::at(p.x, p.n, s.scene.surfaceEpsilon(), p.phi));
+    frames.push_back(GatherFrame::at(p.x, p.n, s.scene.surfaceOffsetBound(), p.phi));
   for (const char* spec : {"geodesic:145", "geodesic:2113", "geodesic:145,order=bins"}) {
     const auto set = sampleSetFromSpec(spec);
     GradientSpaceGather<float> base(s.scene, set), v3(s.scene, set);

@@ -229,7 +229,7 @@ TEST(PaperSampleSets, BothGathersOnTheCornellBox) {
     GatherContext cr, cp;
     uint64_t same = 0, total = 0, hits = 0;
     for (const GatherPoint& p : points) {
-      const GatherFrame f = GatherFrame::at(p.x, p.n, scene.surfaceEpsilon(), p.phi);
+      const GatherFrame f = GatherFrame::at(p.x, p.n, scene.surfaceOffsetBound(), p.phi);
       rays->gather(f, cr);
       for (uint32_t t : cr.hits.triangle) hits += t != kNoTriangle;
       if (!projection) continue;

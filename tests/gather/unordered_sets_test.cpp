@@ -57,7 +57,7 @@ TEST_P(UnorderedSets, SameHitsAsTheLinesAndTheRays) {
   GatherContext cl, cb, cr, cd;
   Tally vsLines, vsRays, vsDouble;
   for (const GatherPoint& p : randomSurfacePoints(*scene_, 300, 7)) {
-    const GatherFrame f = GatherFrame::at(p.x, p.n, scene_->surfaceEpsilon(), p.phi);
+    const GatherFrame f = GatherFrame::at(p.x, p.n, scene_->surfaceOffsetBound(), p.phi);
     lines.gather(f, cl);
     bins.gather(f, cb);
     rays->gather(f, cr);
@@ -99,7 +99,8 @@ TEST(UnorderedSetsScene, EmptySceneAndTinySet) {
   const Scene box = test::cornellBox();
   const EmbreeScene boxEmbree(box, 1);
   const auto inBox = makeGather("projection", boxEmbree, one);
-  inBox->gather(GatherFrame::at(Vec3(278, 1, 280), Vec3(0, 1, 0), box.surfaceEpsilon(), 0.3f), ctx);
+  inBox->gather(GatherFrame::at(Vec3(278, 1, 280), Vec3(0, 1, 0), box.surfaceOffsetBound(), 0.3f),
+                ctx);
   ASSERT_EQ(ctx.hits.triangle.size(), 1u);
   EXPECT_NE(ctx.hits.triangle[0],
             kNoTriangle);  // straight up from the floor: the light or the ceiling

@@ -95,7 +95,8 @@ TEST(PhotonMapRadiance, BatchSumMatchesPerSampleLookups) {
         GatherContext ctx;
         Rng rng(0, RngDomain::Test, 0);
         for (const GatherPoint& gp : randomSurfacePoints(p.t->scene, 60, 3)) {
-          const GatherFrame f = GatherFrame::at(gp.x, gp.n, p.t->scene.surfaceEpsilon(), gp.phi);
+          const GatherFrame f =
+              GatherFrame::at(gp.x, gp.n, p.t->scene.surfaceOffsetBound(), gp.phi);
           gather->gather(f, ctx);
           expectNearPerSampleSum(
               radiance.irradiance(f, *set, ctx, rng), lookup, f, *set, ctx.hits,
@@ -122,10 +123,10 @@ TEST(PhotonMapRadiance, ScratchOfManyChartsIsSmallAndForgetsEarlierPoints) {
   // Random points, plus points on the floor under and beside the sphere.
   std::vector<GatherFrame> frames;
   for (const GatherPoint& gp : randomSurfacePoints(s, 40, 9))
-    frames.push_back(GatherFrame::at(gp.x, gp.n, s.surfaceEpsilon(), gp.phi));
+    frames.push_back(GatherFrame::at(gp.x, gp.n, s.surfaceOffsetBound(), gp.phi));
   for (double x : {190.0, 250.0, 300.0, 380.0})
     frames.push_back(GatherFrame::at(s.frame.toLocal(glm::dvec3(x, 0.0, 150.0)), Vec3(0, 1, 0),
-                                     s.surfaceEpsilon(), 0.3f));
+                                     s.surfaceOffsetBound(), 0.3f));
   GatherContext ctx;
   size_t mostCharts = 0, pointsOverMinCapacity = 0;
   for (const GatherFrame& f : frames) {

@@ -159,7 +159,6 @@ TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
 
 // Reference: a plain path tracer with next-event estimation.
 Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
-  const float eps = t.scene.surfaceEpsilon();
   Color L(0.0f), T(1.0f);
   bool countEmission = true;
   for (int depth = 0; depth < 64; ++depth) {
@@ -167,7 +166,7 @@ Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
     if (!hit.hit()) break;
     const SurfaceHit s = makeSurfaceHit(t.scene, ray, hit);
     if (countEmission) L += T * s.emitted();
-    if (s.material->isDiffuse()) L += T * directLight(*t.embree, *t.lights, s, eps, rng);
+    if (s.material->isDiffuse()) L += T * directLight(*t.embree, *t.lights, s, rng);
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) break;
     countEmission = bs.specular;
@@ -177,7 +176,7 @@ Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
       if (rng.uniform() >= q) break;
       T /= q;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
   return L;
 }

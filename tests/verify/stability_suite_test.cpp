@@ -91,7 +91,7 @@ TEST(StabilitySuite, RowsCoverEveryComparison) {
 // themselves run above, far-1e30 and cornell-translate-1e6 among them.
 
 // Coordinates of 1e30: Bounds::diagonal() and the magnitude term of
-// Scene::surfaceEpsilon() squared them in float, overflowed to inf, and every
+// Scene::surfaceOffsetBound() squared them in float, overflowed to inf, and every
 // gather origin became NaN. The scene frame now scales such a scene by a
 // power of two into float's comfortable range.
 TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
@@ -99,7 +99,7 @@ TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
   o.pointsPerCase = 1;
   for (const StabilityCase& c : stabilityCases(o))
     if (c.name == "far-1e30") {
-      EXPECT_TRUE(std::isfinite(c.scene.surfaceEpsilon())) << c.scene.surfaceEpsilon();
+      EXPECT_TRUE(std::isfinite(c.scene.surfaceOffsetBound())) << c.scene.surfaceOffsetBound();
       EXPECT_TRUE(std::isfinite(c.scene.size())) << c.scene.size();
       EXPECT_LT(c.scene.size(), 2.0f);
       EXPECT_GT(c.scene.frame.scale, 1e29);
