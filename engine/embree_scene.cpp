@@ -25,6 +25,32 @@ void embreeErrorCallback(void*, RTCError code, const char* message) {
                message ? message : "");
 }
 
+// A context whose filter accepts only hits on the front side of their
+// triangle (the ray comes from where the face normal points): the second
+// query of the coincident-face rule.
+struct FrontFacesOnly {
+  RTCIntersectContext context;  // first: Embree hands the filter a pointer to it
+  const Vec3* faceNormal;
+};
+
+void acceptFrontFaces(const RTCFilterFunctionNArguments* args) {
+  const auto* self = reinterpret_cast<const FrontFacesOnly*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 n = self->faceNormal[RTCHitN_primID(args->hit, args->N, i)];
+    const float facing = n.x * RTCRayN_dir_x(args->ray, args->N, i) +
+                         n.y * RTCRayN_dir_y(args->ray, args->N, i) +
+                         n.z * RTCRayN_dir_z(args->ray, args->N, i);
+    if (!(facing < 0.0f)) args->valid[i] = 0;
+  }
+}
+
+void initFrontFacesOnly(FrontFacesOnly& c, const Scene& scene) {
+  rtcInitIntersectContext(&c.context);
+  c.context.filter = acceptFrontFaces;
+  c.faceNormal = scene.faceNormal.data();
+}
+
 void initRayHit(RTCRayHit& rh, const Ray& ray) {
   rh.ray.org_x = ray.origin.x;
   rh.ray.org_y = ray.origin.y;
@@ -57,6 +83,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, int buildThreads)
   if (!impl_->device) throw InternalError("embree: rtcNewDevice failed");
   rtcSetDeviceErrorFunction(impl_->device, embreeErrorCallback, nullptr);
   impl_->scene = rtcNewScene(impl_->device);
+  // The coincident-face rule's second query filters through its context.
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
 
   if (scene.triangleCount() > 0) {
@@ -101,8 +129,30 @@ RayHit EmbreeScene::intersect(const Ray& ray) const {
     hit.t = rh.ray.tfar;
     hit.b1 = rh.hit.u;
     hit.b2 = rh.hit.v;
+    if (backFacing(hit.triangle, ray.dir)) preferFrontFace(ray, hit);
   }
   return hit;
+}
+
+bool EmbreeScene::backFacing(uint32_t triangle, const Vec3& dir) const {
+  return !(glm::dot(scene_.faceNormal[triangle], dir) < 0.0f);
+}
+
+void EmbreeScene::preferFrontFace(const Ray& ray, RayHit& hit) const {
+  FrontFacesOnly ctx;
+  initFrontFacesOnly(ctx, scene_);
+  RTCRayHit rh;
+  // From a hair before t: Embree's near bound is exclusive, and the front
+  // face may lie at exactly t (the back face is filtered out anyway).
+  initRayHit(
+      rh, Ray{ray.origin, ray.dir, std::max(ray.tnear, hit.t * (1.0f - kCoincidentFaceTolerance)),
+              hit.t * (1.0f + kCoincidentFaceTolerance)});
+  rtcIntersect1(impl_->scene, &ctx.context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+  hit.triangle = rh.hit.primID;
+  hit.t = rh.ray.tfar;
+  hit.b1 = rh.hit.u;
+  hit.b2 = rh.hit.v;
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
@@ -154,6 +204,7 @@ void EmbreeScene::intersectFromOrigin(const Vec3& origin, const Vec3* dirs, int 
       rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect16(valid, impl_->scene, &ctx, &rh);
+    bool anyBack = false;
     for (int j = 0; j < n; ++j) {
       RayHit& h = hits[start + j];
       if (rh.hit.geomID[j] != RTC_INVALID_GEOMETRY_ID) {
@@ -161,9 +212,33 @@ void EmbreeScene::intersectFromOrigin(const Vec3& origin, const Vec3* dirs, int 
         h.t = rh.ray.tfar[j];
         h.b1 = rh.hit.u[j];
         h.b2 = rh.hit.v[j];
+        // The coincident-face rule: the back-facing hits look again, for
+        // front faces only, in [t, t (1 + tolerance)] (from a hair before t,
+        // as in preferFrontFace).
+        const bool back = backFacing(h.triangle, dirs[start + j]);
+        valid[j] = back ? -1 : 0;
+        if (back) {
+          rh.ray.tnear[j] = std::max(tnear, h.t * (1.0f - kCoincidentFaceTolerance));
+          rh.ray.tfar[j] = h.t * (1.0f + kCoincidentFaceTolerance);
+          rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+          anyBack = true;
+        }
       } else {
         h = RayHit{};
+        valid[j] = 0;
       }
+    }
+    if (!anyBack) continue;
+    FrontFacesOnly front;
+    initFrontFacesOnly(front, scene_);
+    rtcIntersect16(valid, impl_->scene, &front.context, &rh);
+    for (int j = 0; j < n; ++j) {
+      if (valid[j] == 0 || rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+      RayHit& h = hits[start + j];
+      h.triangle = rh.hit.primID[j];
+      h.t = rh.ray.tfar[j];
+      h.b1 = rh.hit.u[j];
+      h.b2 = rh.hit.v[j];
     }
   }
 }

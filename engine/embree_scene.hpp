@@ -1,5 +1,12 @@
 // The one place gspm talks to Embree: a BVH over the scene's triangle soup,
 // closest-hit and occlusion queries, single rays and common-origin batches.
+//
+// Coincident faces (a box resting on a floor: its bottom face lies in the
+// floor's plane, facing the other way) are decided by one rule for every
+// closest-hit query here, and the projection gather applies the same one: at
+// equal depth within the relative tolerance kCoincidentFaceTolerance, the face
+// whose front side faces the ray's origin wins. So a back-facing hit at t
+// gives way to a front-facing one in [t, t (1 + tolerance)].
 #pragma once
 
 #include <cstdint>
@@ -9,6 +16,12 @@
 #include "engine/scene.hpp"
 
 namespace gspm {
+
+// Relative depth within which a front-facing face wins over a back-facing
+// one: far above the rounding of two triangles' depths in one plane (float's
+// 2^-24 times the few units of their corners' reach over the depth), far
+// below the depth ratio of distinct surfaces.
+inline constexpr float kCoincidentFaceTolerance = 0x1p-12f;
 
 struct RayHit {
   uint32_t triangle = kNoTriangle;  // Scene triangle index, kNoTriangle on a miss
@@ -39,6 +52,12 @@ class EmbreeScene {
   const Scene& scene() const { return scene_; }
 
  private:
+  // The hit's triangle seen from its back along dir (dir . face normal >= 0).
+  bool backFacing(uint32_t triangle, const Vec3& dir) const;
+  // A back-facing closest hit replaced by a front-facing one within the
+  // coincident-face tolerance behind it, if there is one.
+  void preferFrontFace(const Ray& ray, RayHit& hit) const;
+
   struct Impl;
   const Scene& scene_;
   std::unique_ptr<Impl> impl_;

@@ -172,6 +172,11 @@ constexpr int kListCells = 8;
 // A polygon's plane m . p = c in the frame as w(u, v) = (m . (u, v, 1)) / c
 // = aU u + aV v + aC, and for a quad its diagonal P-Q: the plane through o,
 // P and Q, oriented to be positive on R_A's side (triangle A).
+// A polygon seen from its back (c > 0: o is behind its normal) has its w
+// divided by 1 + kCoincidentFaceTolerance, its depth made that much farther:
+// the rays' coincident-face rule (engine/embree_scene.hpp), so a front face
+// in the same plane wins. It only lowers w, so every depth bound of the
+// culling (which assumes a polygon no nearer than its nearest vertex) holds.
 template <typename Real>
 inline typename GradientSpaceGather<Real>::Plane GradientSpaceGather<Real>::planeOf(
     size_t k, const V3* p, const View& view) const {
@@ -181,7 +186,7 @@ inline typename GradientSpaceGather<Real>::Plane GradientSpaceGather<Real>::plan
   const V3 d0 = V3(vx_[at], vy_[at], vz_[at]) - view.o;
   const Real c = glm::dot(poly.normal, d0);
   pl.ok = std::abs(c) > kTinyOffset<Real>;
-  const Real invC = Real(1) / c;
+  const Real invC = Real(1) / (c > Real(0) ? c * (Real(1) + Real(kCoincidentFaceTolerance)) : c);
   pl.aU = glm::dot(poly.normal, view.t) * invC;
   pl.aV = glm::dot(poly.normal, view.b) * invC;
   pl.aC = glm::dot(poly.normal, view.n) * invC;
