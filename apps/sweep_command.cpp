@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +21,7 @@
 
 #include "apps/command.hpp"
 #include "apps/integrators.hpp"
+#include "apps/interrupt.hpp"
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -42,11 +42,6 @@ namespace gspm::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> gInterrupted{false};
-extern "C" void onSweepInterrupt(int) {
-  gInterrupted.store(true);
-}
 
 // Debian's python: the pyenv python3 first on PATH here has no matplotlib.
 constexpr const char* kPython = "/usr/bin/python3";
@@ -163,6 +158,7 @@ struct Context {
   const PixelMask& seesLight;
   fs::path dir;
   int width, height, threads;
+  const std::atomic<bool>* cancel;  // InterruptGuard's flag: Ctrl-C or SIGTERM came
 };
 
 // Renders and scores one run; an exception (a bad setting found late, a file
@@ -191,7 +187,7 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
     opt.seed = seed;
     opt.threads = c.threads;
     opt.quiet = true;  // the sweep's own bar is the one on screen
-    opt.cancel = &gInterrupted;
+    opt.cancel = c.cancel;
     RenderResult result;
     {
       StageTimer t(stats, "render");
@@ -409,6 +405,11 @@ int runSweep(const SweepArgs& a) {
                      a.out +
                          " already holds a sweep: --resume continues it, or choose another "
                          "--out");
+  // Ctrl-C or SIGTERM before the first run (loading, the reference): one
+  // line and exit 128 + the signal at once; from the runs on, the current
+  // run stops, the finished ones stay in the tables, and the exit code is
+  // the same (130 or 143).
+  InterruptGuard interrupt("before the sweep's first run");
   SceneFlags sceneFlags;
   sceneFlags.quiet = true;
   Scene scene = loadSceneWithFlags(a.scene, sceneFlags);
@@ -436,6 +437,8 @@ int runSweep(const SweepArgs& a) {
                                        std::to_string(plan.height) + " (--resolution)");
   }
 
+  // Everything written from here on is written in full or not at all.
+  interrupt.keepResults();
   fs::create_directories(dir / "runs");
   EmbreeScene embree(scene, threads);
   LightSampler lights(scene);
@@ -457,15 +460,14 @@ int runSweep(const SweepArgs& a) {
   std::map<std::string, SweepRun> previous;
   if (a.resume) previous = previousRuns(dir, report);
 
-  Context c{a, scene, embree, lights, reference, seesLight, dir, plan.width, plan.height, threads};
+  Context c{a,   scene,      embree,      lights,  reference,       seesLight,
+            dir, plan.width, plan.height, threads, interrupt.flag()};
   std::map<std::string, BiasVariance> splits;
   const size_t nSeeds = plan.seeds.size();
   const size_t pathRunsPlanned =
       (plan.pathSpp.empty() ? size_t(kPathLevels) : plan.pathSpp.size()) * nSeeds;
   int resumed = 0, rendered = 0, failed = 0;
   bool interrupted = false;
-  gInterrupted = false;
-  auto previousHandler = std::signal(SIGINT, onSweepInterrupt);
   {
     ProgressBar bar("sweep", int64_t(plan.photonSettings.size() * nSeeds + pathRunsPlanned),
                     a.quiet);
@@ -477,7 +479,7 @@ int runSweep(const SweepArgs& a) {
     // Runs one setting for every seed; false once Ctrl-C stopped the sweep.
     const auto runSetting = [&](const SweepSetting& st) {
       for (uint64_t seed : plan.seeds) {
-        if (gInterrupted) return false;
+        if (interrupt.signal() != 0) return false;
         SweepRun probe;
         probe.setting = st;
         probe.seed = seed;
@@ -541,7 +543,6 @@ int runSweep(const SweepArgs& a) {
     }
     interrupted = !going;
   }
-  std::signal(SIGINT, previousHandler);
   // Tables once more even when nothing ran (a --resume of a finished sweep).
   refresh(report, c, splits, nSeeds);
   writeTables(report, dir);
@@ -560,12 +561,12 @@ int runSweep(const SweepArgs& a) {
   if (report.recommendation)
     std::printf("recommendation (%s): %s\n", report.recommendationAsked.c_str(),
                 report.recommendation->why.c_str());
-  if (interrupted) {
+  if (interrupted || interrupt.signal() != 0) {
     std::fprintf(stderr,
                  "gspm: interrupted: %zu finished runs are kept in %s; run the same command with "
                  "--resume to continue\n",
                  report.runs.size(), a.out.c_str());
-    return 130;
+    return interrupt.exitCode();
   }
   return failed > 0 ? 1 : 0;
 }

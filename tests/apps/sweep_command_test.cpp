@@ -176,6 +176,32 @@ TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
   EXPECT_EQ(readJson(d / "sweep.json")["runs"].size(), 9u);
 }
 
+// SIGTERM as Ctrl-C (it used to end the sweep at once, with no message and
+// the temporaries of the write in progress left behind): exit 143, the
+// finished runs kept, the tables whole, no temporary file anywhere in --out.
+TEST_F(SweepCommand, TermKeepsFinishedRunsAndLeavesNoTemporaries) {
+  const fs::path d = root() / "terminated";
+  fs::remove_all(d);
+  const std::string args =
+      "sweep scenes/cornell-box.json --photons 1e3,2e3,3e3,4e3,5e3,6e3,7e3,8e3 "
+      "--samples geodesic:2113 --gather rays --spp 4 --resolution 64x64 --threads 1 "
+      "--path-spp 1 -q --reference " +
+      reference64() + " --out " + d.string();
+  const fs::path rc = root() / "terminated.rc", err = root() / "terminated.err";
+  std::ostringstream sh;
+  sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << args << " >/dev/null 2>"
+     << err.string() << " & p=$!; while [ ! -s " << (d / "sweep.json").string()
+     << " ]; do sleep 0.02; done; kill -TERM $p; wait $p; echo $? >" << rc.string() << "; }";
+  ASSERT_EQ(std::system(sh.str().c_str()), 0) << sh.str();
+  EXPECT_EQ(slurp(rc), "143\n");
+  EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
+  const size_t kept = readJson(d / "sweep.json")["runs"].size();
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 9u);
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
 TEST_F(SweepCommand, ResumeAgainstAnotherReferenceRendersAgain) {
   ASSERT_EQ(first_.exitCode, 0) << first_.err;
   const fs::path d = root() / "other-ref";
