@@ -73,6 +73,21 @@ void printComparison(const GatherComparison& c, const std::string& radianceName)
       radianceName.c_str());
 }
 
+// The image of each gather and their difference that `-o FILE` writes:
+// STEM-projection, STEM-rays, STEM-diff (STEM = FILE without its extension).
+constexpr const char* kImageNames[3] = {"projection", "rays", "diff"};
+std::string imageStem(const std::string& imagePath, int which) {
+  return std::filesystem::path(imagePath).replace_extension("").string() + "-" + kImageNames[which];
+}
+// All six files, .exr and .png of each, for the checks before the run.
+std::vector<std::string> compareImageFiles(const std::string& imagePath) {
+  std::vector<std::string> files;
+  for (int which = 0; which < 3; ++which)
+    for (const std::string& f : imageOutputFiles(imageStem(imagePath, which) + ".exr"))
+      files.push_back(f);
+  return files;
+}
+
 // Renders the scene with the photon integrator and each gather, and writes
 // both images and their absolute difference (PNG scaled so its maximum is white).
 void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
@@ -80,7 +95,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
   const auto [width, height] = imageSize(scene, a.flags);
   const std::string stem = std::filesystem::path(a.imagePath).replace_extension("").string();
   Image images[2];
-  const char* names[2] = {"projection", "rays"};
+  const char* const* names = kImageNames;
   for (int i = 0; i < 2; ++i) {
     RenderSettings s = scene.settings;
     s.integrator = "photon";
@@ -94,7 +109,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     opt.threads = threads;
     opt.quiet = a.flags.quiet;
     images[i] = renderImage(Camera(scene, width, height), integrator, opt).image;
-    writeExrAndPng(stem + "-" + names[i] + ".exr", images[i], {{"gather", names[i]}});
+    writeExrAndPng(imageStem(a.imagePath, i) + ".exr", images[i], {{"gather", names[i]}});
   }
   Image diff(width, height), shown(width, height);
   float peak = 0.0f;
@@ -104,8 +119,8 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
   }
   for (size_t p = 0; p < diff.pixels.size(); ++p)
     shown.pixels[p] = diff.pixels[p] / std::max(peak, 1e-30f);
-  writeExr(stem + "-diff.exr", diff, {{"what", "|projection - rays|"}});
-  writePng(stem + "-diff.png", shown);
+  writeExr(imageStem(a.imagePath, 2) + ".exr", diff, {{"what", "|projection - rays|"}});
+  writePng(imageStem(a.imagePath, 2) + ".png", shown);
   const ErrorMetrics e = measureError(images[0], images[1], nullptr, {"projection", "rays"}).full;
   std::printf(
       "images       %s-{projection,rays,diff}.{exr,png}: mean relative difference %.3g, "
@@ -116,8 +131,24 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
 int runCompare(CompareArgs& a) {
   Scene scene = loadSceneWithFlags(a.scene, a.flags);
   // The same checks as gspm render's (-o must end in .exr or .png).
-  if (!a.jsonPath.empty()) checkOutputFile(a.jsonPath, "--json");
-  if (!a.imagePath.empty()) checkImageOutput(a.imagePath, "-o");
+  // The files -o names are not those it writes (FILE-projection.exr, ...):
+  // those six are checked, each writable and none an input or --json.
+  std::vector<NamedPath> inputs = {{a.scene, "the scene"}};
+  for (const std::string& mesh : scene.meshFiles)
+    inputs.push_back({mesh, "a file the scene loads"});
+  if (!a.imagePath.empty()) {
+    checkImageExtension(a.imagePath, "-o");
+    std::vector<NamedPath> others = inputs;
+    others.push_back({a.jsonPath, "--json"});
+    for (const std::string& file : compareImageFiles(a.imagePath)) {
+      checkOutputFile(file, "-o");
+      checkNotOverwriting(file, "-o", others);
+    }
+  }
+  if (!a.jsonPath.empty()) {
+    checkOutputFile(a.jsonPath, "--json");
+    checkNotOverwriting(a.jsonPath, "--json", inputs);
+  }
   const auto samples = sampleSetFromSpec(scene.settings.samples);
   const int threads = effectiveThreads(a.flags.threads);
   EmbreeScene embree(scene, threads);

@@ -7,11 +7,15 @@
 
 namespace gspm::app {
 
-void checkImageOutput(const std::string& path, const std::string& flag) {
+void checkImageExtension(const std::string& path, const std::string& flag) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".exr" && ext != ".png")
     throw InputError(flag, "",
                      "output must end in .exr or .png (both are written), got '" + path + "'");
+}
+
+void checkImageOutput(const std::string& path, const std::string& flag) {
+  checkImageExtension(path, flag);
   for (const std::string& file : imageOutputFiles(path)) checkOutputFile(file, flag);
 }
 

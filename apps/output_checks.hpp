@@ -10,6 +10,8 @@ namespace gspm::app {
 // An image output (render -o, compare -o): it must end in .exr or .png, and
 // both files (the name with .exr and with .png) must be writable as below.
 void checkImageOutput(const std::string& path, const std::string& flag);
+// Only the first part: the name ends in .exr or .png.
+void checkImageExtension(const std::string& path, const std::string& flag);
 // Any output file (--stats, --json): its directory exists, it is no
 // directory, and a file can be created there under its name and its
 // temporary's (whyNotWritable: a read-only folder, /proc, a name too long).

@@ -90,6 +90,25 @@ TEST(OutputFailure, PngThatWillFailReplacesNoExr) {
   EXPECT_EQ(namesIn(d), (std::vector<std::string>{"x.exr", "x.png"}));
 }
 
+// gspm compare -o FILE writes FILE-projection, FILE-rays and FILE-diff (.exr
+// and .png), not FILE: those six are checked before the run (one that is a
+// folder used to fail only after the first render), and none may be --json.
+TEST(OutputFailure, CompareChecksTheFilesItWritesBeforeTheRun) {
+  const fs::path d = scratch("compare");
+  fs::create_directories(d / "x-rays.png");
+  const std::string slow = " --points 1000000 --samples geodesic:2113 --spp 64";
+  const CommandRun r = test::runGspm("compare " + kScene + slow + " -o " + (d / "x.exr").string());
+  expectRefusedBeforeWork(r, (d / "x-rays.png").string());
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(namesIn(d), (std::vector<std::string>{"x-rays.png"}));
+  const CommandRun same =
+      test::runGspm("compare " + kScene + slow + " -o " + (d / "y.png").string() + " --json " +
+                    (d / "y-diff.exr").string());
+  expectRefusedBeforeWork(same, (d / "y-diff.exr").string());
+  EXPECT_NE(same.err.find("is also --json"), std::string::npos) << same.err;
+  EXPECT_EQ(namesIn(d), (std::vector<std::string>{"x-rays.png"}));
+}
+
 // Root writes into a read-only folder anyway; as nobody it cannot.
 TEST(OutputFailure, ReadOnlyFolderIsFoundBeforeTheRender) {
   const fs::path d = scratch("read-only");
