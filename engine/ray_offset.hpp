@@ -2,14 +2,16 @@
 // origin is lifted off the surface (secondary and shadow rays, photon
 // bounces, the final gather's origin o = x + offset n, DESIGN.md 2).
 //
-// The offset is a bound on float's rounding where the ray starts, not a
-// fraction of the scene: a hit point interpolated from a triangle's corners
-// is off the triangle's plane by a few roundings of the corners' largest
-// coordinate, and Embree's test of the same triangle from a lifted origin
-// errs by a few roundings of (corner - origin). So it is relative to the
-// magnitude of the triangle's corners (which bounds both the point's
-// magnitude and the triangle's size), as pbrt-v4's error bounds are, and far
-// or huge geometry elsewhere in the scene does not move near shading.
+// The offset is local to the triangle the ray leaves, never a fraction of
+// the scene: the larger of
+//  - a bound on float's rounding there: a point interpolated from the
+//    triangle's corners is off its plane by a few roundings of their largest
+//    coordinate, and Embree's test of the same triangle from a lifted origin
+//    errs by a few roundings of (corner - origin) (pbrt-v4's error bounds);
+//  - a fraction of the triangle's own size, so that the offset, and with it
+//    the image, does not change when the scene is moved (the scene frame
+//    puts a translated scene at other local coordinates than the original).
+// Far or huge geometry elsewhere in the scene does not move near shading.
 #pragma once
 
 #include <algorithm>
@@ -19,9 +21,18 @@
 
 namespace gspm {
 
-// 2^-18 of the magnitude: 32 to 64 float ulps of the largest coordinate,
-// an order of magnitude above the roundings named above.
-inline constexpr float kRayOffsetRelative = 0x1p-18f;
+// 2^-20 of the largest coordinate: 8 to 16 float ulps there, above the
+// roundings named above.
+inline constexpr float kRayOffsetPerMagnitude = 0x1p-20f;
+// 2^-16 of the triangle's extent (its largest corner-to-corner coordinate
+// difference). What needs more than rounding is a neighbour seen almost
+// edge-on from the lifted origin (a floor point touching a wall that leans
+// half a degree, CornellGather.ExtremeCasesAgree): o is offset x tan(lean)
+// from the wall's plane, which float resolves to ~1e-7 of the wall's reach;
+// 2^-18 left 10% of such a point's samples to rounding (projection against
+// rays, float against double). The Cornell box's floor: 0.0085 (the old
+// scene epsilon was 0.0096).
+inline constexpr float kRayOffsetPerExtent = 0x1p-16f;
 // Floor for geometry at the origin of the frame (a normal float: flush-to-
 // zero would make a denormal offset 0).
 inline constexpr float kRayOffsetMin = 0x1p-100f;
@@ -34,15 +45,11 @@ inline float coordinateMagnitude(const Vec3& p) {
   return std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
 }
 
-// The offset for geometry whose coordinates are at most `magnitude`.
-inline float rayOffset(float magnitude) {
-  return std::max(kRayOffsetRelative * magnitude, kRayOffsetMin);
-}
-
-// The offset at a point given by itself, not interpolated on a triangle
-// (measurement code that places its own gather points).
-inline float rayOffsetAt(const Vec3& p) {
-  return rayOffset(coordinateMagnitude(p));
+// The offset of a triangle of extent `extent` whose corners' coordinates are
+// at most `magnitude` in absolute value.
+inline float rayOffset(float extent, float magnitude) {
+  return std::max(std::max(kRayOffsetPerExtent * extent, kRayOffsetPerMagnitude * magnitude),
+                  kRayOffsetMin);
 }
 
 // p lifted by `offset` along the unit normal n, to the side `dir` points to.

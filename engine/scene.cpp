@@ -90,9 +90,12 @@ void Scene::finalize() {
     triangleArea[i] =
         static_cast<float>(std::min(0.5 * len, double(std::numeric_limits<float>::max())));
     faceNormal[i] = len > 0.0 ? Vec3(cr / len) : Vec3(0.0f, 0.0f, 1.0f);
-    triangleOffset[i] = rayOffset(std::max(coordinateMagnitude(vertex(uint32_t(i), 0)),
-                                           std::max(coordinateMagnitude(vertex(uint32_t(i), 1)),
-                                                    coordinateMagnitude(vertex(uint32_t(i), 2)))));
+    const Vec3 va = vertex(uint32_t(i), 0), vb = vertex(uint32_t(i), 1),
+               vc = vertex(uint32_t(i), 2);
+    const float magnitude = std::max(coordinateMagnitude(va),
+                                     std::max(coordinateMagnitude(vb), coordinateMagnitude(vc)));
+    const Vec3 extent = glm::max(glm::max(va, vb), vc) - glm::min(glm::min(va, vb), vc);
+    triangleOffset[i] = rayOffset(coordinateMagnitude(extent), magnitude);
   }
 }
 
@@ -143,8 +146,8 @@ Color Scene::meanAlbedo(uint32_t tri) const {
 }
 
 float Scene::surfaceOffsetBound() const {
-  if (bounds.empty()) return rayOffset(1.0f);
-  return rayOffset(std::max(coordinateMagnitude(bounds.lo), coordinateMagnitude(bounds.hi)));
+  if (triangleOffset.empty()) return rayOffset(1.0f, 1.0f);
+  return *std::max_element(triangleOffset.begin(), triangleOffset.end());
 }
 
 bool Scene::hasSpecular() const {

@@ -173,8 +173,8 @@ class Scene {
   // (engine/ray_offset.hpp): local to the triangle, so far or huge geometry
   // elsewhere does not change it.
   float surfaceOffset(uint32_t tri) const { return triangleOffset[tri]; }
-  // An offset valid at every point of the scene (that of its largest
-  // coordinates): for measurement code that places gather points of its own
+  // An offset valid at every point of the scene (the largest triangle's):
+  // for measurement code that places gather points of its own
   // rather than on a hit triangle. Rendering uses surfaceOffset(tri).
   float surfaceOffsetBound() const;
   bool hasSpecular() const;

@@ -102,6 +102,7 @@ struct FloorAndLight {
     hit.n = kUp;
     hit.wo = kUp;
     hit.triangle = 0;
+    hit.offset = scene.surfaceOffset(0);
     hit.material = &scene.materials[0];
   }
 };
@@ -133,7 +134,6 @@ TEST(ShadingNormalGuards, DirectLightTakesTheShadingNormalsCosine) {
   FloorAndLight above(1.0f);
   const EmbreeScene embree(above.scene, 1);
   const LightSampler lights(above.scene);
-  const float eps = above.hit.offset;
   const Color flat = directLight(embree, lights, above.hit, 0.5f, 0.3f, 0.6f);
   ASSERT_GT(flat.g, 0.0f);
   const LightSample ls = lights.sample(0.5f, 0.3f, 0.6f);

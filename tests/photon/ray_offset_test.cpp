@@ -129,11 +129,13 @@ TEST(RayOffset, IsLocalToTheTriangle) {
       EXPECT_EQ(s.surfaceOffset(t), base.surfaceOffset(t)) << nameOf(e) << ", triangle " << t;
   }
   for (uint32_t t = 0; t < base.triangleCount(); ++t) {
-    EXPECT_LE(base.surfaceOffset(t), kRayOffsetRelative * 1.0f);
+    EXPECT_LE(base.surfaceOffset(t), kRayOffsetPerExtent * 1.0f);
     EXPECT_GT(base.surfaceOffset(t), 0.0f);
   }
-  EXPECT_EQ(rayOffset(0.0f), kRayOffsetMin);
-  EXPECT_EQ(rayOffsetAt(Vec3(-4.0f, 1.0f, 2.0f)), 4.0f * kRayOffsetRelative);
+  EXPECT_EQ(rayOffset(0.0f, 0.0f), kRayOffsetMin);
+  // The larger of the size term and the rounding term.
+  EXPECT_EQ(rayOffset(2.0f, 4.0f), 2.0f * kRayOffsetPerExtent);
+  EXPECT_EQ(rayOffset(1e-3f, 4.0f), 4.0f * kRayOffsetPerMagnitude);
 }
 
 TEST(RayOffset, ShadowRayEndsOffBothSurfaces) {
