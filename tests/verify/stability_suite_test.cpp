@@ -101,8 +101,9 @@ TEST(StabilityRegression, FarGeometryKeepsAFiniteEpsilon) {
     if (c.name == "far-1e30") {
       EXPECT_TRUE(std::isfinite(c.scene.surfaceOffsetBound())) << c.scene.surfaceOffsetBound();
       EXPECT_TRUE(std::isfinite(c.scene.size())) << c.scene.size();
-      EXPECT_LT(c.scene.size(), 2.0f);
-      EXPECT_GT(c.scene.frame.scale, 1e29);
+      // Scaled down to a diagonal of 2^29..2^30 (issue 14: no longer to 1).
+      EXPECT_LT(c.scene.size(), 0x1p30f);
+      EXPECT_GT(c.scene.frame.scale, 1e21);
     } else if (c.name == "cornell-translate-1e6") {
       // Moved by 1e6, the box's local coordinates stay within a few box sizes of 0.
       EXPECT_GT(c.scene.frame.origin.x, 0.99e6);
