@@ -233,7 +233,7 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     StabilityCase c = gatherCase(
         "far-1e30",
         "a wall 1e30 away and 1e30 tall (coordinates near float's range; the scene frame "
-        "scales by 2^-72)",
+        "scales by 2^-71)",
         b.finish({0, 0, -1e29f}, {0, 1e29f, 1e30f}));
     c.analytic = true;
     const float eps = c.scene.surfaceOffsetBound();
