@@ -27,7 +27,7 @@ TEST(Irradiance, EmissionOnlyMatchesLambertForBothGathers) {
   const Scene scene = test::emptyCornellBox();
   const EmbreeScene embree(scene, 1);
   const EmissionOnlyRadiance emission(scene);
-  const float eps = scene.surfaceEpsilon();
+  const float eps = scene.surfaceOffsetBound();
   const test::CornellLight cornellLight = test::cornellLight(scene);
   const auto& light = cornellLight.corner;
   const float le = cornellLight.radiance.r;
@@ -97,7 +97,7 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
   const Scene scene = test::cornellBox();
   const EmbreeScene embree(scene, 1);
   const LightSampler lights(scene);
-  const DirectLightRadiance direct(embree, lights, scene.surfaceEpsilon());
+  const DirectLightRadiance direct(embree, lights);
   GatherComparisonOptions options;
   options.radiance = &direct;
   const auto points = randomSurfacePoints(scene, 150, 12);
@@ -143,7 +143,7 @@ TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
       const auto g = makeGather(method, embree, set);
       GatherContext ctx;
       for (const GatherPoint& p : randomSurfacePoints(s, 50, 13)) {
-        const GatherFrame f = GatherFrame::at(p.x, p.n, s.surfaceEpsilon(), p.phi);
+        const GatherFrame f = GatherFrame::at(p.x, p.n, s.surfaceOffsetBound(), p.phi);
         g->gather(f, ctx);
         Rng rng(0, RngDomain::Test, 0);
         EXPECT_NEAR(ones.irradiance(f, *set, ctx, rng).r, kPi, 2e-5f) << method << " " << spec;
