@@ -139,7 +139,7 @@ int runRender(RenderArgs& a) {
   ImageMetadata meta = {{"scene", a.scene},
                         {"integrator", integrator->name()},
                         {"spp", std::to_string(opt.spp)},
-                        {"sampler", opt.sampler},
+                        {"sampler", nameOf(opt.sampler)},
                         {"gathers_per_pixel", std::to_string(effectiveGathersPerPixel(opt))},
                         {"seed", std::to_string(opt.seed)},
                         {"threads", std::to_string(threads)},
@@ -164,12 +164,13 @@ int runRender(RenderArgs& a) {
     j["frame"] = {{"origin", {scene.frame.origin.x, scene.frame.origin.y, scene.frame.origin.z}},
                   {"scale", scene.frame.scale}};
     j["spp"] = opt.spp;
-    j["sampler"] = opt.sampler;
+    j["sampler"] = nameOf(opt.sampler);
     j["gathers_per_pixel"] = effectiveGathersPerPixel(opt);
-    j["direct_light"] = scene.settings.directLight;
+    j["direct_light"] = nameOf(scene.settings.directLight);
     j["threads"] = threads;
     j["isa"] = isaName(activeIsa());  // of the gather's and the lookup's kernels
     j["seed"] = opt.seed;
+    j["settings"] = renderSettingsJson(scene.settings);  // every render setting as it ran
     j["complete"] = !result.cancelled;
     j["tiles"] = {{"done", result.tilesDone}, {"total", result.tilesTotal}};
     if (error) {

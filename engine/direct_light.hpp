@@ -12,12 +12,14 @@ namespace gspm {
 
 // Outgoing radiance toward s.wo due to light arriving straight from emitters
 // (diffuse part only). One light sample; unbiased.
+// The shadow ray leaves s lifted by s.offset and ends lifted off the light by
+// the light triangle's offset (engine/ray_offset.hpp).
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, Rng& rng);
+                  Rng& rng);
 
 // The same with caller-provided uniforms (u0 picks the light, u1, u2 the point).
 Color directLight(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                  float eps, float u0, float u1, float u2);
+                  float u0, float u1, float u2);
 
 // Multiple importance sampling of the direct light (Veach 1995): one light
 // sample and one cosine-weighted BSDF sample, each weighted by the power
@@ -35,11 +37,11 @@ float lightPdfSolidAngle(const LightSampler& lights, uint32_t tri, float dist2, 
 float diffusePdf(const SurfaceHit& s, const Vec3& wi);
 // The light-sampling half, MIS-weighted (u0 picks the light, u1, u2 the point).
 Color directLightMisLight(const EmbreeScene& embree, const LightSampler& lights,
-                          const SurfaceHit& s, float eps, float u0, float u1, float u2);
+                          const SurfaceHit& s, float u0, float u1, float u2);
 // The BSDF-sampling half: a cosine direction from (u1, u2) about the shading
 // normal, its first hit's emission if it is an emitter's front, MIS-weighted.
 Color directLightMisBsdf(const EmbreeScene& embree, const LightSampler& lights, const SurfaceHit& s,
-                         float eps, float u1, float u2);
+                         float u1, float u2);
 // Emission reached by a diffuse vertex's BSDF sample (pdfBsdf, in solid
 // angle): its MIS weight against light sampling, given the emitter hit.
 float misWeightOfEmissionHit(const LightSampler& lights, float pdfBsdf, uint32_t tri, float dist2,

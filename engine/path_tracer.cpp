@@ -8,13 +8,12 @@
 namespace gspm {
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-                       int maxDepth, bool mis)
+                       int maxDepth, DirectLightMode directLight)
     : scene_(scene),
       embree_(embree),
       lights_(lights),
       maxDepth_(maxDepth),
-      eps_(scene.surfaceEpsilon()),
-      mis_(mis) {}
+      directLight_(directLight) {}
 
 void PathTracer::prepare(RenderStats& stats) {
   stats.addPass("path_trace", true, "reference integrator: paths with next-event estimation");
@@ -29,6 +28,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
 
 Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
   Rng& rng = sampler.rng();
+  const bool mis = directLight_ == DirectLightMode::Mis;
   Color L(0.0f), throughput(1.0f);
   Ray ray = cameraRay;
   bool countEmission = true;  // camera rays and specular bounces see emitters directly
@@ -39,7 +39,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
     if (countEmission) {
       L += throughput * s.emitted();
-    } else if (mis_ && bsdfPdf > 0.0f && s.material->isEmissive()) {
+    } else if (mis && bsdfPdf > 0.0f && s.material->isEmissive()) {
       // The BSDF half of the previous vertex's MIS (ray.dir is unit).
       const float cosLight = -glm::dot(scene_.faceNormal[hit.triangle], ray.dir);
       L += throughput * s.emitted() *
@@ -48,8 +48,8 @@ Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
     if (s.material->isDiffuse()) {
       const float u0 = sampler.get1D();
       const Vec2 u = sampler.get2D();
-      L += throughput * (mis_ ? directLightMisLight(embree_, lights_, s, eps_, u0, u.x, u.y)
-                              : directLight(embree_, lights_, s, eps_, u0, u.x, u.y));
+      L += throughput * (mis ? directLightMisLight(embree_, lights_, s, u0, u.x, u.y)
+                             : directLight(embree_, lights_, s, u0, u.x, u.y));
     }
 
     const BsdfSample bs = sampleBsdf(s, rng);
@@ -63,7 +63,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
       if (q <= 0.0f || sampler.get1D() >= q) break;
       throughput /= q;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi};
   }
   return L;
 }

@@ -6,15 +6,16 @@
 #include "engine/embree_scene.hpp"
 #include "engine/integrator.hpp"
 #include "engine/light_sampler.hpp"
+#include "engine/render_settings.hpp"
 
 namespace gspm {
 
 class PathTracer final : public Integrator {
  public:
-  // mis: direct light by light and BSDF sampling with the power heuristic
-  // (the continuation ray is the BSDF sample); else light sampling only.
+  // Mis: direct light by light and BSDF sampling with the power heuristic
+  // (the continuation ray is the BSDF sample); Light: light sampling only.
   PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-             int maxDepth, bool mis = true);
+             int maxDepth, DirectLightMode directLight = DirectLightMode::Mis);
   std::string name() const override { return "path"; }
   void prepare(RenderStats& stats) override;
   Color radiance(const Ray& ray, Rng& rng) const override;
@@ -25,8 +26,7 @@ class PathTracer final : public Integrator {
   const EmbreeScene& embree_;
   const LightSampler& lights_;
   int maxDepth_;
-  float eps_;
-  bool mis_;
+  DirectLightMode directLight_;
 };
 
 }  // namespace gspm

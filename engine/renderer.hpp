@@ -5,11 +5,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <string>
 
 #include "engine/camera.hpp"
 #include "engine/film.hpp"
 #include "engine/integrator.hpp"
+#include "engine/render_settings.hpp"
 
 namespace gspm {
 
@@ -18,7 +18,7 @@ struct RenderOptions {
   // Final gathers per pixel, 1..spp (0: spp): the first G samples of each
   // pixel gather, weighted spp / G, the others do not (Sampler::gatherWeight).
   int gathersPerPixel = 0;
-  std::string sampler = "independent";  // samplerNames()
+  SamplerKind sampler = SamplerKind::Independent;  // engine/sampler.hpp
   uint64_t seed = 0;
   int threads = 0;  // 0: every core
   bool quiet = false;

@@ -1,8 +1,7 @@
 #include "engine/sampler.hpp"
 
 #include <cmath>
-
-#include "engine/error.hpp"
+#include <stdexcept>
 
 namespace gspm {
 
@@ -165,17 +164,16 @@ Vec2 SobolSampler::pixel2D(uint32_t index, uint64_t hash) const {
           toUnit(owenScramble(sobol1(index), static_cast<uint32_t>(h2 >> 32)))};
 }
 
-const std::vector<std::string>& samplerNames() {
-  static const std::vector<std::string> names = {"independent", "stratified", "sobol"};
-  return names;
-}
-
-std::unique_ptr<Sampler> makeSampler(const std::string& name, int spp, uint64_t seed, int width) {
-  if (name == "independent") return std::make_unique<IndependentSampler>(seed, width);
-  if (name == "stratified") return std::make_unique<StratifiedSampler>(spp, seed, width);
-  if (name == "sobol") return std::make_unique<SobolSampler>(spp, seed, width);
-  throw InputError("--sampler", "",
-                   "unknown sampler '" + name + "'; available: independent, stratified, sobol");
+std::unique_ptr<Sampler> makeSampler(SamplerKind kind, int spp, uint64_t seed, int width) {
+  switch (kind) {
+    case SamplerKind::Independent:
+      return std::make_unique<IndependentSampler>(seed, width);
+    case SamplerKind::Stratified:
+      return std::make_unique<StratifiedSampler>(spp, seed, width);
+    case SamplerKind::Sobol:
+      return std::make_unique<SobolSampler>(spp, seed, width);
+  }
+  throw std::invalid_argument("makeSampler: not a SamplerKind");
 }
 
 }  // namespace gspm

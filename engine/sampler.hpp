@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/math.hpp"
+#include "engine/render_settings.hpp"
 #include "engine/rng.hpp"
 
 namespace gspm {
@@ -139,10 +140,9 @@ class SobolSampler : public DimensionSampler {
   Vec2 pixel2D(uint32_t index, uint64_t hash) const override;
 };
 
-// The samplers by name ("Available: independent, stratified, sobol").
-const std::vector<std::string>& samplerNames();
-// One sampler per worker; `width` numbers the pixels (y * width + x).
-std::unique_ptr<Sampler> makeSampler(const std::string& name, int spp, uint64_t seed, int width);
+// One sampler per worker; `width` numbers the pixels (y * width + x). The
+// kinds and their names are render_settings.hpp's (EnumNames<SamplerKind>).
+std::unique_ptr<Sampler> makeSampler(SamplerKind kind, int spp, uint64_t seed, int width);
 
 // The building blocks, for the tests.
 namespace sampling {

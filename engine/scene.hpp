@@ -10,34 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/material.hpp"
 #include "engine/math.hpp"
+#include "engine/render_settings.hpp"
 #include "engine/texture.hpp"
 
 namespace gspm {
-
-enum class MaterialType { Diffuse, Emissive, Mirror, Dielectric };
-
-struct Material {
-  std::string name;
-  MaterialType type = MaterialType::Diffuse;
-  Color albedo{0.0f};  // diffuse reflectance (textured: its mean); mirror/dielectric tint
-  // A textured diffuse albedo: textureScale * Scene::textures[texture] at
-  // the point's uv (Scene::albedoAt); -1 none.
-  int texture = -1;
-  Color textureScale{1.0f};
-  Color radiance{0.0f};  // emitted radiance (Emissive only), front side only
-  float ior = 1.5f;      // Dielectric only
-
-  bool isSpecular() const {
-    return type == MaterialType::Mirror || type == MaterialType::Dielectric;
-  }
-  bool isEmissive() const {
-    return type == MaterialType::Emissive && maxComponent(radiance) > 0.0f;
-  }
-  // Surfaces where light is stored and gathered (diffuse reflection; emitters reflect diffusely
-  // too).
-  bool isDiffuse() const { return type == MaterialType::Diffuse || type == MaterialType::Emissive; }
-};
 
 // Position and target in world coordinates (double, like the scene file); the
 // Camera maps them into the scene's frame.
@@ -48,28 +26,6 @@ struct CameraDesc {
   float fovYDegrees = 40.0f;  // vertical field of view
   int width = 512;
   int height = 512;
-};
-
-// Settings a scene may carry under "render"; command-line flags override them.
-// Later passes (photons, gather, sweeps) read their knobs from here.
-struct RenderSettings {
-  std::string integrator = "path";  // path | photon
-  int spp = 16;
-  uint64_t seed = 0;
-  int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
-  std::string sampler = "sobol";      // independent | stratified | sobol (engine/sampler.hpp)
-  std::string directLight = "light";  // light (light samples only) | mis (+ BSDF samples)
-  // photon integrator
-  std::string indirect = "photons";   // photons | single-bounce | none
-  std::string gather = "projection";  // projection | rays | none
-  std::string samples = "geodesic:145";
-  // Final gathers per pixel: the first min(G, spp) samples of a pixel gather,
-  // weighted spp / G; 0 gathers at every sample (docs/quality.md).
-  int gathersPerPixel = 4;
-  int64_t photons = 200000;
-  int64_t causticPhotons = 100000;
-  int k = 64;
-  float maxRadius = 0.0f;  // world units; 0: relative to scene size (photon map decides)
 };
 
 struct Bounds {
@@ -99,7 +55,8 @@ struct SceneFrame {
 
   // The frame for geometry within [lo, hi]: the origin is the centre rounded
   // to a multiple of 2^(floor(log2 diagonal) + 3), so a scene around 0 keeps
-  // origin 0; the scale is 1 unless the diagonal is outside 2^-30..2^30.
+  // origin 0; the scale is 1 unless the diagonal is outside 2^-30..2^30,
+  // then it brings a large diagonal to 2^29..2^30 and a tiny one to 0.5..1.
   static SceneFrame around(const glm::dvec3& lo, const glm::dvec3& hi);
 
   bool identity() const { return origin == glm::dvec3(0.0) && scale == 1.0; }
@@ -134,10 +91,16 @@ class Scene {
   std::optional<CameraDesc> camera;
   RenderSettings settings;
 
-  // Derived by finalize(): unit face normals (from the winding), areas, bounds (local).
+  // Derived by finalize(): unit face normals (from the winding), areas, bounds (local),
+  // and each triangle's ray offset (engine/ray_offset.hpp: from its corners' magnitude).
   std::vector<Vec3> faceNormal;
   std::vector<float> triangleArea;
+  std::vector<float> triangleOffset;
   Bounds bounds;
+  // The triangle each is paired with into a convex planar quad, or itself
+  // (quad_pairs.hpp): one detector for the gather's polygons and the
+  // lookup's charts.
+  std::vector<uint32_t> quadPartner;
 
   // Adds a triangle, corners in world coordinates, of material `material`
   // belonging to shape `shape`.
@@ -171,9 +134,14 @@ class Scene {
   // it): for who looks the albedo up per triangle, not per point.
   Color meanAlbedo(uint32_t tri) const;
   float size() const { return bounds.diagonal(); }  // local units
-  // Offset that lifts a point off a surface: relative to the scene's extent
-  // and position so it works from 1e-4 to 1e6 scale (DESIGN.md §2).
-  float surfaceEpsilon() const;
+  // How far a ray leaving a point of triangle `tri` starts off its surface
+  // (engine/ray_offset.hpp): local to the triangle, so far or huge geometry
+  // elsewhere does not change it.
+  float surfaceOffset(uint32_t tri) const { return triangleOffset[tri]; }
+  // An offset valid at every point of the scene (the largest triangle's):
+  // for measurement code that places gather points of its own
+  // rather than on a hit triangle. Rendering uses surfaceOffset(tri).
+  float surfaceOffsetBound() const;
   bool hasSpecular() const;
   bool hasEmitters() const;
 

@@ -58,8 +58,7 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeScene& embree
       embree_(embree),
       lights_(lights),
       render_(settings),
-      settings_(PhotonSettings::fromRender(settings, scene, quiet)),
-      eps_(scene.surfaceEpsilon()) {}
+      settings_(PhotonSettings::fromRender(settings, scene, quiet)) {}
 
 EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
   EstimateParams p;
@@ -107,15 +106,8 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
     StageTimer timer(stats, "irradiance_precompute");
     precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
                        std::move(precomputeSites));
-    // Texels about as far apart as the precomputed points: the k-NN radius
-    // from the mean photon density on diffuse surfaces, shrunk by sqrt(stride).
-    double area = 0.0;
-    for (uint32_t t = 0; t < scene_.triangleCount(); ++t)
-      if (scene_.materialOf(t).isDiffuse()) area += double(scene_.triangleArea[t]);
-    const double knnRadius =
-        std::sqrt(double(settings_.k) * area / (double(kPi) * double(global_.size())));
-    const float texel = static_cast<float>(
-        std::min<double>(settings_.maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
+    const float texel = RadianceLookup::texelSizeFor(scene_, global_.size(), settings_.k, stride,
+                                                     settings_.maxRadius);
     lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();
@@ -136,14 +128,14 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
 void PhotonIntegrator::prepareGather() {
   if (!plan_.finalGather.run) return;
-  if (render_.indirect == "single-bounce") {
-    hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_, eps_);
+  if (render_.indirect == IndirectMode::SingleBounce) {
+    hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_);
   } else if (!lookup_.empty()) {
     hitRadiance_ = std::make_unique<PhotonMapRadiance>(lookup_);
   } else {
     return;  // no photons stored: nothing to gather (checkMap warned)
   }
-  gather_ = makeGather(render_.gather, embree_, sampleSetFromSpec(render_.samples));
+  gather_ = makeGather(nameOf(render_.gather), embree_, sampleSetFromSpec(render_.samples));
 }
 
 void PhotonIntegrator::report(RenderStats& stats) const {
@@ -177,7 +169,7 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Sampler& sampler) const {
       if (rng.uniform() >= survive) return Color(0.0f);
       throughput /= survive;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps_), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
   return Color(0.0f);
 }
@@ -199,10 +191,11 @@ Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
 Color PhotonIntegrator::direct(const SurfaceHit& s, Sampler& sampler) const {
   const float u0 = sampler.get1D();
   const Vec2 u = sampler.get2D();
-  if (render_.directLight != "mis") return directLight(embree_, lights_, s, eps_, u0, u.x, u.y);
+  if (render_.directLight != DirectLightMode::Mis)
+    return directLight(embree_, lights_, s, u0, u.x, u.y);
   const Vec2 ub = sampler.get2D();
-  return directLightMisLight(embree_, lights_, s, eps_, u0, u.x, u.y) +
-         directLightMisBsdf(embree_, lights_, s, eps_, ub.x, ub.y);
+  return directLightMisLight(embree_, lights_, s, u0, u.x, u.y) +
+         directLightMisBsdf(embree_, lights_, s, ub.x, ub.y);
 }
 
 Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
@@ -223,7 +216,7 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Sampler& sampler) const {
     const float rotation = sampler.get1D();
     ScopedNanos timer(gatherNanos_);
     GatherContext& ctx = gatherContexts_.local();
-    const GatherFrame frame = GatherFrame::at(s.p, s.n, eps_, 2.0f * kPi * rotation);
+    const GatherFrame frame = GatherFrame::at(s.p, s.n, s.offset, 2.0f * kPi * rotation);
     gather_->gather(frame, ctx);
     const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, sampler.rng());
     return (weight * kInvPi) * s.reflectance() * E;

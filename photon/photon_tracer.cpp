@@ -13,32 +13,19 @@ namespace gspm {
 
 namespace {
 
-// Cosine-distributed direction about n without trigonometry: a uniform
-// point of the unit disc by rejection (on average 2.5 uniforms), lifted to
-// the hemisphere (Malley). Cheaper than sincos on the photon hot path.
-inline Vec3 cosineDirection(const Vec3& n, Rng& rng) {
-  float x, y, r2;
-  do {
-    x = 2.0f * rng.uniform() - 1.0f;
-    y = 2.0f * rng.uniform() - 1.0f;
-    r2 = x * x + y * y;
-  } while (r2 >= 1.0f);
-  return Frame::fromNormal(n).toWorld(Vec3(x, y, std::sqrt(1.0f - r2)));
-}
-
 struct BatchResult {
   std::vector<Photon> photons;
   uint64_t rays = 0;
 };
 
 void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-                    PhotonPass pass, float invEmitted, float eps, int maxDepth, Rng& rng,
-                    BatchResult& out) {
+                    PhotonPass pass, float invEmitted, int maxDepth, Rng& rng, BatchResult& out) {
   const LightSample ls = lights.sample(rng.uniform(), rng.uniform(), rng.uniform());
   if (ls.pdfArea <= 0.0f) return;
   // Lambertian emitter: power pi L per unit area, cosine-distributed directions.
   Color power = ls.radiance * (kPi * invEmitted / ls.pdfArea);
-  Ray ray{ls.p + eps * ls.n, cosineDirection(ls.n, rng), 0.0f, kInfinity};
+  Ray ray{ls.p + scene.surfaceOffset(ls.triangle) * ls.n, cosineDirection(ls.n, rng), 0.0f,
+          kInfinity};
 
   bool sawDiffuse = false, sawSpecular = false;
   uint32_t diffuseBounces = 0;
@@ -48,13 +35,16 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
     if (!hit.hit()) return;
     const Material& m = scene.materialOf(hit.triangle);
     if (m.isDiffuse()) {
-      // The hot path, without the general SurfaceHit: ray.dir is unit, the
-      // hit point is origin + t dir, the normal the face normal turned
-      // toward where the photon came from.
-      const Vec3 p = ray.origin + hit.t * ray.dir;
+      // The hot path, without the general SurfaceHit: the hit point from
+      // the barycentrics (as makeSurfaceHit: off the plane by the rounding
+      // its offset bounds; origin + t dir is off by the rounding of the
+      // whole path length), the normal the face normal turned toward where
+      // the photon came from.
+      const Vec3 p = scene.pointOn(hit.triangle, hit.b1, hit.b2);
       const Vec3 ng = scene.faceNormal[hit.triangle];
       const Vec3 wo = -ray.dir;
-      const Vec3 n = glm::dot(ng, wo) >= 0.0f ? ng : -ng;
+      const bool frontFace = glm::dot(ng, wo) >= 0.0f;
+      const Vec3 n = frontFace ? ng : -ng;
       ++diffuseBounces;
       const PhotonPath path = sawDiffuse    ? PhotonPath::Indirect
                               : sawSpecular ? PhotonPath::Caustic
@@ -67,23 +57,36 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       stored.setNormalAndPath(n, path, diffuseBounces);
       if (pass == PhotonPass::Caustic) return;  // a caustic path ends at its first diffuse surface
       sawDiffuse = true;
-      // Russian roulette on the largest component of the albedo: a grey
-      // surface keeps the photon's power unchanged, a coloured one tints it.
-      const Color albedo = m.texture < 0 ? m.albedo : scene.albedoAt(hit.triangle, hit.b1, hit.b2);
-      const float survive = rouletteSurvival(maxComponent(albedo), depth);
+      // What a diffuse BSDF reads of the hit: no shading normal (photons
+      // leave about the face normal, TransportMode::Importance).
+      SurfaceHit s;
+      s.p = p;
+      s.n = n;
+      s.wo = wo;
+      s.triangle = hit.triangle;
+      s.material = &m;
+      s.frontFace = frontFace;
+      if (m.texture >= 0) s.texturedAlbedo = scene.albedoAt(hit.triangle, hit.b1, hit.b2);
+      // Russian roulette on the largest component of the albedo, before the
+      // direction: a diffuse sample's weight is the albedo whatever the
+      // direction. A grey surface keeps the photon's power unchanged, a
+      // coloured one tints it.
+      const float survive = rouletteSurvival(maxComponent(s.reflectance()), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
-      power *= albedo / survive;
-      ray = Ray{p + eps * n, cosineDirection(n, rng), 0.0f, kInfinity};
+      const BsdfSample bs = sampleBsdf(s, rng, TransportMode::Importance);
+      if (!bs.valid) return;
+      power *= bs.weight / survive;
+      ray = Ray{p + scene.surfaceOffset(hit.triangle) * n, bs.wi, 0.0f, kInfinity};
       continue;
     }
     sawSpecular = true;
     const SurfaceHit s = makeSurfaceHit(scene, ray, hit);
-    const BsdfSample bs = sampleBsdf(s, rng);
+    const BsdfSample bs = sampleBsdf(s, rng, TransportMode::Importance);
     if (!bs.valid) return;
     const float survive = rouletteSurvival(maxComponent(bs.weight), depth);
     if (survive <= 0.0f || rng.uniform() >= survive) return;
     power *= bs.weight / survive;
-    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
 }
 
@@ -101,7 +104,6 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
   const RngDomain domain =
       pass == PhotonPass::Global ? RngDomain::Photon : RngDomain::CausticPhoton;
   const float invEmitted = static_cast<float>(1.0 / static_cast<double>(emitted));
-  const float eps = scene.surfaceEpsilon();
   std::vector<BatchResult> batches(batchCount);
 
   tbb::parallel_for(
@@ -115,8 +117,7 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
           BatchResult& out = batches[b];
           out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
           for (uint64_t i = first; i < last; ++i)
-            traceOnePhoton(scene, embree, lights, pass, invEmitted, eps, settings.maxDepth, rng,
-                           out);
+            traceOnePhoton(scene, embree, lights, pass, invEmitted, settings.maxDepth, rng, out);
         }
       });
 

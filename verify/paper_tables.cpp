@@ -75,7 +75,6 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
   const EmbreeScene embree(scene, 1);
   const int res = opt.resolution;
   const Camera camera(scene, res, res);
-  const float eps = scene.surfaceEpsilon();
 
   // One gather point per pixel centre that sees a diffuse surface.
   std::vector<FramePoint> points;
@@ -88,7 +87,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
       if (!s.material->isDiffuse()) continue;
       const int pixel = y * res + x;
       Rng rng(opt.seed, RngDomain::GatherPoints, uint64_t(pixel));
-      points.push_back({GatherFrame::at(s.p, s.n, eps, rng), pixel, 0.0});
+      points.push_back({GatherFrame::at(s.p, s.n, s.offset, rng), pixel, 0.0});
     }
   if (points.empty())
     throw InputError(scene.sourcePath, "/camera", "the camera sees no diffuse surface");
@@ -185,7 +184,7 @@ void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
   const Scene scene = loadScene(opt.scenesDir + "/paper/cornell-box.json");
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
-  const float eps = scene.surfaceEpsilon();
+  const float eps = scene.surfaceOffsetBound();
   std::vector<GatherFrame> frames;
   for (const GatherPoint& p : randomSurfacePoints(scene, opt.table2Points, opt.seed))
     frames.push_back(GatherFrame::at(p.x, p.n, eps, p.phi));
@@ -260,7 +259,6 @@ PaperTablesReport runPaperTables(const PaperTablesOptions& options) {
 nlohmann::json toJson(const PaperTablesReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const PaperTableRow& r : report.rows) {
-    const bool present = r.missing.empty();
     nlohmann::json j = {{"table", r.table},
                         {"scheme", r.scheme},
                         {"weights", r.weights},
@@ -272,15 +270,14 @@ nlohmann::json toJson(const PaperTablesReport& report) {
                         {"stddev_residual", nullptr},
                         {"rmse_analytic", nullptr},
                         {"bias", nullptr},
-                        {"ms_per_point", nullptr},
-                        {"missing", present ? nlohmann::json() : nlohmann::json(r.missing)}};
-    if (present && r.table == 1) {
+                        {"ms_per_point", nullptr}};
+    if (r.table == 1) {
       j["stddev"] = r.stddev;
       j["stddev_residual"] = r.stddevResidual;
       j["rmse_analytic"] = r.rmseAnalytic;
       j["bias"] = r.bias;
     }
-    if (present && r.table == 2) j["ms_per_point"] = r.msPerPoint;
+    if (r.table == 2) j["ms_per_point"] = r.msPerPoint;
     rows.push_back(std::move(j));
   }
   return {{"table1_points", report.table1Points},
@@ -305,7 +302,7 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
         counts.push_back(r.samples);
       const std::string key = r.scheme + " | " + r.weights + (byGather ? " | " + r.gather : "");
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-      cells[key][r.samples] = r.missing.empty() ? fixed(value(r), digits) : "missing";
+      cells[key][r.samples] = fixed(value(r), digits);
       actual[key][r.samples] = r.actualSamples;
     }
     if (keys.empty()) return;
@@ -318,7 +315,7 @@ std::string formatPaperTablesMarkdown(const PaperTablesReport& report) {
       out += "| " + key + " |";
       for (int c : counts) {
         std::string cell = cells[key].count(c) ? cells[key][c] : "";
-        if (actual[key].count(c) && actual[key][c] != c && cell != "missing")
+        if (actual[key].count(c) && actual[key][c] != c)
           cell += " (" + std::to_string(actual[key][c]) + ")";
         out += " " + cell + " |";
       }

@@ -137,7 +137,7 @@ Image renderReference(const Scene& scene, const ReferenceSettings& s, int thread
   // What `gspm render --integrator path` renders with the scene's settings
   // (sampler, direct light). Not part of the key: a reference cached with
   // another sampler converges to the same image.
-  PathTracer tracer(scene, embree, lights, s.maxDepth, scene.settings.directLight == "mis");
+  PathTracer tracer(scene, embree, lights, s.maxDepth, scene.settings.directLight);
   RenderStats unused;
   runWithThreads(threads, [&] { tracer.prepare(unused); });
   RenderOptions opt;

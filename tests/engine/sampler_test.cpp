@@ -8,7 +8,7 @@
 
 #include <set>
 
-#include "engine/error.hpp"
+#include "engine/render_settings.hpp"
 #include "engine/renderer.hpp"
 #include "tests/support/test_scenes.hpp"
 
@@ -19,6 +19,14 @@ struct Draw {
   Vec2 pixel;
   std::vector<float> values;  // get1D, get2D.x, get2D.y, get1D, get2D.x, get2D.y ...
 };
+
+// Every sampler kind, with its name (render_settings.hpp's table).
+std::vector<std::pair<SamplerKind, std::string>> allSamplers() {
+  std::vector<std::pair<SamplerKind, std::string>> all;
+  for (const std::string_view name : EnumNames<SamplerKind>::names)
+    all.emplace_back(*enumFromName<SamplerKind>(name), std::string(name));
+  return all;
+}
 
 Draw draw(Sampler& s, int x, int y, int index, int pairs) {
   s.startPixelSample(x, y, index);
@@ -34,8 +42,8 @@ Draw draw(Sampler& s, int x, int y, int index, int pairs) {
 }
 
 TEST(Sampler, ValuesInUnitInterval) {
-  for (const std::string& name : samplerNames()) {
-    auto s = makeSampler(name, 13, 7, 4);
+  for (const auto& [kind, name] : allSamplers()) {
+    auto s = makeSampler(kind, 13, 7, 4);
     for (int i = 0; i < 13; ++i) {
       const Draw d = draw(*s, 1, 2, i, 20);  // past the dimension budget too
       EXPECT_GE(d.pixel.x, 0.0f);
@@ -71,7 +79,7 @@ void expectNet(const std::vector<Vec2>& p, int m, const std::string& what) {
 
 TEST(Sampler, StratifiedHasOnePointPerStratum) {
   for (int spp : {16, 12, 7}) {
-    auto s = makeSampler("stratified", spp, 3, 8);
+    auto s = makeSampler(SamplerKind::Stratified, spp, 3, 8);
     std::vector<float> pixelX, dim1D, dim2Dx;
     std::vector<Vec2> grid;
     for (int i = 0; i < spp; ++i) {
@@ -95,7 +103,7 @@ TEST(Sampler, StratifiedHasOnePointPerStratum) {
 TEST(Sampler, SobolPointsAreZeroTwoNets) {
   for (int m : {2, 4, 6}) {
     const int spp = 1 << m;
-    auto s = makeSampler("sobol", spp, 11, 8);
+    auto s = makeSampler(SamplerKind::Sobol, spp, 11, 8);
     for (int pixel = 0; pixel < 3; ++pixel) {
       std::vector<Vec2> pix, padded;
       std::vector<float> oneD;
@@ -111,15 +119,15 @@ TEST(Sampler, SobolPointsAreZeroTwoNets) {
     }
   }
   // The first G = 4 of 16 pixel positions (those that gather) are a net too.
-  auto s = makeSampler("sobol", 16, 11, 8);
+  auto s = makeSampler(SamplerKind::Sobol, 16, 11, 8);
   std::vector<Vec2> first;
   for (int i = 0; i < 4; ++i) first.push_back(draw(*s, 3, 3, i, 0).pixel);
   expectNet(first, 2, "first 4 of 16");
 }
 
 TEST(Sampler, PixelsDiffer) {
-  for (const std::string& name : samplerNames()) {
-    auto s = makeSampler(name, 8, 1, 8);
+  for (const auto& [kind, name] : allSamplers()) {
+    auto s = makeSampler(kind, 8, 1, 8);
     std::set<float> firsts;
     for (int x = 0; x < 8; ++x) firsts.insert(draw(*s, x, 0, 0, 1).values[0]);
     EXPECT_GE(firsts.size(), 7u) << name;
@@ -127,9 +135,9 @@ TEST(Sampler, PixelsDiffer) {
 }
 
 TEST(Sampler, ValuesDependOnlyOnSeedPixelSampleAndDimension) {
-  for (const std::string& name : samplerNames()) {
-    auto a = makeSampler(name, 8, 42, 16);
-    auto b = makeSampler(name, 8, 42, 16);
+  for (const auto& [kind, name] : allSamplers()) {
+    auto a = makeSampler(kind, 8, 42, 16);
+    auto b = makeSampler(kind, 8, 42, 16);
     // a visits pixel (3, 4) after another pixel, b first: the same values.
     for (int i = 0; i < 8; ++i) draw(*a, 9, 9, i, 4);
     for (int i = 0; i < 8; ++i) {
@@ -163,7 +171,7 @@ TEST(Sampler, GatherWeightsAverageToOnePerPixel) {
     opt.spp = spp;
     opt.gathersPerPixel = g;
     opt.quiet = true;
-    opt.sampler = "sobol";
+    opt.sampler = SamplerKind::Sobol;
     const Image image = renderImage(Camera(scene, 8, 8), integrator, opt).image;
     for (const Color& c : image.pixels) EXPECT_NEAR(c.r, 1.0f, 1e-6f) << spp << " " << g;
   }
@@ -177,8 +185,17 @@ TEST(Sampler, GatherWeightsAverageToOnePerPixel) {
   EXPECT_EQ(effectiveGathersPerPixel(opt), 3);
 }
 
-TEST(Sampler, UnknownNameIsAnInputError) {
-  EXPECT_THROW(makeSampler("halton", 4, 0, 4), InputError);
+// The names are the setting's choices (one description, render_settings.cpp):
+// each one makes the sampler of that name, and another is refused.
+TEST(Sampler, NamesAreTheSettingsChoices) {
+  const SettingDescription* d = findRenderSetting("sampler");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->choices.size(), EnumNames<SamplerKind>::names.size());
+  for (const auto& [kind, name] : allSamplers())
+    EXPECT_EQ(makeSampler(kind, 4, 0, 4)->name(), name);
+  SettingValue v;
+  EXPECT_FALSE(d->parse("halton", v).empty());
+  EXPECT_EQ(nameOf(RenderSettings{}.sampler), "sobol");
 }
 
 TEST(Sampling, OwenScrambleIsABijectionOnEachPrefix) {

@@ -22,8 +22,8 @@ using testing::setUp;
 
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
-  rs.integrator = "photon";
-  rs.gather = "none";
+  rs.integrator = IntegratorKind::Photon;
+  rs.gather = GatherMethod::None;
   rs.photons = photons;
   rs.causticPhotons = photons / 2;
   return rs;
@@ -87,8 +87,8 @@ TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
 // A single upward-facing light with nothing above: every photon escapes.
 TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
   Scene s;
-  const uint32_t floor = testing::addMaterial(s, MaterialType::Diffuse, Color(0.5f));
-  const uint32_t light = testing::addMaterial(s, MaterialType::Emissive, Color(0.0f), Color(5.0f));
+  const uint32_t floor = testing::addMaterial(s, "diffuse", Color(0.5f));
+  const uint32_t light = testing::addMaterial(s, "emissive", Color(0.0f), Color(5.0f));
   testing::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
   testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
                    {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
@@ -127,7 +127,7 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
 TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
   auto t = setUp(testing::cornellRoom(true));
   RenderSettings rs = gatherNone(10000);
-  rs.indirect = "none";
+  rs.indirect = IndirectMode::None;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -140,9 +140,9 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 // diffuse surface; with max_depth 2^31-1 it bounced 2^31 times. Roulette past
 // 16 bounces ends it.
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
-  auto t = setUp(testing::closedBox(MaterialType::Mirror, Color(1.0f)));
+  auto t = setUp(testing::closedBox("mirror", Color(1.0f)));
   RenderSettings rs = gatherNone(0);
-  rs.indirect = "none";
+  rs.indirect = IndirectMode::None;
   rs.maxDepth = std::numeric_limits<int32_t>::max();
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
@@ -159,7 +159,6 @@ TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
 
 // Reference: a plain path tracer with next-event estimation.
 Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
-  const float eps = t.scene.surfaceEpsilon();
   Color L(0.0f), T(1.0f);
   bool countEmission = true;
   for (int depth = 0; depth < 64; ++depth) {
@@ -167,7 +166,7 @@ Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
     if (!hit.hit()) break;
     const SurfaceHit s = makeSurfaceHit(t.scene, ray, hit);
     if (countEmission) L += T * s.emitted();
-    if (s.material->isDiffuse()) L += T * directLight(*t.embree, *t.lights, s, eps, rng);
+    if (s.material->isDiffuse()) L += T * directLight(*t.embree, *t.lights, s, rng);
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) break;
     countEmission = bs.specular;
@@ -177,7 +176,7 @@ Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
       if (rng.uniform() >= q) break;
       T /= q;
     }
-    ray = Ray{offsetOrigin(s, bs.wi, eps), bs.wi, 0.0f, kInfinity};
+    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
   return L;
 }
@@ -247,7 +246,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 TEST(RadianceLookup, CloseToDirectEstimate) {
   auto t = setUp(testing::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
-  rs.gather = "projection";
+  rs.gather = GatherMethod::Projection;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -273,8 +272,6 @@ TEST(RadianceLookup, CloseToDirectEstimate) {
 }  // namespace
 }  // namespace gspm
 
-#include <filesystem>
-
 #include "engine/scene_loader.hpp"
 
 namespace gspm {
@@ -282,12 +279,10 @@ namespace {
 
 // The shipped Cornell box (diffuse only): no caustic pass, with its reason.
 TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
-  const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not there yet";
-  auto t = setUp(loadScene(path));
-  if (t->scene.hasSpecular()) GTEST_SKIP() << "the Cornell box has specular surfaces";
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
+  ASSERT_FALSE(t->scene.hasSpecular()) << "the shipped Cornell box is meant to be diffuse only";
   RenderSettings rs = gatherNone(200000);
-  rs.gather = "projection";  // also times the precomputation
+  rs.gather = GatherMethod::Projection;  // also times the precomputation
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

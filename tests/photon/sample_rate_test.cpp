@@ -22,8 +22,8 @@ constexpr double kPiD = 3.14159265358979323846;
 
 RenderSettings gatherProjection(int64_t photons) {
   RenderSettings rs;
-  rs.integrator = "photon";
-  rs.gather = "projection";
+  rs.integrator = IntegratorKind::Photon;
+  rs.gather = GatherMethod::Projection;
   rs.samples = "geodesic:145";
   rs.photons = photons;
   rs.causticPhotons = photons / 2;
@@ -64,10 +64,11 @@ TEST(SampleRate, GatheringAtGOfTheSamplesKeepsTheMean) {
   const int spp = 16, pixels = 300;
   for (const Vec3 p : {Vec3(0.5f, 0.0f, 0.5f), Vec3(0.1f, 0.0f, 0.9f)}) {
     const SurfaceHit s = floorPoint(t->scene, *t->embree, p);
-    for (const std::string& name : samplerNames()) {
+    for (const std::string_view kindName : EnumNames<SamplerKind>::names) {
+      const std::string name(kindName);
       std::vector<double> full, partial;
       for (int g : {spp, 4}) {
-        auto sampler = makeSampler(name, spp, g == spp ? 1 : 2, pixels);
+        auto sampler = makeSampler(*enumFromName<SamplerKind>(name), spp, g == spp ? 1 : 2, pixels);
         for (int px = 0; px < pixels; ++px) {
           double sum = 0.0;
           for (int i = 0; i < spp; ++i) {
@@ -108,15 +109,14 @@ TEST(SampleRate, MisDirectLightHasLightSamplingsMean) {
   // other two are near the short box (partly shadowed) and in a corner.
   for (const Vec3 p : {Vec3(0.5f, 0.0f, 0.5f), Vec3(0.42f, 0.0f, 0.47f), Vec3(0.9f, 0.0f, 0.1f)}) {
     const SurfaceHit s = floorPoint(t->scene, *t->embree, p);
-    const float eps = t->scene.surfaceEpsilon();
     std::vector<double> light, mis;
     Rng rng(9, RngDomain::Test, 0);
     for (int i = 0; i < n; ++i) {
       const float u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
       const float b1 = rng.uniform(), b2 = rng.uniform();
-      light.push_back(double(directLight(*t->embree, *t->lights, s, eps, u0, u1, u2).g));
-      mis.push_back(double((directLightMisLight(*t->embree, *t->lights, s, eps, u0, u1, u2) +
-                            directLightMisBsdf(*t->embree, *t->lights, s, eps, b1, b2))
+      light.push_back(double(directLight(*t->embree, *t->lights, s, u0, u1, u2).g));
+      mis.push_back(double((directLightMisLight(*t->embree, *t->lights, s, u0, u1, u2) +
+                            directLightMisBsdf(*t->embree, *t->lights, s, b1, b2))
                                .g));
     }
     const MeanAndError a = meanOf(light), b = meanOf(mis);
@@ -131,7 +131,7 @@ TEST(SampleRate, MisDirectLightHasLightSamplingsMean) {
   }
 }
 
-Image renderRoom(const std::string& sampler, int threads, int gathers) {
+Image renderRoom(SamplerKind sampler, int threads, int gathers) {
   Scene scene = testing::cornellRoom(false);
   CameraDesc cam;
   cam.position = glm::dvec3(0.5, 0.5, 0.02);
@@ -155,9 +155,10 @@ Image renderRoom(const std::string& sampler, int threads, int gathers) {
 }
 
 TEST(SampleRate, SameImageForOneAndTwoThreadsWithEverySampler) {
-  for (const std::string& name : samplerNames()) {
+  for (const std::string_view name : EnumNames<SamplerKind>::names) {
+    const SamplerKind kind = *enumFromName<SamplerKind>(name);
     for (int g : {0, 2}) {
-      const Image one = renderRoom(name, 1, g), two = renderRoom(name, 2, g);
+      const Image one = renderRoom(kind, 1, g), two = renderRoom(kind, 2, g);
       ASSERT_EQ(one.pixels.size(), two.pixels.size());
       for (size_t i = 0; i < one.pixels.size(); ++i)
         ASSERT_EQ(one.pixels[i], two.pixels[i]) << name << " G " << g << " pixel " << i;
