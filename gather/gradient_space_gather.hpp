@@ -14,11 +14,11 @@
 // The polygons are the scene's triangles, with each of the scene's quads
 // (Scene::quadPartner: two coplanar triangles of one shape and material
 // forming a convex quad) as one polygon (polygon_soup.hpp: a mesh of quads
-// costs half as many polygons). A sample inside a quad gets the triangle on its side of the shared diagonal: in
-// gradient space the diagonal is a line, so that is one sign test per covered
-// sample, and the ids are those of the triangles except at float noise on the
-// diagonal. Visibility stays two-sided: nothing is culled for facing away.
-// Templated on the scalar type so a double run can check the float one.
+// costs half as many polygons). A sample inside a quad gets the triangle on its side of the shared
+// diagonal: in gradient space the diagonal is a line, so that is one sign test per covered sample,
+// and the ids are those of the triangles except at float noise on the diagonal. Visibility stays
+// two-sided: nothing is culled for facing away. Templated on the scalar type so a double run can
+// check the float one.
 #pragma once
 
 #include <array>
