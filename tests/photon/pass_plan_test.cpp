@@ -17,7 +17,7 @@ RenderSettings photonSettings() {
 TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
   RenderSettings rs = photonSettings();
   rs.gather = GatherMethod::None;
-  const PassPlan plan = planPhotonPasses(testing::cornellRoom(false), rs);
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(false), rs);
   EXPECT_TRUE(plan.globalPhotons.run);
   EXPECT_FALSE(plan.causticPhotons.run);
   EXPECT_NE(plan.causticPhotons.why.find("no specular"), std::string::npos);
@@ -26,7 +26,7 @@ TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
 }
 
 TEST(PassPlan, GlassOrMirrorGetsCausticMap) {
-  const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), photonSettings());
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), photonSettings());
   EXPECT_TRUE(plan.globalPhotons.run);
   EXPECT_TRUE(plan.causticPhotons.run);
   EXPECT_TRUE(plan.irradiancePrecompute.run);  // default gather: projection
@@ -36,7 +36,7 @@ TEST(PassPlan, IndirectNoneAndSingleBounceRunNoPhotonPass) {
   for (const char* mode : {"none", "single-bounce"}) {
     RenderSettings rs = photonSettings();
     rs.indirect = *enumFromName<IndirectMode>(mode);
-    const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), rs);
+    const PassPlan plan = planPhotonPasses(test::cornellRoom(true), rs);
     EXPECT_FALSE(plan.globalPhotons.run) << mode;
     EXPECT_FALSE(plan.causticPhotons.run) << mode;
     EXPECT_FALSE(plan.irradiancePrecompute.run) << mode;
@@ -48,7 +48,7 @@ TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
   RenderSettings rs = photonSettings();
   rs.photons = 0;
   rs.causticPhotons = 0;
-  const PassPlan plan = planPhotonPasses(testing::cornellRoom(true), rs);
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), rs);
   EXPECT_FALSE(plan.globalPhotons.run);
   EXPECT_EQ(plan.globalPhotons.why, "--photons 0");
   EXPECT_FALSE(plan.causticPhotons.run);
@@ -57,7 +57,7 @@ TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
 
 TEST(PassPlan, RecordsEveryPassInStats) {
   RenderStats stats;
-  recordPlan(planPhotonPasses(testing::cornellRoom(false), photonSettings()), stats, true);
+  recordPlan(planPhotonPasses(test::cornellRoom(false), photonSettings()), stats, true);
   ASSERT_EQ(stats.passes().size(), 4u);  // global, caustic, irradiance precompute, final gather
   EXPECT_EQ(stats.passes()[1].name, "photon_caustic");
   EXPECT_FALSE(stats.passes()[1].ran);

@@ -22,7 +22,7 @@ namespace gspm {
 namespace {
 
 struct Prepared {
-  std::unique_ptr<testing::TracedScene> t;
+  std::unique_ptr<test::TracedScene> t;
   std::unique_ptr<PhotonIntegrator> integrator;
 };
 
@@ -52,7 +52,7 @@ Prepared cornell(int stacks = 0, int slices = 0) {
       }
     scene.finalize();
   }
-  p.t = testing::setUp(std::move(scene));
+  p.t = test::setUp(std::move(scene));
   RenderSettings rs = p.t->scene.settings;
   rs.photons = 40000;
   p.integrator =

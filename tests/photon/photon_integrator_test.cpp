@@ -14,11 +14,12 @@
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
 #include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {
 
-using testing::setUp;
+using test::setUp;
 
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
@@ -32,7 +33,7 @@ RenderSettings gatherNone(int64_t photons) {
 // Closed box, walls emitting Le with albedo a: radiance Le / (1 - a) everywhere.
 TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
   const float Le = 1.0f, a = 0.5f;
-  auto t = setUp(testing::furnaceBox(Le, a));
+  auto t = setUp(test::makeFurnaceBox(a, Le));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(300000), true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -53,7 +54,7 @@ TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
 }
 
 TEST(PhotonIntegrator, StatsAndPlanWithoutSpecular) {
-  auto t = setUp(testing::cornellRoom(false));
+  auto t = setUp(test::cornellRoom(false));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(20000), true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -72,7 +73,7 @@ TEST(PhotonIntegrator, StatsAndPlanWithoutSpecular) {
 }
 
 TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
-  auto t = setUp(testing::cornellRoom(true));
+  auto t = setUp(test::cornellRoom(true));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(20000), true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -87,11 +88,11 @@ TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
 // A single upward-facing light with nothing above: every photon escapes.
 TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
   Scene s;
-  const uint32_t floor = testing::addMaterial(s, "diffuse", Color(0.5f));
-  const uint32_t light = testing::addMaterial(s, "emissive", Color(0.0f), Color(5.0f));
-  testing::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
-  testing::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
-                   {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
+  const uint32_t floor = test::addMaterial(s, "diffuse", Color(0.5f));
+  const uint32_t light = test::addMaterial(s, "emissive", Color(0.0f), Color(5.0f));
+  test::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
+  test::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
+                {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
   s.finalize();
   auto t = setUp(std::move(s));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(5000), true);
@@ -107,7 +108,7 @@ TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
 }
 
 TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
-  auto t = setUp(testing::closedBoxWithLight(Color(0.5f), Color(10.0f)));
+  auto t = setUp(test::closedBoxWithLight(Color(0.5f), Color(10.0f)));
   RenderSettings rs = gatherNone(10);
   rs.k = 1000;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
@@ -125,7 +126,7 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
 }
 
 TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
-  auto t = setUp(testing::cornellRoom(true));
+  auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(10000);
   rs.indirect = IndirectMode::None;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
@@ -140,7 +141,7 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 // diffuse surface; with max_depth 2^31-1 it bounced 2^31 times. Roulette past
 // 16 bounces ends it.
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
-  auto t = setUp(testing::closedBox("mirror", Color(1.0f)));
+  auto t = setUp(test::closedBox("mirror", Color(1.0f)));
   RenderSettings rs = gatherNone(0);
   rs.indirect = IndirectMode::None;
   rs.maxDepth = std::numeric_limits<int32_t>::max();
@@ -158,7 +159,7 @@ TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
 }
 
 // Reference: a plain path tracer with next-event estimation.
-Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
+Color pathTrace(const test::TracedScene& t, Ray ray, Rng& rng) {
   Color L(0.0f), T(1.0f);
   bool countEmission = true;
   for (int depth = 0; depth < 64; ++depth) {
@@ -184,7 +185,7 @@ Color pathTrace(const testing::TracedScene& t, Ray ray, Rng& rng) {
 // The --gather none image against a path-traced reference: the error falls as
 // photons grow from 1e4 to 1e6.
 TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
-  auto t = setUp(testing::cornellRoom(false));
+  auto t = setUp(test::cornellRoom(false));
   constexpr int W = 24, H = 24;
   std::vector<Ray> rays;
   for (int y = 0; y < H; ++y)
@@ -244,7 +245,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 // RadianceLookup (precomputed irradiance, per-triangle atlas) against the
 // direct k-NN estimate of the same map.
 TEST(RadianceLookup, CloseToDirectEstimate) {
-  auto t = setUp(testing::cornellRoom(true));
+  auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
   rs.gather = GatherMethod::Projection;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);

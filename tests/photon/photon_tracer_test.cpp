@@ -13,14 +13,14 @@
 namespace gspm {
 namespace {
 
-using testing::setUp;
+using test::setUp;
 
 // Closed box: every photon's first hit is stored with the power it left the
 // light with, so the first-bounce photons carry exactly the lights' power;
 // the second bounce carries albedo times that, up to Russian roulette noise.
 TEST(PhotonTracer, ClosedBoxConservesPowerPerBounce) {
   const Color albedo(0.7f, 0.5f, 0.3f);
-  auto t = setUp(testing::closedBoxWithLight(albedo, Color(10.0f, 8.0f, 6.0f)));
+  auto t = setUp(test::closedBoxWithLight(albedo, Color(10.0f, 8.0f, 6.0f)));
   PhotonSettings settings;
   const uint64_t n = 200000;
   const PhotonTraceResult r =
@@ -52,7 +52,7 @@ TEST(PhotonTracer, ClosedBoxConservesPowerPerBounce) {
 // never ended a photon: each stored one photon a bounce until memory ran out.
 // Past 16 bounces survival is capped at 0.95, and the power stays unbiased.
 TEST(PhotonTracer, AlbedoOneBoxEndsEveryPathWithoutBias) {
-  auto t = setUp(testing::closedBoxWithLight(Color(1.0f), Color(1.0f)));
+  auto t = setUp(test::closedBoxWithLight(Color(1.0f), Color(1.0f)));
   PhotonSettings settings;
   settings.maxDepth = std::numeric_limits<int32_t>::max();
   const uint64_t n = 20000;
@@ -73,7 +73,7 @@ TEST(PhotonTracer, AlbedoOneBoxEndsEveryPathWithoutBias) {
 }
 
 TEST(PhotonTracer, SameMapForAnyThreadCount) {
-  auto t = setUp(testing::cornellRoom(true));
+  auto t = setUp(test::cornellRoom(true));
   PhotonSettings settings;
   settings.batchSize = 1000;
   auto run = [&](int threads) {
@@ -96,7 +96,7 @@ TEST(PhotonTracer, SameMapForAnyThreadCount) {
 }
 
 TEST(PhotonTracer, CausticPassKeepsOnlySpecularToDiffusePaths) {
-  auto t = setUp(testing::cornellRoom(true));
+  auto t = setUp(test::cornellRoom(true));
   PhotonSettings settings;
   const PhotonTraceResult caustic =
       tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Caustic, 50000, settings);
@@ -116,7 +116,7 @@ TEST(PhotonTracer, CausticPassKeepsOnlySpecularToDiffusePaths) {
 }
 
 TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
-  auto t = setUp(testing::cornellRoom(false));
+  auto t = setUp(test::cornellRoom(false));
   PhotonSettings settings;
   const PhotonTraceResult r =
       tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 20000, settings);
@@ -127,7 +127,7 @@ TEST(PhotonTracer, NoSpecularMeansNoCausticPaths) {
 }
 
 TEST(PhotonTracer, NoLightsNoPhotons) {
-  auto t = setUp(testing::closedBox("diffuse", Color(0.5f)));
+  auto t = setUp(test::closedBox("diffuse", Color(0.5f)));
   const PhotonTraceResult r =
       tracePhotons(t->scene, *t->embree, *t->lights, PhotonPass::Global, 1000, PhotonSettings{});
   EXPECT_TRUE(r.photons.empty());

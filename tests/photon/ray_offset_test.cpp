@@ -18,11 +18,11 @@
 namespace gspm {
 namespace {
 
-using testing::setUp;
+using test::setUp;
 
 // The closed Cornell-like room of the photon tests, seen from inside.
 Scene room() {
-  Scene s = testing::cornellRoom(false);
+  Scene s = test::cornellRoom(false);
   CameraDesc cam;
   cam.position = glm::dvec3(0.5, 0.5, 0.02);
   cam.lookAt = glm::dvec3(0.5, 0.45, 1.0);

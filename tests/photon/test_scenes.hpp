@@ -9,7 +9,7 @@
 #include "engine/light_sampler.hpp"
 #include "engine/scene.hpp"
 
-namespace gspm::testing {
+namespace gspm::test {
 
 inline uint32_t addMaterial(Scene& s, std::string_view kind, Color albedo,
                             Color radiance = Color(0.0f), float ior = 1.5f) {
@@ -87,17 +87,6 @@ inline Scene closedBoxWithLight(Color albedo, Color lightRadiance, float lightSi
   return s;
 }
 
-// Furnace: a closed unit box whose walls all emit Le and reflect with albedo a;
-// radiance everywhere inside is Le / (1 - a).
-inline Scene furnaceBox(float Le, float a) {
-  Scene s;
-  const uint32_t m0 = addMaterial(s, "emissive", Color(a), Color(Le));
-  const uint32_t m[6] = {m0, m0, m0, m0, m0, m0};
-  addBoxInward(s, Vec3(0.0f), Vec3(1.0f), m);
-  s.finalize();
-  return s;
-}
-
 // A Cornell-like room (red and green side walls, a ceiling light), optionally
 // with a glass cube and a mirror cube standing on the floor.
 inline Scene cornellRoom(bool specularObjects) {
@@ -140,4 +129,4 @@ inline std::unique_ptr<TracedScene> setUp(Scene scene) {
   return t;
 }
 
-}  // namespace gspm::testing
+}  // namespace gspm::test
