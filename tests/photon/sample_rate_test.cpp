@@ -16,7 +16,7 @@
 namespace gspm {
 namespace {
 
-using testing::setUp;
+using test::setUp;
 
 constexpr double kPiD = 3.14159265358979323846;
 
@@ -56,7 +56,7 @@ MeanAndError meanOf(const std::vector<double>& v) {
 // means over 300 pixels (independent random numbers) agree within 4 standard
 // errors of their difference.
 TEST(SampleRate, GatheringAtGOfTheSamplesKeepsTheMean) {
-  auto t = setUp(testing::cornellRoom(false));
+  auto t = setUp(test::cornellRoom(false));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherProjection(20000), true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -102,7 +102,7 @@ double squareLightIrradiance(double L, double a, double h) {
 }
 
 TEST(SampleRate, MisDirectLightHasLightSamplingsMean) {
-  auto t = setUp(testing::cornellRoom(false));
+  auto t = setUp(test::cornellRoom(false));
   enableFlushToZero();
   const int n = 40000;
   // The floor's centre sees the whole light: the analytic value too. The
@@ -132,7 +132,7 @@ TEST(SampleRate, MisDirectLightHasLightSamplingsMean) {
 }
 
 Image renderRoom(SamplerKind sampler, int threads, int gathers) {
-  Scene scene = testing::cornellRoom(false);
+  Scene scene = test::cornellRoom(false);
   CameraDesc cam;
   cam.position = glm::dvec3(0.5, 0.5, 0.02);
   cam.lookAt = glm::dvec3(0.5, 0.5, 1.0);
