@@ -280,17 +280,7 @@ double photonFurnaceMean(const Scene& s) {
   RenderStats stats;
   integrator.prepare(stats);
   enableFlushToZero();
-  Rng dirs(1, RngDomain::Test, 0);
-  double sum = 0.0;
-  const int n = 2000;
-  for (int i = 0; i < n; ++i) {
-    const float z = 2.0f * dirs.uniform() - 1.0f, phi = 2.0f * kPi * dirs.uniform();
-    const float r = std::sqrt(1.0f - z * z);
-    Rng rng(2, RngDomain::Pixel, uint64_t(i));
-    sum += double(
-        integrator.radiance(Ray{Vec3(0.5f), Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
-  }
-  return sum / n;
+  return test::meanRadianceAround(integrator, Vec3(0.5f), 2000);
 }
 
 TEST(TexturedAlbedo, PhotonFurnaceWithAConstantTextureIsTheConstantAlbedos) {

@@ -38,17 +38,7 @@ TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
   RenderStats stats;
   integrator.prepare(stats);
   enableFlushToZero();
-  Rng dirs(1, RngDomain::Test, 0);
-  double sum = 0.0;
-  const int n = 4000;
-  for (int i = 0; i < n; ++i) {
-    const float z = 2.0f * dirs.uniform() - 1.0f, phi = 2.0f * kPi * dirs.uniform();
-    const float r = std::sqrt(1.0f - z * z);
-    Rng rng(2, RngDomain::Pixel, uint64_t(i));
-    sum += double(
-        integrator.radiance(Ray{Vec3(0.5f), Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
-  }
-  const double mean = sum / n;
+  const double mean = test::meanRadianceAround(integrator, Vec3(0.5f), 4000);
   std::printf("furnace: mean radiance %.4f, expected %.4f\n", mean, double(Le / (1.0f - a)));
   EXPECT_NEAR(mean, double(Le / (1.0f - a)), 0.03);
 }

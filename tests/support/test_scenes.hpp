@@ -1,6 +1,9 @@
 // Scenes built in code for tests: a closed furnace box, random triangle soups.
 #pragma once
 
+#include <cmath>
+
+#include "engine/integrator.hpp"
 #include "engine/rng.hpp"
 #include "engine/scene.hpp"
 
@@ -24,6 +27,22 @@ inline void addInwardBox(Scene& s, Vec3 lo, Vec3 hi, uint32_t material) {
   addQuad(s, p[1], p[5], p[6], p[2], material);  // x = hi, normal -x
   addQuad(s, p[4], p[5], p[1], p[0], material);  // y = lo, normal +y
   addQuad(s, p[3], p[2], p[6], p[7], material);  // y = hi, normal -y
+}
+
+// The green radiance seen from `p`, averaged over n uniformly random
+// directions (fixed streams: the same directions and paths every call), as
+// a furnace test reads an integrator.
+inline double meanRadianceAround(const Integrator& integrator, Vec3 p, int n) {
+  Rng dirs(1, RngDomain::Test, 0);
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const float z = 2.0f * dirs.uniform() - 1.0f, phi = 2.0f * kPi * dirs.uniform();
+    const float r = std::sqrt(1.0f - z * z);
+    Rng rng(2, RngDomain::Pixel, uint64_t(i));
+    sum +=
+        double(integrator.radiance(Ray{p, Vec3(r * std::cos(phi), r * std::sin(phi), z)}, rng).g);
+  }
+  return sum / n;
 }
 
 // The furnace: a closed box whose every wall emits Le and reflects albedo a.
