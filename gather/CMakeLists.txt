@@ -4,6 +4,7 @@
 # at the hits, and the A/B comparison behind `gspm compare`.
 add_library(gspm_gather
   bin_grid.cpp
+  convex_solids.cpp
   cpu_isa.cpp
   gather.cpp
   gather_comparison.cpp

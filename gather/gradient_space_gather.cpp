@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iterator>
 
+#include "gather/convex_solids.hpp"
 #include "gather/projected_polygon.hpp"
 #include "gather/sample_coverage.hpp"
 #include "gather/sample_window_clip.hpp"
@@ -77,9 +78,16 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     hierarchy_ = PolygonHierarchy(boxes);
   }
   cull_ = walkMode != Walk::Unculled && !hierarchy_.nodes().empty();
+  ConvexSolids solids;
+  if (cull_) {
+    solids = findConvexSolids(soup);
+    solidLo_ = std::move(solids.lo);
+    solidHi_ = std::move(solids.hi);
+  }
   polygons_.reserve(soup.size());
   for (size_t k = 0; k < soup.size(); ++k) {
-    const SoupPolygon& sp = soup[hierarchy_.nodes().empty() ? k : hierarchy_.order()[k]];
+    const size_t from = hierarchy_.nodes().empty() ? k : hierarchy_.order()[k];
+    const SoupPolygon& sp = soup[from];
     Polygon poly{};
     for (int j = 0; j < 4; ++j) {
       vx_.push_back(Real(sp.vertex[j].x));
@@ -91,6 +99,7 @@ GradientSpaceGather<Real>::GradientSpaceGather(const Scene& scene,
     poly.id[0] = sp.id[0];
     poly.id[1] = sp.id[1];
     poly.count = sp.count;
+    poly.solid = solids.solidOf.empty() ? ConvexSolids::kNone : solids.solidOf[from];
     polygons_.push_back(poly);
   }
   for (std::vector<Real>* c : {&vx_, &vy_, &vz_}) c->resize(c->size() + kBlock, Real(0));
@@ -110,7 +119,7 @@ GradientSpaceGather<Real>::~GradientSpaceGather() = default;
 template <typename Real>
 size_t GradientSpaceGather<Real>::bytes() const {
   return polygons_.size() * sizeof(Polygon) + 3 * vx_.size() * sizeof(Real) + hierarchy_.bytes() +
-         hierarchy_.order().size() * sizeof(uint32_t);
+         hierarchy_.order().size() * sizeof(uint32_t) + 2 * solidLo_.size() * sizeof(Vec3);
 }
 
 template <typename Real>
@@ -324,6 +333,23 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
     v[k] = clampTo(poly3[k].y * invZ, wide);
   }
   const std::array<Real, 4> box = extent(u, v, nv);
+  // Hidden everywhere it could write (behind what is already drawn at every
+  // sample in its rectangle, at its nearest vertex's depth): not rasterised.
+  // On the occlusion box at 145 samples 180 of the 207 polygons that took
+  // this path wrote nothing.
+  if (view.coverage && zNear > Real(0)) {
+    const std::array<Real, 4> reach = widened(box);
+    if (view.list) {
+      int32_t seen[kListMax];
+      if (coverage_->select(view.coverage, view.list, view.listCount, reach.data(), wCap, seen) ==
+          0)
+        return true;
+    } else if (!coverage_->mayBeSeen(view.coverage,
+                                     coverage_->cells(reach[0], reach[1], reach[2], reach[3]),
+                                     reach[0], reach[1], reach[2], reach[3], wCap)) {
+      return true;
+    }
+  }
   uint64_t& written = view.work.samplesWritten;
   const uint64_t before = written;
   const Affine<Real> depthPlane{aU, aV, aC}, side{diag.x, diag.y, diag.z};
@@ -417,6 +443,25 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
 }
 
 template <typename Real>
+unsigned GradientSpaceGather<Real>::hiddenBackFaces(size_t first, uint32_t count,
+                                                    const View& view) const {
+  unsigned hidden = 0u;
+  const V3 o = view.o;
+  for (uint32_t k = 0; k < count; ++k) {
+    const Polygon& poly = polygons_[first + k];
+    if (poly.solid < 0) continue;
+    // Outside the solid's box, exactly (the box is the floats' min / max),
+    // so outside the solid: from inside every polygon of it faces away.
+    const V3 lo(solidLo_[size_t(poly.solid)]), hi(solidHi_[size_t(poly.solid)]);
+    if (!(o.x < lo.x || o.x > hi.x || o.y < lo.y || o.y > hi.y || o.z < lo.z || o.z > hi.z))
+      continue;
+    const size_t at = 4 * (first + k) + poly.planeVertex;
+    if (glm::dot(poly.normal, V3(vx_[at], vy_[at], vz_[at]) - o) > Real(0)) hidden |= 1u << k;
+  }
+  return hidden;
+}
+
+template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
@@ -444,13 +489,18 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
     const int32_t* list = e.count >= 0 ? arena + e.list : nullptr;
     if (e.info & WideNode::kLeaf) {
       const uint32_t count = e.info & ~WideNode::kLeaf;
+      // Back faces of closed solids first (on the occlusion box of 3,371
+      // boxes half the polygons projected were), then, with a list, the
+      // small polygons that take none of its samples (most of them), all
+      // at once before project().
+      unsigned take = (1u << count) - 1u;
+      if (!solidLo_.empty()) take &= ~hiddenBackFaces(e.index, count, view);
+      if (take == 0u) continue;
       Real x[4 * PolygonHierarchy::kLeafPolygons + kBlock], y[std::size(x)], z[std::size(x)];
       toFrame(e.index, count, view, x, y, z);
       view.list = list;
       view.listCount = e.count;
-      // With a list most of a leaf's small polygons take none of its
-      // samples: those are dropped before project() for all at once.
-      const unsigned take = list ? mayTakeListed(count, x, y, z, view) : (1u << count) - 1u;
+      if (list) take &= mayTakeListed(count, x, y, z, view);
       for (unsigned bits = take; bits != 0u; bits &= bits - 1u) {
         const uint32_t k = uint32_t(__builtin_ctz(bits));
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);

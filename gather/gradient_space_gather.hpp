@@ -69,6 +69,8 @@ class GradientSpaceGather final : public Gather {
   int lineCount(int family) const { return lines_.lineCount(family); }
   // The hierarchy walked (empty where the scene is too small to gain from one).
   const PolygonHierarchy& hierarchy() const { return hierarchy_; }
+  // Closed convex solids found among the polygons (their back faces are culled).
+  size_t solidCount() const { return solidLo_.size(); }
   // Bytes of the polygons and the hierarchy (not of the per-thread scratch).
   size_t bytes() const;
   // The kernels gather() runs: activeIsa() unless set (tests compare them).
@@ -85,6 +87,7 @@ class GradientSpaceGather final : public Gather {
     uint32_t planeVertex;  // triangle A's first vertex: the plane offset is normal . (it - o)
     uint32_t id[2];        // scene triangles A and B (B = A for a triangle)
     uint32_t count;        // 3 or 4
+    int32_t solid;         // the closed convex solid it bounds (convex_solids.hpp), or -1
   };
   struct View;  // one gather point's frame and buffers
   struct Plane {
@@ -112,12 +115,17 @@ class GradientSpaceGather final : public Gather {
   // may take a sample of the leaf's list (bit k: polygon k), all at once.
   unsigned mayTakeListed(uint32_t count, const Real* x, const Real* y, const Real* z,
                          const View& view) const;
+  // Of polygons [first, first + count), those facing away from o on a
+  // closed convex solid that o lies outside of (bit k: polygon first + k):
+  // never seen.
+  unsigned hiddenBackFaces(size_t first, uint32_t count, const View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;
   std::vector<Polygon> polygons_;   // in the hierarchy's leaf order
   std::vector<Real> vx_, vy_, vz_;  // their vertices, 4 a polygon (padded to whole blocks)
   PolygonHierarchy hierarchy_;
+  std::vector<Vec3> solidLo_, solidHi_;  // the closed convex solids' boxes
   // Of the z-buffer, in the gather's sample order (with a hierarchy only).
   std::unique_ptr<SampleCoverage<Real>> coverage_;
   LineTables<Real> lines_;  // line-ordered sets

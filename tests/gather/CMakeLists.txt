@@ -9,10 +9,11 @@ gspm_test(sample_sets_paper_test sample_sets_paper_test.cpp LIBS gspm_gather)
 gspm_test(unordered_sets_test unordered_sets_test.cpp LIBS gspm_gather)
 gspm_test(coincident_faces_test coincident_faces_test.cpp LIBS gspm_gather)
 gspm_test(culling_test culling_test.cpp LIBS gspm_gather gspm_verify)
+gspm_test(convex_solids_test convex_solids_test.cpp LIBS gspm_gather)
 gspm_test(isa_test isa_test.cpp LIBS gspm_gather gspm_verify)
 # The baseline kernels (gather/cpu_isa.hpp) forced, as on a CPU without
 # AVX2: the gather tests again, each as x86-64/<name>.
-foreach(t gather_test culling_test irradiance_test isa_test unordered_sets_test coincident_faces_test)
+foreach(t gather_test culling_test convex_solids_test irradiance_test isa_test unordered_sets_test coincident_faces_test)
   gtest_discover_tests(${t} TEST_PREFIX "x86-64/" DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600 ENVIRONMENT "GSPM_ISA=x86-64")
 endforeach()

@@ -1,0 +1,132 @@
+// Closed convex solids (gather/convex_solids.hpp): which polygon sets count
+// as one, and the walk's skip of their back faces, which must change no hit
+// from outside a solid and must not apply from inside one.
+#include "gather/convex_solids.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gather/gather_comparison.hpp"
+#include "gather/gradient_space_gather.hpp"
+#include "gather/polygon_soup.hpp"
+#include "gather/sample_set_factory.hpp"
+#include "tests/support/test_scenes.hpp"
+
+namespace gspm {
+namespace {
+
+// The box [lo, hi] with outward normals; `faces` of its six (in the order
+// -z, +z, -x, +x, -y, +y), so a box left open can be made.
+void addOutwardBox(Scene& s, Vec3 lo, Vec3 hi, int faces = 6) {
+  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const int quad[6][4] = {{3, 2, 1, 0}, {4, 5, 6, 7}, {7, 3, 0, 4},
+                          {1, 2, 6, 5}, {0, 1, 5, 4}, {6, 2, 3, 7}};
+  for (int f = 0; f < faces; ++f)
+    test::addQuad(s, p[quad[f][0]], p[quad[f][1]], p[quad[f][2]], p[quad[f][3]], 0);
+}
+
+ConvexSolids solidsOf(Scene& s) {
+  s.finalize();
+  return findConvexSolids(buildPolygonSoup(s));
+}
+
+TEST(ConvexSolids, FindsClosedOutwardConvexSets) {
+  {
+    Scene s = test::sceneWithOneMaterial("box");
+    addOutwardBox(s, Vec3(0.0f), Vec3(1.0f, 2.0f, 3.0f));
+    const ConvexSolids c = solidsOf(s);
+    ASSERT_EQ(c.lo.size(), 1u);
+    EXPECT_EQ(c.lo[0], Vec3(0.0f));
+    EXPECT_EQ(c.hi[0], Vec3(1.0f, 2.0f, 3.0f));
+    for (const int32_t id : c.solidOf) EXPECT_EQ(id, 0);
+  }
+  {
+    Scene s = test::sceneWithOneMaterial("two boxes and a floor");
+    addOutwardBox(s, Vec3(0.0f), Vec3(1.0f));
+    addOutwardBox(s, Vec3(2.0f, 0.0f, 0.0f), Vec3(3.0f, 1.0f, 1.0f));
+    test::addQuad(s, Vec3(-5, 0, -5), Vec3(-5, 0, 5), Vec3(5, 0, 5), Vec3(5, 0, -5), 0);
+    const ConvexSolids c = solidsOf(s);
+    EXPECT_EQ(c.lo.size(), 2u);
+    EXPECT_EQ(c.solidOf.back(), ConvexSolids::kNone);  // the floor
+  }
+  {
+    Scene s = test::sceneWithOneMaterial("inward");
+    test::addInwardBox(s, Vec3(0.0f), Vec3(1.0f), 0);
+    EXPECT_TRUE(solidsOf(s).lo.empty()) << "normals inward: a room, not a solid";
+  }
+  {
+    Scene s = test::sceneWithOneMaterial("open");
+    addOutwardBox(s, Vec3(0.0f), Vec3(1.0f), 5);
+    EXPECT_TRUE(solidsOf(s).lo.empty()) << "an open box shows its inside";
+  }
+  {
+    // A closed, outward, concave solid: a prism of height 1 over an L of
+    // three unit squares (its outline through every square's corner, so
+    // that every edge is shared by two faces).
+    Scene s = test::sceneWithOneMaterial("L");
+    const Vec3 o[8] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, 1},
+                       {1, 0, 1}, {1, 0, 2}, {0, 0, 2}, {0, 0, 1}};
+    const Vec3 up(0, 1, 0), x(1, 0, 0), z(0, 0, 1);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 a = o[k], b = o[(k + 1) % 8];
+      test::addQuad(s, a, a + up, b + up, b, 0);  // the sides, outward
+    }
+    for (const Vec3 c : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1)}) {
+      test::addQuad(s, c, c + x, c + x + z, c + z, 0);                      // bottom, -y
+      test::addQuad(s, c + up, c + z + up, c + x + z + up, c + x + up, 0);  // top, +y
+    }
+    EXPECT_TRUE(solidsOf(s).lo.empty()) << "concave";
+  }
+}
+
+TEST(ConvexSolids, BackFacesSkippedOnlyWhereTheyCannotBeSeen) {
+  Scene s = test::sceneWithOneMaterial("boxes on a floor");
+  test::addQuad(s, Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const Vec3 lo(-6.0f + 3.0f * float(i), float((i + j) % 2), -6.0f + 3.0f * float(j));
+      addOutwardBox(s, lo, lo + Vec3(1.5f, 1.0f + 0.5f * float(j), 1.5f));
+    }
+  s.finalize();
+  const auto set = sampleSetFromSpec("geodesic:365");
+  using Walk = GradientSpaceGather<float>::Walk;
+  const GradientSpaceGather<float> culled(s, set, Walk::Culled), unculled(s, set, Walk::Unculled);
+  EXPECT_EQ(culled.solidCount(), 16u);
+  // Outside every box (random points on the floor and on the boxes), and
+  // inside boxes: on the floor under the boxes that stand on it, and
+  // floating in the middle of each box.
+  std::vector<GatherPoint> points = randomSurfacePoints(s, 200, 5);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const Vec3 c(-5.25f + 3.0f * float(i), float((i + j) % 2), -5.25f + 3.0f * float(j));
+      points.push_back({c, Vec3(0, 1, 0), 0.3f * float(i + 4 * j)});
+      points.push_back({c + Vec3(0.1f, 0.4f, 0.2f), glm::normalize(Vec3(0.3f, 1.0f, -0.2f)),
+                        0.7f * float(i + 4 * j)});
+    }
+  GatherContext a, b;
+  size_t differing = 0, seenInside = 0;
+  double projectedOutside = 0.0, unculledOutside = 0.0;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const GatherPoint& p = points[k];
+    const GatherFrame f = GatherFrame::at(p.x, p.n, gatherOffset(s, p), p.phi);
+    culled.gather(f, a);
+    unculled.gather(f, b);
+    for (size_t i = 0; i < set->size(); ++i)
+      differing += a.hits.triangle[i] != b.hits.triangle[i] || a.hits.height[i] != b.hits.height[i];
+    if (k >= 200) {
+      // From inside, every polygon of the box faces away, and it is all
+      // that is seen.
+      for (size_t i = 0; i < set->size(); ++i) seenInside += a.hits.triangle[i] != kNoTriangle;
+    } else {
+      projectedOutside += double(a.work.polygonsProjected);
+      unculledOutside += double(b.work.polygonsProjected);
+    }
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_EQ(seenInside, 32 * set->size());
+  EXPECT_LT(projectedOutside, unculledOutside);
+}
+
+}  // namespace
+}  // namespace gspm
