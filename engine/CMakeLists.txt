@@ -27,6 +27,7 @@ add_library(gspm_engine
   renderer.cpp
   sampler.cpp
   scene.cpp
+  scene_builder.cpp
   scene_loader.cpp
   setting_ranges.cpp
   stats.cpp

@@ -9,6 +9,7 @@
 #include "engine/embree_scene.hpp"
 #include "engine/error.hpp"
 #include "engine/rng.hpp"
+#include "engine/scene_builder.hpp"
 #include "engine/scene_loader.hpp"
 #include "engine/surface.hpp"
 
@@ -24,73 +25,21 @@ std::string defaultScenesDir() {
 
 namespace {
 
-// Builds a scene in code: materials by radiance, quads and triangles turned
-// so that their front face looks toward a given point.
-class SceneBuilder {
+// A case's scene: the grey diffuse material kGrey first, then emitters by
+// radiance (engine/scene_builder.hpp turns the faces).
+class CaseBuilder : public SceneBuilder {
  public:
-  explicit SceneBuilder(std::string name) {
-    scene_.sourcePath = std::move(name);
-    Material grey;
-    grey.name = "grey";
-    grey.albedo = Color(0.5f);
-    scene_.materials.push_back(grey);
+  explicit CaseBuilder(std::string name) : SceneBuilder(std::move(name)) {
+    material("grey", "diffuse", Color(0.5f));
   }
 
   static constexpr uint32_t kGrey = 0;
 
   // An emitter of grey radiance L (albedo 0.5, so photons bounce off it too).
   uint32_t emitter(float radiance) {
-    Material m;
-    m.name = "emitter-" + std::to_string(scene_.materials.size());
-    m.kind = &materialKind("emissive");
-    m.radiance = Color(radiance);
-    m.albedo = Color(0.5f);
-    scene_.materials.push_back(m);
-    return uint32_t(scene_.materials.size() - 1);
+    return material("emitter-" + std::to_string(scene().materials.size()), "emissive", Color(0.5f),
+                    Color(radiance));
   }
-
-  // Triangle a, b, c wound so that its normal points toward `toward`
-  // (kept as given when the triangle is degenerate).
-  void triangle(Vec3 a, Vec3 b, Vec3 c, uint32_t material, const Vec3& toward) {
-    const glm::dvec3 cr = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-    if (glm::dot(cr, glm::dvec3(toward) - glm::dvec3(a)) < 0.0) std::swap(b, c);
-    scene_.addTriangle(a, b, c, material, shape());
-  }
-  void quad(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, uint32_t material,
-            const Vec3& toward) {
-    const uint32_t s = shape();
-    for (const auto& [a, b, c] :
-         {std::array<Vec3, 3>{p0, p1, p2}, std::array<Vec3, 3>{p0, p2, p3}}) {
-      Vec3 bb = b, cc = c;
-      const glm::dvec3 cr =
-          glm::cross(glm::dvec3(bb) - glm::dvec3(a), glm::dvec3(cc) - glm::dvec3(a));
-      if (glm::dot(cr, glm::dvec3(toward) - glm::dvec3(a)) < 0.0) std::swap(bb, cc);
-      scene_.addTriangle(a, bb, cc, material, s);
-    }
-  }
-  // Triangle exactly as given (degenerate ones have no side to turn).
-  void raw(const Vec3& a, const Vec3& b, const Vec3& c, uint32_t material) {
-    scene_.addTriangle(a, b, c, material, shape());
-  }
-
-  Scene finish(const Vec3& eye, const Vec3& target) {
-    CameraDesc cam;
-    cam.position = eye;
-    cam.lookAt = target;
-    cam.up = std::abs(glm::normalize(target - eye).y) > 0.9f ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
-    cam.width = cam.height = 16;
-    cam.fovYDegrees = 60.0f;
-    scene_.camera = cam;
-    scene_.finalize();
-    return std::move(scene_);
-  }
-
- private:
-  uint32_t shape() {
-    scene_.shapeNames.push_back("shape" + std::to_string(scene_.shapeNames.size()));
-    return uint32_t(scene_.shapeNames.size() - 1);
-  }
-  Scene scene_;
 };
 
 float randomPhi(Rng& rng) {
@@ -109,10 +58,12 @@ StabilityCase gatherCase(std::string name, std::string stresses, Scene scene) {
 
 void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt) {
   auto build = [] {
-    SceneBuilder b("wall-foot");
+    CaseBuilder b("wall-foot");
     const Vec3 room(1, 0.5f, 0);
-    b.quad({0, 0, -1}, {0, 0, 1}, {2, 0, 1}, {2, 0, -1}, SceneBuilder::kGrey, {0, 1, 0});  // floor
-    b.quad({0, 0, -1}, {0, 1, -1}, {0, 1, 1}, {0, 0, 1}, b.emitter(1.0f), room);  // wall x = 0
+    b.quadToward({0, 0, -1}, {0, 0, 1}, {2, 0, 1}, {2, 0, -1}, CaseBuilder::kGrey,
+                 {0, 1, 0});  // floor
+    b.quadToward({0, 0, -1}, {0, 1, -1}, {0, 1, 1}, {0, 0, 1}, b.emitter(1.0f),
+                 room);  // wall x = 0
     return b.finish({1.5f, 0.6f, 0}, {0, 0.2f, 0});
   };
   {
@@ -148,11 +99,14 @@ void wallCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
     out.push_back(std::move(c));
   }
   {
-    SceneBuilder b("corner");
+    CaseBuilder b("corner");
     const Vec3 inside(0.5f, 0.5f, 0.5f);
-    b.quad({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, b.emitter(1.0f), inside);  // floor y = 0
-    b.quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, b.emitter(2.0f), inside);  // wall x = 0
-    b.quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, b.emitter(3.0f), inside);  // wall z = 0
+    b.quadToward({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}, b.emitter(1.0f),
+                 inside);  // floor y = 0
+    b.quadToward({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, b.emitter(2.0f),
+                 inside);  // wall x = 0
+    b.quadToward({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, b.emitter(3.0f),
+                 inside);  // wall z = 0
     StabilityCase c =
         gatherCase("corner",
                    "points on each of three emitting walls at 1e-7..0.3 from the other two "
@@ -186,12 +140,13 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
                 {"grazing-1e-30", 1e-30}};
   int index = 0;
   for (const auto& a : angles) {
-    SceneBuilder b(a.name);
+    CaseBuilder b(a.name);
     const float lo = float(std::tan(a.angle)), lo2 = float(std::tan(2.0 * a.angle));
     // A wall 1 away whose bottom edge is `angle` above the horizon, and
     // opposite it a strip that lies entirely between angle and 2 angle.
-    b.quad({-1, lo, 1}, {1, lo, 1}, {1, 2, 1}, {-1, 2, 1}, b.emitter(1.0f), {0, 0, 0});
-    b.quad({-1, lo, -1}, {1, lo, -1}, {1, lo2, -1}, {-1, lo2, -1}, b.emitter(2.0f), {0, 0, 0});
+    b.quadToward({-1, lo, 1}, {1, lo, 1}, {1, 2, 1}, {-1, 2, 1}, b.emitter(1.0f), {0, 0, 0});
+    b.quadToward({-1, lo, -1}, {1, lo, -1}, {1, lo2, -1}, {-1, lo2, -1}, b.emitter(2.0f),
+                 {0, 0, 0});
     StabilityCase c =
         gatherCase(a.name,
                    std::string("a wall whose bottom edge and a strip that lies wholly between ") +
@@ -209,9 +164,9 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
   }
   {
     // Gradient coordinates up to 1e30: bottom edge 1e-24 above the horizon, 1e6 away.
-    SceneBuilder b("far-horizon");
-    b.quad({-1e6f, 1e-24f, 1e6f}, {1e6f, 1e-24f, 1e6f}, {1e6f, 1e5f, 1e6f}, {-1e6f, 1e5f, 1e6f},
-           b.emitter(1.0f), {0, 0, 0});
+    CaseBuilder b("far-horizon");
+    b.quadToward({-1e6f, 1e-24f, 1e6f}, {1e6f, 1e-24f, 1e6f}, {1e6f, 1e5f, 1e6f},
+                 {-1e6f, 1e5f, 1e6f}, b.emitter(1.0f), {0, 0, 0});
     StabilityCase c =
         gatherCase("far-horizon",
                    "a wall 1e6 away from 1e-24 to 1e5 above o's horizon: u, v of its bottom "
@@ -227,9 +182,9 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     out.push_back(std::move(c));
   }
   {
-    SceneBuilder b("far-1e30");
-    b.quad({-1e30f, 1e20f, 1e30f}, {1e30f, 1e20f, 1e30f}, {1e30f, 1e30f, 1e30f},
-           {-1e30f, 1e30f, 1e30f}, b.emitter(1.0f), {0, 0, 0});
+    CaseBuilder b("far-1e30");
+    b.quadToward({-1e30f, 1e20f, 1e30f}, {1e30f, 1e20f, 1e30f}, {1e30f, 1e30f, 1e30f},
+                 {-1e30f, 1e30f, 1e30f}, b.emitter(1.0f), {0, 0, 0});
     StabilityCase c = gatherCase(
         "far-1e30",
         "a wall 1e30 away and 1e30 tall (coordinates near float's range; the scene frame "
@@ -255,7 +210,7 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
   // that x = 0 is a vertex shared by 8 coplanar triangles and the zenith
   // sample passes through the ceiling's centre vertex.
   auto fans = [](const char* name) {
-    SceneBuilder b(name);
+    CaseBuilder b(name);
     const uint32_t light = b.emitter(1.0f);
     for (int k = 0; k < 8; ++k) {
       const float a0 = float(k) * kPi / 4.0f, a1 = float(k + 1) * kPi / 4.0f;
@@ -265,8 +220,8 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
         const float m = std::max(std::abs(c), std::abs(s));
         return Vec3(std::round(1e6f * c / m) / 1e6f, y, std::round(1e6f * s / m) / 1e6f);
       };
-      b.triangle({0, 0, 0}, corner(a0, 0), corner(a1, 0), SceneBuilder::kGrey, {0, 1, 0});
-      b.triangle({0, 1, 0}, corner(a0, 1), corner(a1, 1), light, {0, 0, 0});
+      b.triangleToward({0, 0, 0}, corner(a0, 0), corner(a1, 0), CaseBuilder::kGrey, {0, 1, 0});
+      b.triangleToward({0, 1, 0}, corner(a0, 1), corner(a1, 1), light, {0, 0, 0});
     }
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
@@ -323,11 +278,11 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
   {
     // A floor that folds up by 1e-3 rad at z = 0: the rising half crosses
     // o's horizon eps / 1e-3 away from the crease.
-    SceneBuilder b("crease-1e-3");
+    CaseBuilder b("crease-1e-3");
     const float rise = float(std::tan(1e-3));
-    b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}, SceneBuilder::kGrey, {0, 1, 0});
-    b.quad({-1, 0, 0}, {1, 0, 0}, {1, 10 * rise, 10}, {-1, 10 * rise, 10}, b.emitter(1.0f),
-           {0, 1, 0});
+    b.quadToward({-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}, CaseBuilder::kGrey, {0, 1, 0});
+    b.quadToward({-1, 0, 0}, {1, 0, 0}, {1, 10 * rise, 10}, {-1, 10 * rise, 10}, b.emitter(1.0f),
+                 {0, 1, 0});
     StabilityCase c =
         gatherCase("crease-1e-3",
                    "points on and beside a 1e-3 rad concave crease: the neighbour triangle "
@@ -343,17 +298,17 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
   }
   {
     // A slab 1e-6 thick in z, standing at x in [1, 2]; from z = 0 it is seen exactly edge-on.
-    SceneBuilder b("thin-slab");
+    CaseBuilder b("thin-slab");
     const float h = 5e-7f;
     const uint32_t face = b.emitter(1.0f), side = b.emitter(2.0f);
     const Vec3 c0(1.5f, 0.5f, 0.0f);
     auto outward = [&](const Vec3& n) { return c0 + 10.0f * n; };
-    b.quad({1, 0, -h}, {2, 0, -h}, {2, 1, -h}, {1, 1, -h}, face, outward({0, 0, -1}));
-    b.quad({1, 0, h}, {2, 0, h}, {2, 1, h}, {1, 1, h}, face, outward({0, 0, 1}));
-    b.quad({1, 0, -h}, {1, 1, -h}, {1, 1, h}, {1, 0, h}, side, outward({-1, 0, 0}));
-    b.quad({2, 0, -h}, {2, 1, -h}, {2, 1, h}, {2, 0, h}, side, outward({1, 0, 0}));
-    b.quad({1, 1, -h}, {2, 1, -h}, {2, 1, h}, {1, 1, h}, side, outward({0, 1, 0}));
-    b.quad({1, 0, -h}, {2, 0, -h}, {2, 0, h}, {1, 0, h}, side, outward({0, -1, 0}));
+    b.quadToward({1, 0, -h}, {2, 0, -h}, {2, 1, -h}, {1, 1, -h}, face, outward({0, 0, -1}));
+    b.quadToward({1, 0, h}, {2, 0, h}, {2, 1, h}, {1, 1, h}, face, outward({0, 0, 1}));
+    b.quadToward({1, 0, -h}, {1, 1, -h}, {1, 1, h}, {1, 0, h}, side, outward({-1, 0, 0}));
+    b.quadToward({2, 0, -h}, {2, 1, -h}, {2, 1, h}, {2, 0, h}, side, outward({1, 0, 0}));
+    b.quadToward({1, 1, -h}, {2, 1, -h}, {2, 1, h}, {1, 1, h}, side, outward({0, 1, 0}));
+    b.quadToward({1, 0, -h}, {2, 0, -h}, {2, 0, h}, {1, 0, h}, side, outward({0, -1, 0}));
     StabilityCase c =
         gatherCase("thin-slab",
                    "an emitting slab 1e-6 thick seen exactly edge-on and from 1e-7..1e-2 off its "
@@ -386,14 +341,14 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
   {
     // A ceiling square cut with a vertex 1e-6 off its diagonal: one sliver
     // of aspect ~1e6 (radiance 2) between watertight neighbours (radiance 1).
-    SceneBuilder b("sliver");
+    CaseBuilder b("sliver");
     const uint32_t one = b.emitter(1.0f), two = b.emitter(2.0f);
     const Vec3 A(-1, 1, -1), B(1, 1, -1), C(1, 1, 1), D(-1, 1, 1), M(1e-6f, 1, -1e-6f);
     const Vec3 below(0, 0, 0);
-    b.triangle(A, B, M, one, below);
-    b.triangle(B, C, M, one, below);
-    b.triangle(A, M, C, two, below);  // the sliver: length 2.8, width 1.4e-6
-    b.triangle(A, C, D, one, below);
+    b.triangleToward(A, B, M, one, below);
+    b.triangleToward(B, C, M, one, below);
+    b.triangleToward(A, M, C, two, below);  // the sliver: length 2.8, width 1.4e-6
+    b.triangleToward(A, C, D, one, below);
     StabilityCase c =
         gatherCase("sliver", "an emitting ceiling with a sliver of aspect 1e6 along its diagonal",
                    b.finish({0, -1, 0}, {0, 1, 0.01f}));
@@ -402,15 +357,15 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
     out.push_back(std::move(c));
   }
   {
-    SceneBuilder b("degenerate");
+    CaseBuilder b("degenerate");
     const uint32_t one = b.emitter(1.0f), bright = b.emitter(5.0f);
-    b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, one, {0, 0, 0});
+    b.quadToward({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, one, {0, 0, 0});
     const Vec3 p(0.1f, 0.5f, 0.2f), q(-0.3f, 0.5f, 0.4f);
-    b.raw(p, p, p, bright);                       // a point
-    b.raw(p, p, q, bright);                       // two equal vertices
-    b.raw(p, q, 0.5f * (p + q), bright);          // collinear
-    b.raw(p, q, 2.0f * q - p, bright);            // collinear, outside
-    b.raw(q, p + Vec3(0, 0, 1e-30f), p, bright);  // area below float's reach
+    b.triangle(p, p, p, bright);                       // a point
+    b.triangle(p, p, q, bright);                       // two equal vertices
+    b.triangle(p, q, 0.5f * (p + q), bright);          // collinear
+    b.triangle(p, q, 2.0f * q - p, bright);            // collinear, outside
+    b.triangle(q, p + Vec3(0, 0, 1e-30f), p, bright);  // area below float's reach
     StabilityCase c =
         gatherCase("degenerate",
                    "zero-area triangles (a point, equal vertices, collinear) under an emitting "
@@ -426,19 +381,19 @@ void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& 
 
 void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt) {
   auto stiff = [] {
-    SceneBuilder b("stiff-lights");
+    CaseBuilder b("stiff-lights");
     const Vec3 below(0, 0, 0);
-    b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, SceneBuilder::kGrey, {0, 1, 0});
-    b.quad({-1, 1, -1}, {0, 1, -1}, {0, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), below);
-    b.quad({0.2f, 1, 0}, {0.21f, 1, 0}, {0.21f, 1, 0.01f}, {0.2f, 1, 0.01f}, b.emitter(1e6f),
-           below);
+    b.quadToward({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, CaseBuilder::kGrey, {0, 1, 0});
+    b.quadToward({-1, 1, -1}, {0, 1, -1}, {0, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), below);
+    b.quadToward({0.2f, 1, 0}, {0.21f, 1, 0}, {0.21f, 1, 0.01f}, {0.2f, 1, 0.01f}, b.emitter(1e6f),
+                 below);
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   auto away = [] {
-    SceneBuilder b("light-facing-away");
-    b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, SceneBuilder::kGrey, {0, 1, 0});
-    b.quad({-0.5f, 1, -0.5f}, {0.5f, 1, -0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f}, b.emitter(1.0f),
-           {0, 5, 0});
+    CaseBuilder b("light-facing-away");
+    b.quadToward({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, CaseBuilder::kGrey, {0, 1, 0});
+    b.quadToward({-0.5f, 1, -0.5f}, {0.5f, 1, -0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f},
+                 b.emitter(1.0f), {0, 5, 0});
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   auto floorPoints = [&](StabilityCase& c, uint64_t stream) {
@@ -487,27 +442,27 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
                            "photon pass where every photon escapes: zero photons stored", away(),
                            5000, 64, 53));
   {
-    SceneBuilder b("room");
+    CaseBuilder b("room");
     const Vec3 in(0, 0.5f, 0);
-    b.quad({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, SceneBuilder::kGrey, in);
-    b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), in);
-    b.quad({-1, 0, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, 0, 1}, SceneBuilder::kGrey, in);
-    b.quad({1, 0, -1}, {1, 1, -1}, {1, 1, 1}, {1, 0, 1}, SceneBuilder::kGrey, in);
+    b.quadToward({-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, CaseBuilder::kGrey, in);
+    b.quadToward({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), in);
+    b.quadToward({-1, 0, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, 0, 1}, CaseBuilder::kGrey, in);
+    b.quadToward({1, 0, -1}, {1, 1, -1}, {1, 1, 1}, {1, 0, 1}, CaseBuilder::kGrey, in);
     Scene room = b.finish({0, 0.5f, -0.99f}, {0, 0.4f, 1});
     out.push_back(photonCase("photon-k-exceeds-stored",
                              "k = 64 with only 20 photons emitted into a closed room",
                              std::move(room), 20, 64, 54));
   }
   {
-    SceneBuilder b("one-light");
-    b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
+    CaseBuilder b("one-light");
+    b.quadToward({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
     out.push_back(photonCase("photon-empty-scene",
                              "a scene that is only a light: every photon escapes",
                              b.finish({0, -1, -1}, {0, 1, 0}), 5000, 64, 55));
   }
   {
-    SceneBuilder b("one-triangle");
-    b.triangle({-1, 1, -1}, {1, 1, -1}, {0, 1, 1}, b.emitter(1.0f), {0, 0, 0});
+    CaseBuilder b("one-triangle");
+    b.triangleToward({-1, 1, -1}, {1, 1, -1}, {0, 1, 1}, b.emitter(1.0f), {0, 0, 0});
     Scene one = b.finish({0, -1, -1}, {0, 1, 0});
     StabilityCase g = gatherCase("one-triangle",
                                  "a scene of one emitting triangle, gathered from below and from "
@@ -527,8 +482,8 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
                              5000, 64, 57));
   }
   {
-    SceneBuilder b("empty-but-a-light");
-    b.quad({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
+    CaseBuilder b("empty-but-a-light");
+    b.quadToward({-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}, b.emitter(1.0f), {0, 0, 0});
     StabilityCase g =
         gatherCase("empty-scene-light", "nothing but a light: points below it and on it",
                    b.finish({0, -1, -1}, {0, 1, 0}));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/scene_builder.hpp"
 #include "engine/scene_loader.hpp"
 #include "tests/support/test_scenes.hpp"
 
@@ -19,9 +20,9 @@ Scene twoMaterials() {
 }
 
 TEST(QuadPairs, AQuadSplitAlongItsDiagonalIsOnePair) {
-  Scene s = twoMaterials();
-  test::addQuad(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0);
-  s.finalize();
+  SceneBuilder b(twoMaterials());
+  b.quad(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0, 0);
+  const Scene s = b.finish();
   EXPECT_EQ(s.quadPartner, (std::vector<uint32_t>{1, 0}));
 }
 
@@ -44,10 +45,10 @@ TEST(QuadPairs, NotAcrossMaterialsShapesOrAFold) {
 }
 
 TEST(QuadPairs, DegenerateTrianglesArePairedWithNothing) {
-  Scene s = twoMaterials();
-  s.addTriangle(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), 0, 0);
-  test::addQuad(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0);
-  s.finalize();
+  SceneBuilder b(twoMaterials());
+  b.triangle(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), 0, 0);
+  b.quad(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), 0, 0);
+  const Scene s = b.finish();
   EXPECT_EQ(s.quadPartner, (std::vector<uint32_t>{0, 2, 1}));
   EXPECT_FALSE(isProjectableTriangle(s, 0));
 }

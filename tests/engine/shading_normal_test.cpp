@@ -181,9 +181,7 @@ TEST(ShadingNormalGuards, ABoxWithWildNormalsStaysDarkWithALightOutside) {
   Scene s;
   s.materials = {diffuse(0.8f), light(100.0f)};
   s.shapeNames = {"box", "light"};
-  Scene inward;
-  test::addInwardBox(inward, Vec3(0.0f), Vec3(1.0f), 0);
-  inward.finalize();
+  const Scene inward = test::makeFurnaceBox(0.8f, 0.0f);  // only its walls' triangles are read
   Rng rng(2, RngDomain::Test, 1);
   for (uint32_t t = 0; t < inward.triangleCount(); ++t) {
     glm::mat3 n;

@@ -12,9 +12,11 @@
 
 #include "engine/embree_scene.hpp"
 #include "engine/rng.hpp"
+#include "engine/scene_builder.hpp"
 #include "gather/gather.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/sample_set_factory.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {
@@ -26,38 +28,15 @@ struct BoxesOnAFloor {
   std::vector<uint32_t> trayWalls;
 };
 
-uint32_t material(Scene& s, const char* name, Color albedo, Color radiance = Color(0.0f)) {
-  Material m;
-  m.name = name;
-  m.kind = &materialKind(radiance == Color(0.0f) ? "diffuse" : "emissive");
-  m.albedo = albedo;
-  m.radiance = radiance;
-  s.materials.push_back(m);
-  return uint32_t(s.materials.size() - 1);
-}
-
-// Quad a-b-c-d, normal by the right-hand rule; returns its two triangles.
-std::array<uint32_t, 2> quad(Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, uint32_t mat) {
-  const uint32_t shape = uint32_t(s.shapeNames.size());
-  s.shapeNames.push_back("quad" + std::to_string(shape));
-  const uint32_t first = uint32_t(s.triangleCount());
-  s.addTriangle(a, b, c, mat, shape);
-  s.addTriangle(a, c, d, mat, shape);
-  return {first, first + 1};
-}
-
 // A box on the floor y = 0, outward normals; without a top it is a tray.
-void box(BoxesOnAFloor& b, Vec3 lo, Vec3 hi, uint32_t mat, bool top) {
-  Scene& s = b.scene;
-  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
-                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
-                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
-  for (uint32_t t : quad(s, p[0], p[1], p[5], p[4], mat)) b.bottoms.push_back(t);   // -y
-  if (top) quad(s, p[3], p[7], p[6], p[2], mat);                                    // +y
-  const std::array<uint32_t, 2> walls[4] = {quad(s, p[0], p[3], p[2], p[1], mat),   // -z
-                                            quad(s, p[4], p[5], p[6], p[7], mat),   // +z
-                                            quad(s, p[0], p[4], p[7], p[3], mat),   // -x
-                                            quad(s, p[1], p[2], p[6], p[5], mat)};  // +x
+void box(SceneBuilder& s, BoxesOnAFloor& b, Vec3 lo, Vec3 hi, uint32_t mat, bool top) {
+  const std::array<Vec3, 8> p = test::boxCorners(lo, hi);
+  for (uint32_t t : s.quad(p[0], p[1], p[5], p[4], mat)) b.bottoms.push_back(t);   // -y
+  if (top) s.quad(p[3], p[7], p[6], p[2], mat);                                    // +y
+  const std::array<uint32_t, 2> walls[4] = {s.quad(p[0], p[3], p[2], p[1], mat),   // -z
+                                            s.quad(p[4], p[5], p[6], p[7], mat),   // +z
+                                            s.quad(p[0], p[4], p[7], p[3], mat),   // -x
+                                            s.quad(p[1], p[2], p[6], p[5], mat)};  // +x
   if (!top)
     for (const auto& w : walls) b.trayWalls.insert(b.trayWalls.end(), w.begin(), w.end());
 }
@@ -66,23 +45,21 @@ void box(BoxesOnAFloor& b, Vec3 lo, Vec3 hi, uint32_t mat, bool top) {
 // and an open tray standing on its floor.
 BoxesOnAFloor boxesOnAFloor() {
   BoxesOnAFloor b;
-  Scene& s = b.scene;
-  s.sourcePath = "boxes on a floor (in code)";
-  const uint32_t white = material(s, "white", Color(0.75f));
-  const uint32_t red = material(s, "red", Color(0.65f, 0.06f, 0.05f));
-  const uint32_t light = material(s, "light", Color(0.78f), Color(17.0f, 12.0f, 4.0f));
-  for (uint32_t t : quad(s, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}, white))
-    b.floor.push_back(t);
-  quad(s, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}, white);  // ceiling
-  quad(s, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, red);    // x = 0
-  quad(s, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0}, white);  // x = 1
-  quad(s, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}, white);  // z = 1
-  quad(s, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, white);  // z = 0
-  quad(s, {0.38f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.62f},
-       {0.38f, 0.999f, 0.62f}, light);  // facing down
-  box(b, {0.15f, 0.0f, 0.2f}, {0.45f, 0.12f, 0.5f}, red, false);
-  box(b, {0.6f, 0.0f, 0.55f}, {0.85f, 0.5f, 0.8f}, white, true);
-  s.finalize();
+  SceneBuilder s("boxes on a floor (in code)");
+  const uint32_t white = s.material("white", "diffuse", Color(0.75f));
+  const uint32_t red = s.material("red", "diffuse", Color(0.65f, 0.06f, 0.05f));
+  const uint32_t light = s.material("light", "emissive", Color(0.78f), Color(17.0f, 12.0f, 4.0f));
+  for (uint32_t t : s.quad({0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}, white)) b.floor.push_back(t);
+  s.quad({0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}, white);  // ceiling
+  s.quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, red);    // x = 0
+  s.quad({1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0}, white);  // x = 1
+  s.quad({0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}, white);  // z = 1
+  s.quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, white);  // z = 0
+  s.quad({0.38f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.38f}, {0.62f, 0.999f, 0.62f},
+         {0.38f, 0.999f, 0.62f}, light);  // facing down
+  box(s, b, {0.15f, 0.0f, 0.2f}, {0.45f, 0.12f, 0.5f}, red, false);
+  box(s, b, {0.6f, 0.0f, 0.55f}, {0.85f, 0.5f, 0.8f}, white, true);
+  b.scene = s.finish();
   return b;
 }
 

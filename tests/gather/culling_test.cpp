@@ -124,19 +124,17 @@ INSTANTIATE_TEST_SUITE_P(Spheres, ScaleSceneCulling,
 // (their boxes reach from below it to above it). They must be opened, never
 // culled: the wall covers about half the hemisphere there.
 TEST(Culling, NodesStraddlingTheHorizonAreOpened) {
-  Scene scene = test::sceneWithOneMaterial("room");
-  test::addQuad(scene, Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0);
+  SceneBuilder b(test::sceneWithOneMaterial("room"));
+  b.quad(Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0, 0);
   const int n = 24;  // the wall x = 0, y in [0, 5], z in [-5, 5], 2 n^2 triangles
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const float y0 = 5.0f * float(i) / n, y1 = 5.0f * float(i + 1) / n;
       const float z0 = -5.0f + 10.0f * float(j) / n, z1 = -5.0f + 10.0f * float(j + 1) / n;
-      scene.addTriangle(glm::dvec3(0, y0, z0), glm::dvec3(0, y1, z0), glm::dvec3(0, y1, z1), 0u,
-                        0u);
-      scene.addTriangle(glm::dvec3(0, y0, z0), glm::dvec3(0, y1, z1), glm::dvec3(0, y0, z1), 0u,
-                        0u);
+      b.triangle(glm::dvec3(0, y0, z0), glm::dvec3(0, y1, z0), glm::dvec3(0, y1, z1), 0u, 0u);
+      b.triangle(glm::dvec3(0, y0, z0), glm::dvec3(0, y1, z1), glm::dvec3(0, y0, z1), 0u, 0u);
     }
-  scene.finalize();
+  const Scene scene = b.finish();
   std::vector<GatherPoint> points;
   for (int k = 0; k < 16; ++k) {
     const float z = -4.0f + 8.0f * float(k) / 15.0f;
@@ -201,11 +199,11 @@ TEST(Culling, SmallAndDegenerateHierarchies) {
     check(s, above, false, "coplanar overlapping triangles");
   }
   {
-    Scene s = test::sceneWithOneMaterial("test");
-    test::addQuad(s, Vec3(-3, -3, 3), Vec3(3, -3, 3), Vec3(3, 3, 3), Vec3(-3, 3, 3), 0);
+    SceneBuilder b(test::sceneWithOneMaterial("test"));
+    b.quad(Vec3(-3, -3, 3), Vec3(3, -3, 3), Vec3(3, 3, 3), Vec3(-3, 3, 3), 0, 0);
     // A triangle through the origin of every frame below.
-    s.addTriangle(glm::dvec3(-1, -1, 0), glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 0), 0u, 0u);
-    s.finalize();
+    b.triangle(glm::dvec3(-1, -1, 0), glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 0), 0u, 0u);
+    const Scene s = b.finish();
     std::vector<GatherFrame> through;
     for (int k = 0; k < 8; ++k)
       through.push_back(GatherFrame::at(Vec3(0.0f, 0.1f * float(k) - 0.3f, 0.0f),

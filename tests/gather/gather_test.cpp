@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/error.hpp"
+#include "engine/scene_builder.hpp"
 #include "engine/scene_loader.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/gradient_space_gather.hpp"
@@ -113,10 +114,9 @@ TEST_F(CornellGather, ExtremeCasesAgree) {
 TEST_F(CornellGather, ClosedBoxLeavesNoHoles) {
   // Close the box: every sample of every gather must hit something, the
   // window's outermost ring included.
-  Scene closed = test::cornellBox();
-  test::addQuad(closed,
-                {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)}, 0);
-  closed.finalize();
+  SceneBuilder b(test::cornellBox());
+  b.quad(Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0), 0);
+  const Scene closed = b.finish();
   EmbreeScene embree(closed, 1);
   const auto set = sampleSetFromSpec("geodesic:2113");
   const auto proj = makeGather("projection", embree, set), rays = makeGather("rays", embree, set);

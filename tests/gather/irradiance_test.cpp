@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/light_sampler.hpp"
+#include "engine/scene_builder.hpp"
 #include "gather/gather.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/hit_radiance.hpp"
@@ -124,14 +125,13 @@ TEST(Irradiance, ComparisonReportsAgreementAndNoNaN) {
 TEST(Irradiance, UniformSkyIsPiTimesRadiance) {
   // Inside a closed box whose every face emits 1 toward the inside, E = pi
   // exactly at every point, for either gather and both weight kinds.
-  Scene s = test::emptyCornellBox();
-  test::addQuad(s, {Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0)},
-                0);
-  for (Material& m : s.materials) {
+  SceneBuilder b(test::emptyCornellBox());
+  b.quad(Vec3(552.8f, 0, 0), Vec3(556, 548.8f, 0), Vec3(0, 548.8f, 0), Vec3(0, 0, 0), 0);
+  for (Material& m : b.scene().materials) {
     m.kind = &materialKind("emissive");
     m.radiance = Color(1.0f);
   }
-  s.finalize();
+  const Scene s = b.finish();
   const EmbreeScene embree(s, 1);
   // Two-sided: emission from the front only, so count every hit instead.
   struct AllOnes final : HitRadiance {

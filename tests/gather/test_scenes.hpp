@@ -18,13 +18,6 @@
 
 namespace gspm::test {
 
-inline void addQuad(Scene& s, const std::array<Vec3, 4>& p, uint32_t material) {
-  const uint32_t shape = uint32_t(s.shapeNames.size());
-  s.shapeNames.push_back("quad" + std::to_string(shape));
-  s.addTriangle(p[0], p[1], p[2], material, shape);
-  s.addTriangle(p[0], p[2], p[3], material, shape);
-}
-
 inline Scene cornellBox() {
   return loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json");
 }

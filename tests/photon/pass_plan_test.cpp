@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {

@@ -16,7 +16,7 @@
 #include "gather/gather_comparison.hpp"
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_integrator.hpp"
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {

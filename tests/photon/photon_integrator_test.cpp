@@ -13,7 +13,7 @@
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
-#include "test_scenes.hpp"
+#include "engine/scene_builder.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
@@ -77,14 +77,13 @@ TEST(PhotonIntegrator, SpecularSceneGetsCausticMap) {
 
 // A single upward-facing light with nothing above: every photon escapes.
 TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
-  Scene s;
-  const uint32_t floor = test::addMaterial(s, "diffuse", Color(0.5f));
-  const uint32_t light = test::addMaterial(s, "emissive", Color(0.0f), Color(5.0f));
-  test::addQuad(s, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, floor);
-  test::addQuad(s, {-0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, -0.1f}, {0.1f, 0.5f, 0.1f},
-                {-0.1f, 0.5f, 0.1f}, {0, 1, 0}, light);  // faces up, away from the floor
-  s.finalize();
-  auto t = setUp(std::move(s));
+  SceneBuilder s;
+  const uint32_t floor = s.material("", "diffuse", Color(0.5f));
+  const uint32_t light = s.material("", "emissive", Color(0.0f), Color(5.0f));
+  s.quad({-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, floor);  // normal +y
+  s.quad({-0.1f, 0.5f, -0.1f}, {-0.1f, 0.5f, 0.1f}, {0.1f, 0.5f, 0.1f}, {0.1f, 0.5f, -0.1f},
+         light);  // normal +y: faces up, away from the floor
+  auto t = setUp(s.finish());
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(5000), true);
   RenderStats stats;
   integrator.prepare(stats);

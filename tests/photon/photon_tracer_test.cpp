@@ -8,7 +8,7 @@
 #include <cstring>
 #include <limits>
 
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {

@@ -11,7 +11,7 @@
 #include "engine/renderer.hpp"
 #include "engine/sampler.hpp"
 #include "photon/photon_integrator.hpp"
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {
