@@ -5,6 +5,7 @@ add_library(gspm_photon
   photon_gather_radiance.cpp
   photon_integrator.cpp
   photon_map.cpp
+  photon_maps.cpp
   photon_radiance_source.cpp
   photon_tracer.cpp
   precomputed_irradiance.cpp

@@ -2,36 +2,17 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
 #include "gather/gather_frame.hpp"
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_gather_radiance.hpp"
-#include "photon/photon_tracer.hpp"
+#include "photon/photon_tracer.hpp"  // rouletteSurvival
 
 namespace gspm {
 
 namespace {
-
-void warn(const PhotonSettings& s, nlohmann::json& section, const std::string& message) {
-  section["warnings"].push_back(message);
-  if (!s.quiet) std::fprintf(stderr, "gspm: warning: %s\n", message.c_str());
-}
-
-void checkMap(const PhotonSettings& s, nlohmann::json& section, const char* which, size_t stored) {
-  if (stored == 0) {
-    warn(s, section,
-         std::string("no photons were stored in the ") + which +
-             " map; its light will be missing (dark)");
-  } else if (stored < static_cast<size_t>(s.k)) {
-    warn(s, section,
-         "k = " + std::to_string(s.k) + " is larger than the " + std::to_string(stored) +
-             " photons stored in the " + which +
-             " map; estimates use every photon inside the max radius");
-  }
-}
 
 class ScopedNanos {
  public:
@@ -75,39 +56,18 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   recordPlan(plan_, stats, settings_.quiet);
   nlohmann::json& section = stats.section("photons");
   section["warnings"] = nlohmann::json::array();
-
-  PhotonTraceResult globalTrace, causticTrace;
-  const int stride = settings_.resolvedPrecomputeStride();  // of the irradiance precompute
-  std::vector<Photon> precomputeSites;
-  {
-    StageTimer timer(stats, "photon_trace");
-    enableFlushToZero();
-    if (plan_.globalPhotons.run)
-      globalTrace = tracePhotons(scene_, embree_, lights_, PhotonPass::Global,
-                                 static_cast<uint64_t>(settings_.globalPhotons), settings_);
-    if (plan_.causticPhotons.run)
-      causticTrace = tracePhotons(scene_, embree_, lights_, PhotonPass::Caustic,
-                                  static_cast<uint64_t>(settings_.causticPhotons), settings_);
-  }
-  {
-    StageTimer timer(stats, "photon_build");
-    if (plan_.irradiancePrecompute.run)
-      precomputeSites = PrecomputedIrradiance::everyNth(globalTrace.photons, stride);
-    global_.build(std::move(globalTrace.photons));
-    caustic_.build(std::move(causticTrace.photons));
-  }
+  maps_ = buildPhotonMaps(scene_, embree_, lights_, plan_, settings_, stats, section);
   // Without a caustic map the global map's caustic photons stand in for it.
   indirectMask_ = PhotonFilter::kIndirectOnly |
                   (plan_.causticPhotons.run ? 0u : PhotonFilter::bit(PhotonPath::Caustic));
-  if (plan_.globalPhotons.run) checkMap(settings_, section, "global", global_.size());
-  if (plan_.causticPhotons.run) checkMap(settings_, section, "caustic", caustic_.size());
 
-  if (plan_.irradiancePrecompute.run && !global_.empty()) {
+  if (plan_.irradiancePrecompute.run && !maps_.global.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
-    precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
-                       std::move(precomputeSites));
-    const float texel = RadianceLookup::texelSizeFor(scene_, global_.size(), settings_.k, stride,
-                                                     settings_.maxRadius);
+    precomputed_.build(maps_.global, estimateParams(PhotonFilter::kAllPaths),
+                       std::move(maps_.precomputeSites));
+    const float texel =
+        RadianceLookup::texelSizeFor(scene_, maps_.global.size(), settings_.k,
+                                     settings_.resolvedPrecomputeStride(), settings_.maxRadius);
     lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();
@@ -116,12 +76,9 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
   prepareGather();
 
-  section["emitted"] = globalTrace.emitted;
-  section["emitted_caustic"] = causticTrace.emitted;
-  section["stored_global"] = global_.size();
-  section["stored_caustic"] = caustic_.size();
-  section["bytes"] = global_.bytes() + caustic_.bytes() + precomputed_.bytes() + lookup_.bytes();
-  section["rays_cast"] = globalTrace.raysCast + causticTrace.raysCast;
+  maps_.report(section);
+  section["bytes"] =
+      maps_.global.bytes() + maps_.caustic.bytes() + precomputed_.bytes() + lookup_.bytes();
   section["k"] = settings_.k;
   section["max_radius"] = settings_.maxRadius;
 }
@@ -199,9 +156,9 @@ Color PhotonIntegrator::direct(const SurfaceHit& s, Sampler& sampler) const {
 }
 
 Color PhotonIntegrator::caustic(const SurfaceHit& s) const {
-  if (caustic_.empty()) return Color(0.0f);
+  if (maps_.caustic.empty()) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
-  return caustic_.radiance(s.p, s.n, s.reflectance(), estimateParams(PhotonFilter::kAllPaths));
+  return maps_.caustic.radiance(s.p, s.n, s.reflectance(), estimateParams(PhotonFilter::kAllPaths));
 }
 
 Color PhotonIntegrator::indirect(const SurfaceHit& s, Rng& rng) const {
@@ -221,9 +178,9 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Sampler& sampler) const {
     const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, sampler.rng());
     return (weight * kInvPi) * s.reflectance() * E;
   }
-  if (global_.empty() || plan_.finalGather.run) return Color(0.0f);
+  if (maps_.global.empty() || plan_.finalGather.run) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
-  return global_.radiance(s.p, s.n, s.reflectance(), estimateParams(indirectMask_));
+  return maps_.global.radiance(s.p, s.n, s.reflectance(), estimateParams(indirectMask_));
 }
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,

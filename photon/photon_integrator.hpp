@@ -27,6 +27,7 @@
 #include "gather/hit_radiance.hpp"
 #include "photon/pass_plan.hpp"
 #include "photon/photon_map.hpp"
+#include "photon/photon_maps.hpp"
 #include "photon/photon_settings.hpp"
 #include "photon/precomputed_irradiance.hpp"
 
@@ -39,8 +40,9 @@ class PhotonIntegrator : public Integrator {
                    const RenderSettings& settings, bool quiet = false);
 
   std::string name() const override { return "photon"; }
-  // Plans the passes, traces and builds the maps, precomputes irradiance when
-  // a gather will need it; records passes, times and stats.section("photons").
+  // Plans the passes, has the maps traced and built (photon_maps.hpp),
+  // precomputes irradiance when a gather will need it; records passes,
+  // times and stats.section("photons").
   void prepare(RenderStats& stats) override;
   Color radiance(const Ray& ray, Rng& rng) const override;
   // Dimensions per diffuse hit: light pick (1D), light point (2D), with MIS
@@ -65,8 +67,8 @@ class PhotonIntegrator : public Integrator {
 
   const PassPlan& plan() const { return plan_; }
   const PhotonSettings& settings() const { return settings_; }
-  const PhotonMap& globalMap() const { return global_; }
-  const PhotonMap& causticMap() const { return caustic_; }
+  const PhotonMap& globalMap() const { return maps_.global; }
+  const PhotonMap& causticMap() const { return maps_.caustic; }
   bool hasCausticMap() const { return plan_.causticPhotons.run; }
   const PrecomputedIrradiance& precomputedIrradiance() const { return precomputed_; }
   // O(1) Lo(y) = albedo/pi * E(y) from the full global map; empty unless the
@@ -89,7 +91,7 @@ class PhotonIntegrator : public Integrator {
   RenderSettings render_;
   PhotonSettings settings_;
   PassPlan plan_;
-  PhotonMap global_, caustic_;
+  PhotonMaps maps_;
   PrecomputedIrradiance precomputed_;
   RadianceLookup lookup_;
   uint32_t indirectMask_ = PhotonFilter::kIndirectOnly;
