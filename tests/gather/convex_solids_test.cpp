@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/scene_builder.hpp"
 #include "gather/gather_comparison.hpp"
 #include "gather/gradient_space_gather.hpp"
 #include "gather/polygon_soup.hpp"
@@ -14,26 +15,26 @@
 namespace gspm {
 namespace {
 
-// The box [lo, hi] with outward normals; `faces` of its six (in the order
-// -z, +z, -x, +x, -y, +y), so a box left open can be made.
-void addOutwardBox(Scene& s, Vec3 lo, Vec3 hi, int faces = 6) {
-  const Vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
-                     {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
-                     {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
-  const int quad[6][4] = {{3, 2, 1, 0}, {4, 5, 6, 7}, {7, 3, 0, 4},
-                          {1, 2, 6, 5}, {0, 1, 5, 4}, {6, 2, 3, 7}};
-  for (int f = 0; f < faces; ++f)
-    test::addQuad(s, p[quad[f][0]], p[quad[f][1]], p[quad[f][2]], p[quad[f][3]], 0);
+// The box [lo, hi] with outward normals (test::addBox's faces, in one shape
+// so that each face's triangles pair into a quad), or only its first
+// `faces` faces: a box left open.
+void addOutwardBox(SceneBuilder& b, Vec3 lo, Vec3 hi, int faces = 6) {
+  Scene part = test::sceneWithOneMaterial("box");
+  SceneBuilder box(std::move(part));
+  test::addBox(box, lo, hi, {0, 0, 0, 0, 0, 0}, test::Facing::Outward);
+  const Scene s = box.finish();
+  for (uint32_t t = 0; t < uint32_t(2 * faces); ++t)
+    b.triangle(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2), 0, 0);
 }
 
-ConvexSolids solidsOf(Scene& s) {
-  s.finalize();
+ConvexSolids solidsOf(SceneBuilder& b) {
+  const Scene s = b.finish();
   return findConvexSolids(buildPolygonSoup(s));
 }
 
 TEST(ConvexSolids, FindsClosedOutwardConvexSets) {
   {
-    Scene s = test::sceneWithOneMaterial("box");
+    SceneBuilder s(test::sceneWithOneMaterial("box"));
     addOutwardBox(s, Vec3(0.0f), Vec3(1.0f, 2.0f, 3.0f));
     const ConvexSolids c = solidsOf(s);
     ASSERT_EQ(c.lo.size(), 1u);
@@ -42,21 +43,21 @@ TEST(ConvexSolids, FindsClosedOutwardConvexSets) {
     for (const int32_t id : c.solidOf) EXPECT_EQ(id, 0);
   }
   {
-    Scene s = test::sceneWithOneMaterial("two boxes and a floor");
+    SceneBuilder s(test::sceneWithOneMaterial("two boxes and a floor"));
     addOutwardBox(s, Vec3(0.0f), Vec3(1.0f));
     addOutwardBox(s, Vec3(2.0f, 0.0f, 0.0f), Vec3(3.0f, 1.0f, 1.0f));
-    test::addQuad(s, Vec3(-5, 0, -5), Vec3(-5, 0, 5), Vec3(5, 0, 5), Vec3(5, 0, -5), 0);
+    s.quad(Vec3(-5, 0, -5), Vec3(-5, 0, 5), Vec3(5, 0, 5), Vec3(5, 0, -5), 0, 0);
     const ConvexSolids c = solidsOf(s);
     EXPECT_EQ(c.lo.size(), 2u);
     EXPECT_EQ(c.solidOf.back(), ConvexSolids::kNone);  // the floor
   }
   {
-    Scene s = test::sceneWithOneMaterial("inward");
-    test::addInwardBox(s, Vec3(0.0f), Vec3(1.0f), 0);
+    SceneBuilder s(test::sceneWithOneMaterial("inward"));
+    test::addBox(s, Vec3(0.0f), Vec3(1.0f), {0, 0, 0, 0, 0, 0}, test::Facing::Inward);
     EXPECT_TRUE(solidsOf(s).lo.empty()) << "normals inward: a room, not a solid";
   }
   {
-    Scene s = test::sceneWithOneMaterial("open");
+    SceneBuilder s(test::sceneWithOneMaterial("open"));
     addOutwardBox(s, Vec3(0.0f), Vec3(1.0f), 5);
     EXPECT_TRUE(solidsOf(s).lo.empty()) << "an open box shows its inside";
   }
@@ -64,31 +65,31 @@ TEST(ConvexSolids, FindsClosedOutwardConvexSets) {
     // A closed, outward, concave solid: a prism of height 1 over an L of
     // three unit squares (its outline through every square's corner, so
     // that every edge is shared by two faces).
-    Scene s = test::sceneWithOneMaterial("L");
+    SceneBuilder s(test::sceneWithOneMaterial("L"));
     const Vec3 o[8] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, 1},
                        {1, 0, 1}, {1, 0, 2}, {0, 0, 2}, {0, 0, 1}};
     const Vec3 up(0, 1, 0), x(1, 0, 0), z(0, 0, 1);
     for (int k = 0; k < 8; ++k) {
       const Vec3 a = o[k], b = o[(k + 1) % 8];
-      test::addQuad(s, a, a + up, b + up, b, 0);  // the sides, outward
+      s.quad(a, a + up, b + up, b, 0, 0);  // the sides, outward
     }
     for (const Vec3 c : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1)}) {
-      test::addQuad(s, c, c + x, c + x + z, c + z, 0);                      // bottom, -y
-      test::addQuad(s, c + up, c + z + up, c + x + z + up, c + x + up, 0);  // top, +y
+      s.quad(c, c + x, c + x + z, c + z, 0, 0);                      // bottom, -y
+      s.quad(c + up, c + z + up, c + x + z + up, c + x + up, 0, 0);  // top, +y
     }
     EXPECT_TRUE(solidsOf(s).lo.empty()) << "concave";
   }
 }
 
 TEST(ConvexSolids, BackFacesSkippedOnlyWhereTheyCannotBeSeen) {
-  Scene s = test::sceneWithOneMaterial("boxes on a floor");
-  test::addQuad(s, Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0);
+  SceneBuilder build(test::sceneWithOneMaterial("boxes on a floor"));
+  build.quad(Vec3(-10, 0, -10), Vec3(-10, 0, 10), Vec3(10, 0, 10), Vec3(10, 0, -10), 0, 0);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       const Vec3 lo(-6.0f + 3.0f * float(i), float((i + j) % 2), -6.0f + 3.0f * float(j));
-      addOutwardBox(s, lo, lo + Vec3(1.5f, 1.0f + 0.5f * float(j), 1.5f));
+      addOutwardBox(build, lo, lo + Vec3(1.5f, 1.0f + 0.5f * float(j), 1.5f));
     }
-  s.finalize();
+  const Scene s = build.finish();
   const auto set = sampleSetFromSpec("geodesic:365");
   using Walk = GradientSpaceGather<float>::Walk;
   const GradientSpaceGather<float> culled(s, set, Walk::Culled), unculled(s, set, Walk::Unculled);
