@@ -461,6 +461,59 @@ unsigned GradientSpaceGather<Real>::hiddenBackFaces(size_t first, uint32_t count
   return hidden;
 }
 
+// Of a child's list, the samples whose direction u t + v b + n enters its
+// box (from - o to from - o + size, grown by `grow`) no farther than the
+// depth already written there: a ray's slab test, eight samples at a time.
+// The rectangle test before it bounds the directions only; this one also
+// drops the samples that pass beside a thin or slanted box inside its
+// rectangle, and those where the box lies behind what is drawn (the box's
+// nearest corner may be nearer than the sample's own entry point).
+template <typename Real>
+int GradientSpaceGather<Real>::keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz,
+                                           Real grow, int32_t* list, int count,
+                                           const View& view) const {
+  using V = typename Lanes<Real>::V;
+  using I = typename Lanes<Real>::I;
+  const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
+  const V3 t = view.t, b = view.b, n = view.n;
+  fx -= grow, fy -= grow, fz -= grow;
+  sx += Real(2) * grow, sy += Real(2) * grow, sz += Real(2) * grow;
+  const Real tiny = Real(1e-20);
+  const auto away = [&](const V& d) {  // no component within tiny of 0
+    return d < Real(0) ? (d > -tiny ? V{} - tiny : d) : (d < tiny ? V{} + tiny : d);
+  };
+  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
+  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
+  int kept = 0;
+  for (int k = 0; k < count; k += kBlock) {
+    alignas(64) Real uu[kBlock], vv[kBlock], ww[kBlock];
+    alignas(64) int32_t jj[kBlock];
+    for (int q = 0; q < kBlock; ++q) {
+      const int32_t j = list[k + q < count ? k + q : count - 1];
+      jj[q] = j;
+      uu[q] = coverage_->u(j);
+      vv[q] = coverage_->v(j);
+      ww[q] = view.coverage[j];
+    }
+    const V U = load<V>(uu), W = load<V>(vv), D = load<V>(ww);
+    const V ix = Real(1) / away(U * t.x + W * b.x + n.x),
+            iy = Real(1) / away(U * t.y + W * b.y + n.y),
+            iz = Real(1) / away(U * t.z + W * b.z + n.z);
+    const V ax = fx * ix, bx = (fx + sx) * ix, ay = fy * iy, by = (fy + sy) * iy, az = fz * iz,
+            bz = (fz + sz) * iz;
+    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
+    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
+    // Written at height 1 / D: the box may win the sample only if it is
+    // entered before that (D = 0: nothing written).
+    const I in = (tNear <= tFar) & (tFar >= Real(0)) &
+                 (tNear * D <=
+                  Real(1) + kDepthMargin<Real>)&(lanes < typename Lanes<Real>::I{} + (count - k));
+    for (unsigned bits = laneBits(in); bits != 0u; bits &= bits - 1u)
+      list[kept++] = jj[__builtin_ctz(bits)];
+  }
+  return kept;
+}
+
 template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
   using V = typename Lanes<Real>::V;
@@ -583,6 +636,9 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
     v1 += kRectMargin<Real> * (Real(1) + absV(v1));
     const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide) & ~unseen;
     const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
+    // How far the slab test grows a box: its rounding, and the rectangle's
+    // margin (which holds the polygons' edge slack) at the box's reach.
+    const V grow = rounding + reach * (kRectMargin<Real> * (Real(1) + wide));
     // Without culling every child is visited, in the same order. The
     // children that may be seen, and their lists: the samples of the
     // parent's list inside their rectangles, or from the grid.
@@ -629,6 +685,11 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
           }
           childCount[q] = coverage_->collect(view.coverage, range, a0, a1, b0, b1, wNear[q],
                                              childList[q], kListMax);
+          // (Only here: below a list the same test measured slower, 4-9%
+          // on the 10k sphere, for less gain.)
+          if (childCount[q] > 0)
+            childCount[q] = keepEntered(dx[q], dy[q], dz[q], sx[q], sy[q], sz[q], grow[q],
+                                        childList[q], childCount[q], view);
           if (childCount[q] == 0) visit &= ~(1u << q);
         }
       }

@@ -82,20 +82,17 @@ class SampleCoverage {
     using I = typename simd::Lanes<Real>::I;
     const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
     const Real* depth = scratch;
-    const Real* farthest = scratch + padded_;
-    const auto [c0, c1, r0, r1] = range;
-    for (int r = r0; r <= r1; ++r)
-      for (int c = r * size_ + c0, cEnd = r * size_ + c1; c <= cEnd; ++c) {
-        if (farthest[c] > wNear) continue;
-        const int end = start_[size_t(c) + 1];
-        for (int i = start_[size_t(c)]; i < end; i += simd::kBlock) {
-          const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
-          const V d = simd::load<V>(depth + i);
-          const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
-                       (lanes < typename simd::Lanes<Real>::I{} + (end - i));
-          if (simd::laneBits(in) != 0u) return true;
-        }
+    for (int r = range.r0; r <= range.r1; ++r) {
+      int begin, end;
+      if (!rowSpan(scratch, r, range, wNear, begin, end)) continue;
+      for (int i = begin; i < end; i += simd::kBlock) {
+        const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
+        const V d = simd::load<V>(depth + i);
+        const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
+                     (lanes < typename simd::Lanes<Real>::I{} + (end - i));
+        if (simd::laneBits(in) != 0u) return true;
       }
+    }
     return false;
   }
 
@@ -109,23 +106,21 @@ class SampleCoverage {
     using I = typename simd::Lanes<Real>::I;
     const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
     const Real* depth = scratch;
-    const Real* farthest = scratch + padded_;
     int count = 0;
-    for (int r = range.r0; r <= range.r1; ++r)
-      for (int c = r * size_ + range.c0, cEnd = r * size_ + range.c1; c <= cEnd; ++c) {
-        if (farthest[c] > wNear) continue;
-        const int end = start_[size_t(c) + 1];
-        for (int i = start_[size_t(c)]; i < end; i += simd::kBlock) {
-          const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
-          const V d = simd::load<V>(depth + i);
-          const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
-                       (lanes < typename simd::Lanes<Real>::I{} + (end - i));
-          for (unsigned bits = simd::laneBits(in); bits != 0u; bits &= bits - 1u) {
-            if (count == max) return -1;
-            out[count++] = i + __builtin_ctz(bits);
-          }
+    for (int r = range.r0; r <= range.r1; ++r) {
+      int begin, end;
+      if (!rowSpan(scratch, r, range, wNear, begin, end)) continue;
+      for (int i = begin; i < end; i += simd::kBlock) {
+        const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
+        const V d = simd::load<V>(depth + i);
+        const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
+                     (lanes < typename simd::Lanes<Real>::I{} + (end - i));
+        for (unsigned bits = simd::laneBits(in); bits != 0u; bits &= bits - 1u) {
+          if (count == max) return -1;
+          out[count++] = i + __builtin_ctz(bits);
         }
       }
+    }
     return count;
   }
 
@@ -300,6 +295,23 @@ class SampleCoverage {
   }
 
  private:
+  // Row r's samples from the first to the last cell of `range` whose
+  // farthest copy is no nearer than wNear, one contiguous run [begin, end)
+  // (a row's cells are consecutive): scanned whole rather than cell by cell
+  // (about 6 samples a cell, a part-filled block each). The cells passed
+  // over inside the run hold no sample at or beyond wNear, so the callers'
+  // depth test drops their samples; false if there is no such cell.
+  bool rowSpan(const Real* scratch, int r, const CellRange& range, Real wNear, int& begin,
+               int& end) const {
+    const Real* farthest = scratch + padded_;
+    int first = r * size_ + range.c0, last = r * size_ + range.c1;
+    while (first <= last && farthest[first] > wNear) ++first;
+    while (last >= first && farthest[last] > wNear) --last;
+    if (first > last) return false;
+    begin = start_[size_t(first)];
+    end = start_[size_t(last) + 1];
+    return true;
+  }
   // The smallest w of cell c's copies (an empty cell: the largest Real, so it
   // is never looked into): its first kBlock at once, any more one by one.
   Real farthestOf(const Real* depth, int c) const {
