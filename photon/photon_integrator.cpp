@@ -65,6 +65,7 @@ EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
   p.k = settings_.k;
   p.maxRadius = settings_.maxRadius;
   p.normalCosine = settings_.normalCosine;
+  p.planeTest = settings_.planeTest;
   p.coneK = settings_.coneK;
   p.pathMask = pathMask;
   return p;
@@ -104,11 +105,11 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
   if (plan_.irradiancePrecompute.run && !global_.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
-    precomputed_.build(global_, estimateParams(PhotonFilter::kAllPaths),
-                       std::move(precomputeSites));
+    const EstimateParams params = estimateParams(PhotonFilter::kAllPaths);
+    precomputed_.build(global_, params, std::move(precomputeSites));
     const float texel = RadianceLookup::texelSizeFor(scene_, global_.size(), settings_.k, stride,
                                                      settings_.maxRadius);
-    lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
+    lookup_.build(scene_, global_, precomputed_, params, texel, settings_.texelFill);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();
     section["lookup_texel_size"] = lookup_.texelSize();

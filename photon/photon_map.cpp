@@ -48,7 +48,12 @@ class FilteredKnnResult {
  public:
   FilteredKnnResult(PhotonNeighbor* out, int k, float maxDist2, const Photon* photons,
                     const PhotonFilter& filter)
-      : out_(out), k_(k), worst2_(maxDist2), photons_(photons), filter_(filter) {}
+      : out_(out),
+        k_(k),
+        worst2_(maxDist2),
+        photons_(photons),
+        filter_(filter),
+        sine2_(filter.planeSine * filter.planeSine) {}
 
   size_t size() const { return static_cast<size_t>(count_); }
   bool full() const { return count_ == k_; }
@@ -62,6 +67,12 @@ class FilteredKnnResult {
       return true;
     if (filter_.useNormal && !normalAgrees(p.packedNormal, filter_.normal, filter_.normalCosine))
       return true;
+    if (filter_.usePlane) {
+      // |h| <= sine |d| + slack, in squares: (|h| - slack)^2 <= sine^2 d^2.
+      const float h =
+          std::abs(glm::dot(p.position - filter_.point, filter_.normal)) - filter_.planeSlack;
+      if (h > 0.0f && h * h > sine2_ * d2) return true;
+    }
     if (count_ < k_) {
       int i = count_++;
       while (i > 0) {  // sift up
@@ -96,6 +107,7 @@ class FilteredKnnResult {
   float worst2_;
   const Photon* photons_;
   const PhotonFilter& filter_;
+  float sine2_;
 };
 
 }  // namespace
@@ -189,11 +201,7 @@ Color PhotonMap::irradiance(const Vec3& p, const Vec3& n, const EstimateParams& 
   if (!impl_->tree || params.k <= 0) return Color(0.0f);
   thread_local std::vector<PhotonNeighbor> scratch;
   if (scratch.size() < static_cast<size_t>(params.k)) scratch.resize(static_cast<size_t>(params.k));
-  PhotonFilter filter;
-  filter.useNormal = true;
-  filter.normal = n;
-  filter.normalCosine = params.normalCosine;
-  filter.pathMask = params.pathMask;
+  const PhotonFilter filter = params.filterAt(p, n);
   const int count = nearest(p, params.k, params.maxRadius, filter, scratch.data());
   if (count == 0) return Color(0.0f);
   // Radius of the estimate: the k-th photon's distance, or the whole search

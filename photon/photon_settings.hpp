@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "engine/scene.hpp"
+#include "photon/precomputed_irradiance.hpp"
 
 namespace gspm {
 
@@ -16,6 +17,10 @@ struct PhotonSettings {
   // Photons whose stored normal is further than this from the query normal
   // are rejected (cos 25 deg): keeps a wall's photons off the floor at corners.
   float normalCosine = 0.9f;
+  // Photons must also lie near the query's tangent plane (EstimateParams::planeTest).
+  bool planeTest = true;
+  // How the radiance lookup's atlas is filled (precomputed_irradiance.hpp).
+  TexelFill texelFill = TexelFill::Estimate;
   // Jensen's cone filter constant: weight 1 - d / (coneK r).
   float coneK = 1.1f;
   int maxDepth = 64;  // path length cap; Russian roulette ends most paths first

@@ -31,14 +31,12 @@ void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams&
   points_.build(std::move(sites));
 }
 
-bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, float maxRadius,
-                                    float normalCosine, Color& E) const {
-  PhotonFilter filter;
-  filter.useNormal = true;
-  filter.normal = n;
-  filter.normalCosine = normalCosine;
+bool PrecomputedIrradiance::nearest(const Vec3& p, const Vec3& n, const EstimateParams& params,
+                                    Color& E) const {
+  PhotonFilter filter = params.filterAt(p, n);
+  filter.pathMask = PhotonFilter::kAllPaths;  // the points carry their photon's tag, not a path's
   PhotonNeighbor nb;
-  if (points_.nearest(p, 1, maxRadius, filter, &nb) == 0) {
+  if (points_.nearest(p, 1, params.maxRadius, filter, &nb) == 0) {
     E = Color(0.0f);
     return false;
   }
@@ -114,8 +112,9 @@ float RadianceLookup::texelSizeFor(const Scene& scene, size_t storedPhotons, int
       std::min<double>(maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));
 }
 
-void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
-                           float searchRadius, float normalCosine) {
+void RadianceLookup::build(const Scene& scene, const PhotonMap& global,
+                           const PrecomputedIrradiance& pre, const EstimateParams& params,
+                           float texelSize, TexelFill fill) {
   constexpr uint32_t kMaxResolution = 64;
   constexpr size_t kMaxTexels = size_t(1) << 25;  // 32M texels (384 MB): a hard cap
   texelSize_ = texelSize > 0.0f ? texelSize : 1.0f;
@@ -175,35 +174,45 @@ void RadianceLookup::build(const Scene& scene, const PrecomputedIrradiance& pre,
   // One texel of padding: the gather reads texels 16 bytes at a time.
   texels_.assign(total + 1, Color(0.0f));
 
-  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, count, 4),
-                    [&](const tbb::blocked_range<uint32_t>& range) {
-                      for (uint32_t t = range.begin(); t != range.end(); ++t) {
+  // One work item per texel row of a chart side: with an estimate per texel
+  // a chart of 64 x 64 texels is too much for one task.
+  struct Row {
+    uint32_t tri, side, j;
+  };
+  std::vector<Row> rows;
+  for (uint32_t t = 0; t < count; ++t) {
+    const Tri& tri = tris_[t];
+    if (tri.resolution == 0 || secondHalf(t)) continue;
+    for (uint32_t side = 0; side < 2; ++side)
+      for (uint32_t j = 0; j < tri.resolution; ++j) rows.push_back({t, side, j});
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rows.size(), 8),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t r = range.begin(); r != range.end(); ++r) {
+                        const auto [t, side, j] = rows[r];
                         const Tri& tri = tris_[t];
-                        if (tri.resolution == 0 || secondHalf(t)) continue;
                         const Chart& chart = charts[t];
                         const uint32_t res = tri.resolution;
                         const float inv = 1.0f / static_cast<float>(res);
-                        for (uint32_t side = 0; side < 2; ++side) {
-                          const Vec3 n = side == 0 ? tri.normal : -tri.normal;
-                          Color* out = texels_.data() + tri.offset + side * res * res;
-                          for (uint32_t j = 0; j < res; ++j)
-                            for (uint32_t i = 0; i < res; ++i) {
-                              float b1 = (static_cast<float>(i) + 0.5f) * inv,
-                                    b2 = (static_cast<float>(j) + 0.5f) * inv;
-                              // A triangle's texels past the hypotenuse are read near it:
-                              // give them the value at the nearest edge point, pulled a
-                              // hair inside.
-                              const float s = b1 + b2;
-                              const float limit = 1.0f - 0.25f * inv;
-                              if (!chart.parallelogram && s > limit) {
-                                b1 *= limit / s;
-                                b2 *= limit / s;
-                              }
-                              const Vec3 p = chart.origin + b1 * chart.e1 + b2 * chart.e2;
-                              Color E;
-                              pre.nearest(p, n, searchRadius, normalCosine, E);
-                              out[j * res + i] = E;
-                            }
+                        const Vec3 n = side == 0 ? tri.normal : -tri.normal;
+                        Color* out = texels_.data() + tri.offset + side * res * res + j * res;
+                        for (uint32_t i = 0; i < res; ++i) {
+                          float b1 = (static_cast<float>(i) + 0.5f) * inv,
+                                b2 = (static_cast<float>(j) + 0.5f) * inv;
+                          // A triangle's texels past the hypotenuse are read near it:
+                          // give them the value at the nearest edge point, pulled a
+                          // hair inside.
+                          const float s = b1 + b2;
+                          const float limit = 1.0f - 0.25f * inv;
+                          if (!chart.parallelogram && s > limit) {
+                            b1 *= limit / s;
+                            b2 *= limit / s;
+                          }
+                          const Vec3 p = chart.origin + b1 * chart.e1 + b2 * chart.e2;
+                          Color E;
+                          if (pre.nearest(p, n, params, E) && fill == TexelFill::Estimate)
+                            E = global.irradiance(p, n, params);
+                          out[i] = E;
                         }
                       }
                     });

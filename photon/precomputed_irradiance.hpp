@@ -3,13 +3,15 @@
 //
 // PrecomputedIrradiance is Christensen's (1999) step: the irradiance estimate
 // (k nearest photons, cone filter) evaluated once at every stride-th photon;
-// a lookup is then the nearest precomputed point with an agreeing normal.
-// That nearest search is still a kd-tree query (~1 us), far too slow for a
-// gather of 2113 samples, so RadianceLookup resamples it once into an
-// atlas: one chart per triangle, or per parallelogram of two triangles (a
-// split quad), a few texels per chart and side on a grid over its
-// barycentric square, read from (triangle, point, normal) in a few tens of
-// nanoseconds and no search at all.
+// a lookup is then the nearest precomputed point that the estimate's filter
+// accepts (normal and tangent plane). That nearest search is still a kd-tree
+// query (~1 us), far too slow for a gather of 2113 samples, so RadianceLookup
+// resamples the map once into an atlas: one chart per triangle, or per
+// parallelogram of two triangles (a split quad), a few texels per chart and
+// side on a grid over its barycentric square, read from (triangle, point,
+// normal) in a few tens of nanoseconds and no search at all. Each texel holds
+// the estimate at its own centre, on its own surface (TexelFill::Estimate);
+// the precomputed points only say which texels have photons near them.
 #pragma once
 
 #include <algorithm>
@@ -35,9 +37,10 @@ class PrecomputedIrradiance {
 
   size_t size() const { return points_.size(); }
   size_t bytes() const { return points_.bytes(); }
-  // Irradiance of the nearest precomputed point within maxRadius whose normal
-  // agrees with n (cosine >= normalCosine); false (and E = 0) if none.
-  bool nearest(const Vec3& p, const Vec3& n, float maxRadius, float normalCosine, Color& E) const;
+  // Irradiance of the nearest precomputed point within params.maxRadius that
+  // params' filter at (p, n) accepts (params.filterAt: normal, tangent plane);
+  // false (and E = 0) if none.
+  bool nearest(const Vec3& p, const Vec3& n, const EstimateParams& params, Color& E) const;
   // The precomputed points; `power` holds the irradiance at `position`.
   const std::vector<Photon>& points() const { return points_.photons(); }
 
@@ -45,13 +48,27 @@ class PrecomputedIrradiance {
   PhotonMap points_;
 };
 
+// How RadianceLookup fills a texel that has a precomputed point near it.
+enum class TexelFill {
+  // The irradiance estimate of the global map at the texel's centre, with
+  // the texel's own normal and plane: every texel reads its own surface, and
+  // near a contact or in a shadow's dark side it does not take the value of
+  // a precomputed point farther away (those follow the photons, so they are
+  // sparse exactly where the light is low). The default.
+  Estimate,
+  // The irradiance of the nearest precomputed point (the first atlas: one
+  // k-NN per precomputed point, not per texel; kept to measure against).
+  NearestPoint,
+};
+
 class RadianceLookup {
  public:
   // texelSize: world-space spacing of the atlas texels (the precomputed
-  // points' spacing is a good choice); searchRadius and normalCosine are
-  // passed to PrecomputedIrradiance::nearest when filling texels.
-  void build(const Scene& scene, const PrecomputedIrradiance& pre, float texelSize,
-             float searchRadius, float normalCosine);
+  // points' spacing is a good choice). A texel side whose centre has no
+  // precomputed point that `params`' filter accepts within params.maxRadius
+  // holds 0; the others hold what `fill` says, from `global` with `params`.
+  void build(const Scene& scene, const PhotonMap& global, const PrecomputedIrradiance& pre,
+             const EstimateParams& params, float texelSize, TexelFill fill = TexelFill::Estimate);
   // The atlas' texel size for a global map of `storedPhotons` photons
   // estimated with k of them and precomputed at one photon in `stride`:
   // texels about as far apart as the precomputed points, i.e. the k-NN

@@ -85,7 +85,10 @@ World& world() {
     w->pre = std::make_unique<PrecomputedIrradiance>();
     w->pre->build(*w->map, params, PrecomputedIrradiance::everyNth(w->map->photons(), kK / 4));
     w->lookup = std::make_unique<RadianceLookup>();
-    w->lookup->build(w->scene, *w->pre, w->maxRadius / 16.0f, w->maxRadius, 0.9f);
+    // The lookup's read speed does not depend on how its texels were filled:
+    // the nearest points fill it without a k-NN search per texel.
+    w->lookup->build(w->scene, *w->map, *w->pre, params, w->maxRadius / 16.0f,
+                     TexelFill::NearestPoint);
     // Queries for the lookup: the triangle under each query point (cast down its normal).
     for (size_t i = 0; i < w->queryPoints.size(); ++i) {
       const Vec3 n = w->queryNormals[i];

@@ -8,3 +8,4 @@ gspm_test(chart_table_test chart_table_test.cpp LIBS gspm_photon)
 gspm_test(ray_offset_test ray_offset_test.cpp LIBS gspm_photon)
 # Samplers in the photon integrator: gather-rate weighting, MIS direct light, thread determinism.
 gspm_test(sample_rate_test sample_rate_test.cpp LIBS gspm_photon)
+gspm_test(contact_test contact_test.cpp LIBS gspm_photon)
