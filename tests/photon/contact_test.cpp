@@ -68,8 +68,11 @@ Band faceBand(const test::TracedScene& t, const PhotonIntegrator& integrator,
 // projection gather, geodesic:145), averaged over four photon maps (seeds
 // 0-3): one map's noise moves the band by a few percent, the contact's bias
 // does not average out. 40-70 mm up, within 5% too. Measured (docs/quality.md):
-// before the texels held their own estimates, MEASURED_BEFORE; after,
-// MEASURED_AFTER. The reference's standard error on a band is about 0.3%.
+// before the texels held their own estimates (each held the nearest
+// precomputed point's: those follow the photons, so they are sparse in the
+// box's shadow in front of it), +24.8% (seeds +9.0, +33.1, +26.3, +30.9%;
+// 40-70 mm: +6.2%); after, -0.2% (+1.4, -5.6, +0.8, +2.5%; 40-70 mm: -0.4%).
+// The reference's standard error on a band is about 0.3%.
 TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
   auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/contact.json"));
   Band base, above;
