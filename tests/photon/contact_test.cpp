@@ -12,6 +12,7 @@
 
 #include "engine/path_tracer.hpp"
 #include "engine/scene_loader.hpp"
+#include "engine/triangle_sampler.hpp"
 #include "photon/photon_integrator.hpp"
 #include "test_scenes.hpp"
 
@@ -99,6 +100,55 @@ TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
       above.relative());
   EXPECT_LT(std::abs(base.relative()), 0.05);
   EXPECT_LT(std::abs(above.relative()), 0.05);
+}
+
+// The atlas against the k-NN estimate it resamples, in the mean (signed),
+// at random points of the diffuse surfaces of the shipped Cornell box: a
+// texel holding its own estimate has no bias of its own; one holding the
+// nearest precomputed point's reads the estimate where the photons are (the
+// points are photons: dense where E is high), and at a photon, which counts
+// itself. Measured: Estimate -0.04%, NearestPoint +3.9% (seed 0, 200k
+// photons, 20000 points).
+TEST(Contact, AtlasHasNoBiasOfItsOwn) {
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, t->scene.settings, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  const EstimateParams params = integrator.estimateParams(PhotonFilter::kAllPaths);
+  const float texel = integrator.radianceLookup().texelSize();
+  const auto diffuse = TriangleSampler<double>::byArea(
+      t->scene, [&](uint32_t tri) { return t->scene.materialOf(tri).isDiffuse(); });
+  struct Query {
+    uint32_t tri;
+    Vec3 p, n;
+  };
+  std::vector<Query> queries;
+  Rng rng(5, RngDomain::Test, 0);
+  for (int i = 0; i < 20000; ++i) {
+    const uint32_t tri = diffuse.triangle(diffuse.pick(rng.uniformDouble()));
+    const float u1 = rng.uniform(), u2 = rng.uniform();
+    const Barycentrics b = uniformTriangleBarycentrics(u1, u2);
+    queries.push_back({tri, t->scene.pointOn(tri, b.b1, b.b2), t->scene.faceNormal[tri]});
+  }
+  std::vector<double> knn(queries.size());
+  tbb::parallel_for(size_t(0), queries.size(), [&](size_t i) {
+    const Query& q = queries[i];
+    knn[i] = double(luminance(integrator.globalMap().irradiance(q.p, q.n, params)));
+  });
+  double knnSum = 0.0;
+  for (double v : knn) knnSum += v;
+  ASSERT_GT(knnSum, 0.0);
+  auto bias = [&](TexelFill fill) {
+    RadianceLookup lookup;
+    lookup.build(t->scene, integrator.globalMap(), integrator.precomputedIrradiance(), params,
+                 texel, fill);
+    double sum = 0.0;
+    for (const Query& q : queries) sum += double(luminance(lookup.irradiance(q.tri, q.p, q.n)));
+    return sum / knnSum - 1.0;
+  };
+  const double own = bias(TexelFill::Estimate), nearest = bias(TexelFill::NearestPoint);
+  std::printf("atlas / k-NN - 1 in the mean: Estimate %+.4f, NearestPoint %+.4f\n", own, nearest);
+  EXPECT_LT(std::abs(own), 0.01);
 }
 
 // The tangent-plane test: a floor at y = 0 and a step at y = 0.1 (photons
