@@ -78,6 +78,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   section["warnings"] = nlohmann::json::array();
 
   PhotonTraceResult globalTrace, causticTrace;
+  std::vector<uint8_t> litTriangles;  // the global map's: which triangles hold photons
   const int stride = settings_.resolvedPrecomputeStride();  // of the irradiance precompute
   std::vector<Photon> precomputeSites;
   {
@@ -95,6 +96,7 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
     if (plan_.irradiancePrecompute.run)
       precomputeSites = PrecomputedIrradiance::everyNth(globalTrace.photons, stride);
     global_.build(std::move(globalTrace.photons));
+    litTriangles = std::move(globalTrace.triangleHoldsPhotons);
     caustic_.build(std::move(causticTrace.photons));
   }
   // Without a caustic map the global map's caustic photons stand in for it.
@@ -106,9 +108,11 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
   if (plan_.irradiancePrecompute.run && !global_.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
     const EstimateParams params = estimateParams(PhotonFilter::kAllPaths);
-    precomputed_.build(global_, params, std::move(precomputeSites));
+    // The texels' own estimates need the points only to say where photons are.
+    precomputed_.build(global_, params, std::move(precomputeSites),
+                       settings_.texelFill == TexelFill::NearestPoint);
     const float texel = RadianceLookup::texelSizeFor(scene_, global_.size(), settings_.k, stride,
-                                                     settings_.maxRadius);
+                                                     settings_.maxRadius, &litTriangles);
     lookup_.build(scene_, global_, precomputed_, params, texel, settings_.texelFill);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();

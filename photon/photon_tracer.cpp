@@ -15,6 +15,7 @@ namespace {
 
 struct BatchResult {
   std::vector<Photon> photons;
+  std::vector<uint32_t> triangles;  // of the stored photons, one entry each (deduplicated later)
   uint64_t rays = 0;
 };
 
@@ -51,6 +52,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
                                             : PhotonPath::Direct;
       if (pass == PhotonPass::Caustic && path != PhotonPath::Caustic) return;
       Photon& stored = out.photons.emplace_back();
+      out.triangles.push_back(hit.triangle);
       stored.position = p;
       stored.power = power;
       stored.setDirection(wo);
@@ -118,16 +120,22 @@ PhotonTraceResult tracePhotons(const Scene& scene, const EmbreeScene& embree,
           out.photons.reserve((last - first) * (pass == PhotonPass::Global ? 3 : 1) / 2);
           for (uint64_t i = first; i < last; ++i)
             traceOnePhoton(scene, embree, lights, pass, invEmitted, settings.maxDepth, rng, out);
+          std::sort(out.triangles.begin(), out.triangles.end());
+          out.triangles.erase(std::unique(out.triangles.begin(), out.triangles.end()),
+                              out.triangles.end());
         }
       });
 
   size_t total = 0;
   for (const BatchResult& b : batches) total += b.photons.size();
   result.photons.reserve(total);
+  result.triangleHoldsPhotons.assign(scene.triangleCount(), 0);
   for (BatchResult& b : batches) {
     result.photons.insert(result.photons.end(), b.photons.begin(), b.photons.end());
     result.raysCast += b.rays;
+    for (uint32_t t : b.triangles) result.triangleHoldsPhotons[t] = 1;
     std::vector<Photon>().swap(b.photons);
+    std::vector<uint32_t>().swap(b.triangles);
   }
   return result;
 }

@@ -29,6 +29,9 @@ struct PhotonTraceResult {
   std::vector<Photon> photons;
   uint64_t emitted = 0;
   uint64_t raysCast = 0;  // every Embree intersect call, for the rays/s figures
+  // Per scene triangle: 1 if at least one photon was stored on it (empty if
+  // nothing was traced). The lit area, which the lookup's texel size follows.
+  std::vector<uint8_t> triangleHoldsPhotons;
 };
 
 // Traces `emitted` photons of pass `pass`. Each carries (in expectation) the

@@ -22,12 +22,13 @@ std::vector<Photon> PrecomputedIrradiance::everyNth(const std::vector<Photon>& t
 }
 
 void PrecomputedIrradiance::build(const PhotonMap& global, const EstimateParams& params,
-                                  std::vector<Photon> sites) {
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, sites.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i)
-          sites[i].power = global.irradiance(sites[i].position, sites[i].normal(), params);
-      });
+                                  std::vector<Photon> sites, bool estimate) {
+  if (estimate)
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, sites.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t i = r.begin(); i != r.end(); ++i)
+            sites[i].power = global.irradiance(sites[i].position, sites[i].normal(), params);
+        });
   points_.build(std::move(sites));
 }
 
@@ -103,10 +104,12 @@ std::optional<Chart> parallelogram(const Scene& scene, uint32_t t) {
 }  // namespace
 
 float RadianceLookup::texelSizeFor(const Scene& scene, size_t storedPhotons, int k, int stride,
-                                   float maxRadius) {
+                                   float maxRadius, const std::vector<uint8_t>* holdsPhotons) {
   double area = 0.0;
   for (uint32_t t = 0; t < scene.triangleCount(); ++t)
-    if (scene.materialOf(t).isDiffuse()) area += double(scene.triangleArea[t]);
+    if (scene.materialOf(t).isDiffuse() &&
+        (!holdsPhotons || holdsPhotons->size() != scene.triangleCount() || (*holdsPhotons)[t]))
+      area += double(scene.triangleArea[t]);
   const double knnRadius = std::sqrt(double(k) * area / (double(kPi) * double(storedPhotons)));
   return static_cast<float>(
       std::min<double>(maxRadius, 2.0 * knnRadius / std::sqrt(double(stride))));

@@ -33,7 +33,11 @@ class PrecomputedIrradiance {
   // and a choice of points that followed it would change the image's noise.
   static std::vector<Photon> everyNth(const std::vector<Photon>& traced, int stride);
   // Estimates irradiance from `global` at `sites` (parallel, deterministic).
-  void build(const PhotonMap& global, const EstimateParams& params, std::vector<Photon> sites);
+  // estimate = false keeps the sites as they are (power: the photon's, not an
+  // irradiance): enough for RadianceLookup's TexelFill::Estimate, which asks
+  // the points only whether a texel has photons near it.
+  void build(const PhotonMap& global, const EstimateParams& params, std::vector<Photon> sites,
+             bool estimate = true);
 
   size_t size() const { return points_.size(); }
   size_t bytes() const { return points_.bytes(); }
@@ -73,9 +77,12 @@ class RadianceLookup {
   // estimated with k of them and precomputed at one photon in `stride`:
   // texels about as far apart as the precomputed points, i.e. the k-NN
   // radius from the mean photon density on diffuse surfaces, shrunk by
-  // sqrt(stride); at most maxRadius.
+  // sqrt(stride); at most maxRadius. holdsPhotons (per triangle, optional):
+  // only the triangles that hold photons count, so that geometry no photon
+  // reaches (below a floor, inside a closed box) does not coarsen the atlas
+  // of the rest; without it every diffuse triangle counts.
   static float texelSizeFor(const Scene& scene, size_t storedPhotons, int k, int stride,
-                            float maxRadius);
+                            float maxRadius, const std::vector<uint8_t>* holdsPhotons = nullptr);
 
   bool empty() const { return tris_.empty(); }
   size_t triangleCount() const { return tris_.size(); }

@@ -107,7 +107,7 @@ TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
 // texel holding its own estimate has no bias of its own; one holding the
 // nearest precomputed point's reads the estimate where the photons are (the
 // points are photons: dense where E is high), and at a photon, which counts
-// itself. Measured: Estimate -0.04%, NearestPoint +3.9% (seed 0, 200k
+// itself. Measured: Estimate -0.04%, NearestPoint +3.6% (seed 0, 200k
 // photons, 20000 points).
 TEST(Contact, AtlasHasNoBiasOfItsOwn) {
   auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
@@ -138,10 +138,15 @@ TEST(Contact, AtlasHasNoBiasOfItsOwn) {
   double knnSum = 0.0;
   for (double v : knn) knnSum += v;
   ASSERT_GT(knnSum, 0.0);
+  // Points with their estimates (the integrator's have none: its fill does
+  // not read them), at one photon in 16 as the integrator's.
+  PrecomputedIrradiance pre;
+  pre.build(integrator.globalMap(), params,
+            PrecomputedIrradiance::everyNth(integrator.globalMap().photons(),
+                                            integrator.settings().resolvedPrecomputeStride()));
   auto bias = [&](TexelFill fill) {
     RadianceLookup lookup;
-    lookup.build(t->scene, integrator.globalMap(), integrator.precomputedIrradiance(), params,
-                 texel, fill);
+    lookup.build(t->scene, integrator.globalMap(), pre, params, texel, fill);
     double sum = 0.0;
     for (const Query& q : queries) sum += double(luminance(lookup.irradiance(q.tri, q.p, q.n)));
     return sum / knnSum - 1.0;
