@@ -17,7 +17,9 @@ struct PhotonSettings {
   // Photons whose stored normal is further than this from the query normal
   // are rejected (cos 25 deg): keeps a wall's photons off the floor at corners.
   float normalCosine = 0.9f;
-  // Photons must also lie near the query's tangent plane (EstimateParams::planeTest).
+  // Photons must also lie near the query's tangent plane, within half the
+  // normal test's angle (EstimateParams::planeTest): keeps a parallel surface
+  // a step away (a stair, a slab's top) out of the estimate.
   bool planeTest = true;
   // How the radiance lookup's atlas is filled (precomputed_irradiance.hpp).
   TexelFill texelFill = TexelFill::Estimate;

@@ -177,17 +177,32 @@ void RadianceLookup::build(const Scene& scene, const PhotonMap& global,
   // One texel of padding: the gather reads texels 16 bytes at a time.
   texels_.assign(total + 1, Color(0.0f));
 
+  // With TexelFill::Estimate a k-NN estimate runs only at the texels whose
+  // index is even or last along both axes (a quarter of a large chart's);
+  // each other texel takes the mean of its two or four estimated neighbours,
+  // i.e. the linear interpolation half-way. The estimate is smooth at the
+  // scale of its radius, about two texels at the mean photon density
+  // (texelSizeFor) and more where the light is low, so this loses little;
+  // a chart's first and last texels, along a contact or a corner, keep their
+  // own estimates. A full estimate per texel cost 7x the old precompute on
+  // the example interior (630k texels).
+  auto estimated = [&](uint32_t i, uint32_t res) {
+    return fill != TexelFill::Estimate || i % 2 == 0 || i + 1 == res;
+  };
   // One work item per texel row of a chart side: with an estimate per texel
   // a chart of 64 x 64 texels is too much for one task.
   struct Row {
     uint32_t tri, side, j;
   };
-  std::vector<Row> rows;
+  std::vector<Row> rows, between;
   for (uint32_t t = 0; t < count; ++t) {
     const Tri& tri = tris_[t];
     if (tri.resolution == 0 || secondHalf(t)) continue;
     for (uint32_t side = 0; side < 2; ++side)
-      for (uint32_t j = 0; j < tri.resolution; ++j) rows.push_back({t, side, j});
+      for (uint32_t j = 0; j < tri.resolution; ++j) {
+        rows.push_back({t, side, j});
+        if (fill == TexelFill::Estimate && tri.resolution > 2) between.push_back({t, side, j});
+      }
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rows.size(), 8),
                     [&](const tbb::blocked_range<size_t>& range) {
@@ -196,10 +211,12 @@ void RadianceLookup::build(const Scene& scene, const PhotonMap& global,
                         const Tri& tri = tris_[t];
                         const Chart& chart = charts[t];
                         const uint32_t res = tri.resolution;
+                        if (!estimated(j, res)) continue;
                         const float inv = 1.0f / static_cast<float>(res);
                         const Vec3 n = side == 0 ? tri.normal : -tri.normal;
                         Color* out = texels_.data() + tri.offset + side * res * res + j * res;
                         for (uint32_t i = 0; i < res; ++i) {
+                          if (!estimated(i, res)) continue;
                           float b1 = (static_cast<float>(i) + 0.5f) * inv,
                                 b2 = (static_cast<float>(j) + 0.5f) * inv;
                           // A triangle's texels past the hypotenuse are read near it:
@@ -216,6 +233,30 @@ void RadianceLookup::build(const Scene& scene, const PhotonMap& global,
                           if (pre.nearest(p, n, params, E) && fill == TexelFill::Estimate)
                             E = global.irradiance(p, n, params);
                           out[i] = E;
+                        }
+                      }
+                    });
+  // The texels between: every neighbour they read was estimated above.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, between.size(), 16),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t r = range.begin(); r != range.end(); ++r) {
+                        const auto [t, side, j] = between[r];
+                        const uint32_t res = tris_[t].resolution;
+                        Color* texels = texels_.data() + tris_[t].offset + side * res * res;
+                        auto at = [&](uint32_t i, uint32_t jj) -> Color& {
+                          return texels[jj * res + i];
+                        };
+                        const bool rowEstimated = estimated(j, res);
+                        for (uint32_t i = 0; i < res; ++i) {
+                          const bool columnEstimated = estimated(i, res);
+                          if (rowEstimated && columnEstimated) continue;
+                          if (rowEstimated)
+                            at(i, j) = 0.5f * (at(i - 1, j) + at(i + 1, j));
+                          else if (columnEstimated)
+                            at(i, j) = 0.5f * (at(i, j - 1) + at(i, j + 1));
+                          else
+                            at(i, j) = 0.25f * (at(i - 1, j - 1) + at(i + 1, j - 1) +
+                                                at(i - 1, j + 1) + at(i + 1, j + 1));
                         }
                       }
                     });

@@ -72,8 +72,7 @@ Band faceBand(const test::TracedScene& t, const PhotonIntegrator& integrator,
 // before the texels held their own estimates (each held the nearest
 // precomputed point's: those follow the photons, so they are sparse in the
 // box's shadow in front of it), +24.8% (seeds +9.0, +33.1, +26.3, +30.9%;
-// 40-70 mm: +6.2%); after, -0.2% (+1.4, -5.6, +0.8, +2.5%; 40-70 mm: -0.4%).
-// The reference's standard error on a band is about 0.3%.
+// 40-70 mm: +6.2%); after, +1.0% (+2.5, -3.8, +1.9, +3.4%; 40-70 mm: -0.8%).
 TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
   auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/contact.json"));
   Band base, above;
@@ -104,10 +103,11 @@ TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
 
 // The atlas against the k-NN estimate it resamples, in the mean (signed),
 // at random points of the diffuse surfaces of the shipped Cornell box: a
-// texel holding its own estimate has no bias of its own; one holding the
+// texel holding its own estimate (or the mean of its estimated neighbours)
+// has next to no bias of its own; one holding the
 // nearest precomputed point's reads the estimate where the photons are (the
 // points are photons: dense where E is high), and at a photon, which counts
-// itself. Measured: Estimate -0.04%, NearestPoint +3.6% (seed 0, 200k
+// itself. Measured: Estimate -0.25%, NearestPoint +3.6% (seed 0, 200k
 // photons, 20000 points).
 TEST(Contact, AtlasHasNoBiasOfItsOwn) {
   auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
