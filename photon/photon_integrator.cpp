@@ -46,6 +46,7 @@ EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
   p.k = settings_.k;
   p.maxRadius = settings_.maxRadius;
   p.normalCosine = settings_.normalCosine;
+  p.planeTest = settings_.planeTest;
   p.coneK = settings_.coneK;
   p.pathMask = pathMask;
   return p;
@@ -63,12 +64,14 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
   if (plan_.irradiancePrecompute.run && !maps_.global.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
-    precomputed_.build(maps_.global, estimateParams(PhotonFilter::kAllPaths),
-                       std::move(maps_.precomputeSites));
-    const float texel =
-        RadianceLookup::texelSizeFor(scene_, maps_.global.size(), settings_.k,
-                                     settings_.resolvedPrecomputeStride(), settings_.maxRadius);
-    lookup_.build(scene_, precomputed_, texel, settings_.maxRadius, settings_.normalCosine);
+    const EstimateParams params = estimateParams(PhotonFilter::kAllPaths);
+    // The texels' own estimates need the points only to say where photons are.
+    precomputed_.build(maps_.global, params, std::move(maps_.precomputeSites),
+                       settings_.texelFill == TexelFill::NearestPoint);
+    const float texel = RadianceLookup::texelSizeFor(scene_, maps_.global.size(), settings_.k,
+                                                     settings_.resolvedPrecomputeStride(),
+                                                     settings_.maxRadius, &maps_.litTriangles);
+    lookup_.build(scene_, maps_.global, precomputed_, params, texel, settings_.texelFill);
     section["precomputed_points"] = precomputed_.size();
     section["lookup_texels"] = lookup_.texelCount();
     section["lookup_texel_size"] = lookup_.texelSize();

@@ -61,6 +61,7 @@ PhotonMaps buildPhotonMaps(const Scene& scene, const EmbreeScene& embree,
       maps.precomputeSites =
           PrecomputedIrradiance::everyNth(globalTrace.photons, settings.resolvedPrecomputeStride());
     maps.global.build(std::move(globalTrace.photons));
+    maps.litTriangles = std::move(globalTrace.triangleHoldsPhotons);
     maps.caustic.build(std::move(causticTrace.photons));
   }
   maps.emitted = globalTrace.emitted;

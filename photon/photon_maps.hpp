@@ -24,6 +24,9 @@ struct PhotonMaps {
   // Photons 0, stride, 2 stride, ... of the global pass in tracing order,
   // where the irradiance is precomputed; empty unless the plan precomputes it.
   std::vector<Photon> precomputeSites;
+  // Per scene triangle, whether the global map holds photons on it (sizes
+  // the lookup's texels by the lit triangles only).
+  std::vector<uint8_t> litTriangles;
   uint64_t emitted = 0, emittedCaustic = 0;
   uint64_t raysCast = 0;  // both passes' Embree intersect calls
 
