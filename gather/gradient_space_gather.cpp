@@ -171,10 +171,12 @@ constexpr int kSmallPolygonCells = 16;
 // A node whose rectangle holds at most this many samples that it may still
 // win carries them as a list to its children and leaves, which then test
 // those samples instead of asking the grid.
-constexpr int kListMax = 32;
-// Rectangles of more cells than this are not listed (kListMax samples
-// fill about kListMax / SampleCoverage::kPerCell cells).
-constexpr int kListCells = 8;
+constexpr int kListMax = 48;
+// Rectangles of more cells than this are not listed. (32 samples and 8
+// cells until the slab test of keepEntered thinned the lists: 48 and 16
+// measured 3% faster on the occlusion box at 2113 samples, 1% on the 10k
+// sphere.)
+constexpr int kListCells = 16;
 
 }  // namespace
 
