@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "apps/command.hpp"
+#include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "verify/gather_bench.hpp"
@@ -104,12 +105,10 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--json", args->jsonPath,
                   "also write the rows (one per scene, samples, method and lookup) and the "
                   "rays / projection ratios as JSON");
-  cmd->add_option("--seed", args->bench.seed,
-                  "seed of the gather points and their frames' rotations (default 0)");
-  cmd->add_option("--threads", args->bench.setupThreads,
-                  "threads for the setup (Embree BVH, photon pass; 0 = all cores); the timing is "
-                  "always on one thread")
-      ->check(CLI::Range(0, 1024));
+  addSettingOption(*cmd, "seed", args->bench.seed,
+                   "of the gather points and their frames' rotations; default 0");
+  addThreadsOption(*cmd, args->bench.setupThreads,
+                   "for the setup (Embree BVH, photon pass); the timing is always on one thread");
   cmd->add_option("--write-scenes", args->writeScenesDir,
                   "write the selected scenes to this existing directory as NAME.json (+ NAME.obj) "
                   "for gspm compare / render, and exit without timing")
@@ -117,7 +116,7 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--scenes-dir", args->scenesDir,
                   "the repository's scenes/ folder, where cornell-box.json is")
       ->capture_default_str();
-  cmd->add_flag("--quiet,-q", args->quiet, "no progress lines on stderr");
+  addQuietFlag(*cmd, args->quiet);
   return {bench, [args, cmd] { return cmd->parsed() ? runBenchGather(*args) : 1; }};
 }
 

@@ -103,11 +103,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
     PhotonIntegrator integrator(scene, embree, lights, s, /*quiet=*/true);
     RenderStats stats;
     runWithThreads(threads, [&] { integrator.prepare(stats); });
-    RenderOptions opt;
-    opt.spp = s.spp;
-    opt.sampler = s.sampler;
-    opt.gathersPerPixel = s.gathersPerPixel;
-    opt.seed = s.seed;
+    RenderOptions opt = renderOptionsFrom(s);
     opt.threads = threads;
     opt.quiet = a.flags.quiet;
     images[i] = renderImage(Camera(scene, width, height), integrator, opt).image;

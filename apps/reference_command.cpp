@@ -17,7 +17,7 @@ namespace {
 struct ReferenceArgs {
   std::string scene;
   std::string output;
-  std::string resolution;
+  std::optional<std::string> resolution;
   ReferenceSettings settings;
   int threads = 0;
   bool quiet = false;
@@ -30,8 +30,7 @@ int runReference(ReferenceArgs& a) {
       throw InputError("-o", "", "output must end in .exr, got '" + a.output + "'");
     checkOutputFile(a.output, "-o");
   }
-  if (!a.resolution.empty())
-    std::tie(a.settings.width, a.settings.height) = parseResolution(a.resolution);
+  if (a.resolution) std::tie(a.settings.width, a.settings.height) = parseResolution(*a.resolution);
   const int threads = effectiveThreads(a.threads);
   ReferenceOptions options;
   options.quiet = a.quiet;
@@ -60,22 +59,16 @@ Command addReferenceCommand(CLI::App& app) {
   cmd->add_option("scene", args->scene, "scene file (JSON), e.g. scenes/cornell-box.json")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--spp", args->settings.spp,
-                  "samples per pixel (default " + std::to_string(kDefaultReferenceSpp) +
-                      "; the scene's render.spp is not used)")
-      ->transform(intSetting(settings::kSpp));
-  cmd->add_option("--resolution", args->resolution,
-                  "image size WxH, e.g. 256x256 (default: the scene camera's)");
-  cmd->add_option("--seed", args->settings.seed,
-                  "random seed (default 0; the scene's render.seed is not used)")
-      ->transform(seedSetting());
-  cmd->add_option("--threads", args->threads,
-                  "worker threads (0 = all cores); not part of the key: any count gives the same "
-                  "image")
-      ->transform(intSetting({0, 1024}));
+  addSettingOption(
+      *cmd, "spp", args->settings.spp,
+      "default " + std::to_string(kDefaultReferenceSpp) + "; the scene's render.spp is not used");
+  addResolutionOption(*cmd, args->resolution);
+  addSettingOption(*cmd, "seed", args->settings.seed,
+                   "default 0; the scene's render.seed is not used");
+  addThreadsOption(*cmd, args->threads, "not part of the key: any count gives the same image");
   cmd->add_option("-o,--output", args->output,
                   "also copy the reference to FILE.exr (its metadata says what it is of)");
-  cmd->add_flag("--quiet,-q", args->quiet, "no progress bar");
+  addQuietFlag(*cmd, args->quiet);
   return {cmd, [args] { return runReference(*args); }};
 }
 

@@ -116,11 +116,7 @@ int runRender(RenderArgs& a) {
     runWithThreads(threads, [&] { integrator->prepare(stats); });
   }
 
-  RenderOptions opt;
-  opt.spp = scene.settings.spp;
-  opt.sampler = scene.settings.sampler;
-  opt.gathersPerPixel = scene.settings.gathersPerPixel;
-  opt.seed = scene.settings.seed;
+  RenderOptions opt = renderOptionsFrom(scene.settings);
   opt.threads = threads;
   opt.quiet = a.flags.quiet;
   opt.cancel = interrupt.flag();

@@ -23,25 +23,59 @@ CLI::Validator intSetting(const IntRange& range) {
       "in " + range.text());
 }
 
-CLI::Validator seedSetting() {
-  return CLI::Validator(
-      [](std::string& text) {
-        uint64_t v = 0;
-        const std::string error = parseSeedSetting(text, v);
-        if (error.empty()) text = std::to_string(v);
-        return error;
-      },
-      "in " + settings::seedRangeText());
-}
+namespace {
 
-// The setting's own check (loadSceneWithFlags reads the text again into the value).
+// The setting's own check. As a transform it rewrites an integer or a seed
+// into decimal (2e5 to 200000) for CLI11 to read into the option's value; as
+// a check it leaves the text, which loadSceneWithFlags reads again.
 CLI::Validator settingCheck(const SettingDescription& d) {
   return CLI::Validator(
-      [&d](const std::string& text) {
+      [&d](std::string& text) {
         SettingValue v;
-        return d.parse(text, v);
+        const std::string error = d.parse(text, v);
+        if (error.empty() && (d.type == SettingType::Integer || d.type == SettingType::Seed))
+          text = d.text(v);
+        return error;
       },
       d.rangeText());
+}
+
+template <class T>
+CLI::Option* addTypedSettingOption(CLI::App& cmd, std::string_view key, T& value,
+                                   const std::string& use) {
+  const SettingDescription& d = *findRenderSetting(key);
+  return cmd.add_option(d.flag(), value, d.help + " (" + use + ")")->transform(settingCheck(d));
+}
+
+}  // namespace
+
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, int& value,
+                              const std::string& use) {
+  return addTypedSettingOption(cmd, key, value, use);
+}
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, uint64_t& value,
+                              const std::string& use) {
+  return addTypedSettingOption(cmd, key, value, use);
+}
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, std::optional<uint64_t>& value,
+                              const std::string& use) {
+  return addTypedSettingOption(cmd, key, value, use);
+}
+
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads, const std::string& note) {
+  return cmd
+      .add_option("--threads", threads,
+                  "worker threads (0 = all cores)" + (note.empty() ? "" : "; " + note))
+      ->transform(intSetting(kThreads));
+}
+
+CLI::Option* addResolutionOption(CLI::App& cmd, std::optional<std::string>& resolution) {
+  return cmd.add_option("--resolution", resolution,
+                        "image size WxH, e.g. 512x512 (default: the scene camera's)");
+}
+
+CLI::Option* addQuietFlag(CLI::App& cmd, bool& quiet) {
+  return cmd.add_flag("--quiet,-q", quiet, "no progress and no log lines on stderr");
 }
 
 void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
@@ -52,13 +86,10 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
     CLI::Option* option = cmd.add_option(d.flag(), f.settings[d.key], help);
     // The sample set is checked at load, naming the flag (loadSceneWithFlags).
     if (d.type != SettingType::Text) option->check(settingCheck(d));
-    if (d.key == "spp")
-      cmd.add_option("--resolution", f.resolution,
-                     "image size WxH, e.g. 512x512 (overrides the camera)");
+    if (d.key == "spp") addResolutionOption(cmd, f.resolution);
   }
-  cmd.add_option("--threads", f.threads, "worker threads (0 = all cores)")
-      ->transform(intSetting({0, 1024}));
-  cmd.add_flag("--quiet,-q", f.quiet, "no progress bar and no log lines on stderr");
+  addThreadsOption(cmd, f.threads);
+  addQuietFlag(cmd, f.quiet);
 }
 
 Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {

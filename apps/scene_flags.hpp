@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "engine/scene.hpp"
 #include "engine/setting_ranges.hpp"
@@ -21,11 +22,32 @@ struct SceneFlags {
   bool quiet = false;
 };
 
-// CLI11 checks from a range the scene file uses too (engine/setting_ranges.hpp),
-// e.g. "--threads: must be an integer in 0..1024, got 'abc'"; they rewrite an
-// integral number such as 2e5 to 200000, as the scene file reads it.
+// A CLI11 check of a command's own integer option (--points, --repeats ...)
+// from its range, e.g. "--points: must be an integer in 1..100000, got
+// 'abc'"; it rewrites an integral number such as 2e5 to 200000, as the scene
+// file reads it.
 CLI::Validator intSetting(const IntRange& range);
-CLI::Validator seedSetting();
+
+// A render setting as one command's own option, bound to `value`: gspm
+// reference's --spp, the --seed of tables, stability, sweep and bench. Its
+// flag, range, check and help come from the setting's description
+// (renderSettingDescriptions()), as the flags of addSceneFlags do, so a knob
+// takes the same values under every command; `use` says what it sets in
+// this command and its default ("of the random points; default 1").
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, int& value,
+                              const std::string& use);
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, uint64_t& value,
+                              const std::string& use);
+CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, std::optional<uint64_t>& value,
+                              const std::string& use);
+
+// The options every command that renders or measures on threads shares:
+// --threads (0 = all cores, up to kThreads.hi), with `note` after its help;
+// --resolution WxH (read by imageSize / parseResolution); --quiet, -q.
+inline constexpr IntRange kThreads{0, 1024};
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads, const std::string& note = "");
+CLI::Option* addResolutionOption(CLI::App& cmd, std::optional<std::string>& resolution);
+CLI::Option* addQuietFlag(CLI::App& cmd, bool& quiet);
 
 // Adds one flag per render setting (renderSettingDescriptions(), checked by
 // the setting's own parse(), e.g. "--spp: must be in 1..1048576, got 0"),

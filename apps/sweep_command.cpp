@@ -58,7 +58,7 @@ struct SweepArgs {
   std::string pathSpp;  // empty: chosen from the photon runs' times
   std::string plotScript = std::string(GSPM_SOURCE_DIR) + "/verify/plot_sweep.py";
   std::string python = kPython;
-  std::string resolution;
+  std::optional<std::string> resolution;
   std::optional<uint64_t> seed;
   int seeds = 1;
   int threads = 0;
@@ -106,8 +106,10 @@ struct Plan {
 
 Plan makePlan(const SweepArgs& a, const Scene& scene) {
   Plan p;
-  const auto photons = intList(a.photons, "--photons", {1, settings::kPhotons.hi});
-  const auto spp = intList(a.spp, "--spp", settings::kSpp);
+  // The settings' ranges (a sweep of no photons is no sweep: from 1).
+  const IntRange sppRange = findRenderSetting("spp")->range;
+  const auto photons = intList(a.photons, "--photons", {1, findRenderSetting("photons")->range.hi});
+  const auto spp = intList(a.spp, "--spp", sppRange);
   std::vector<std::string> samples;
   for (const std::string& s : splitList(a.samples, "--samples")) {
     try {
@@ -123,7 +125,7 @@ Plan makePlan(const SweepArgs& a, const Scene& scene) {
       throw InputError("--gather", "", "unknown gather '" + g + "' (available: projection, rays)");
     gathers.push_back(g);
   }
-  if (!a.pathSpp.empty()) p.pathSpp = intList(a.pathSpp, "--path-spp", settings::kSpp);
+  if (!a.pathSpp.empty()) p.pathSpp = intList(a.pathSpp, "--path-spp", sppRange);
   // Photons outermost and ascending: the cheap runs first, so an early
   // Ctrl-C still leaves a curve of every gather and sample count.
   for (int64_t n : photons)
@@ -143,7 +145,7 @@ Plan makePlan(const SweepArgs& a, const Scene& scene) {
   const uint64_t first = a.seed ? *a.seed : 1;
   for (int i = 0; i < a.seeds; ++i) p.seeds.push_back(first + uint64_t(i));
   SceneFlags sizeFlags;
-  if (!a.resolution.empty()) sizeFlags.resolution = a.resolution;
+  sizeFlags.resolution = a.resolution;
   std::tie(p.width, p.height) = imageSize(scene, sizeFlags);
   return p;
 }
@@ -183,11 +185,7 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
     const auto t0 = std::chrono::steady_clock::now();
     auto integrator = makeIntegrator(c.scene, c.embree, c.lights, /*quiet=*/true);
     runWithThreads(c.threads, [&] { integrator->prepare(stats); });
-    RenderOptions opt;
-    opt.spp = st.spp;
-    opt.sampler = c.scene.settings.sampler;
-    opt.gathersPerPixel = c.scene.settings.gathersPerPixel;
-    opt.seed = seed;
+    RenderOptions opt = renderOptionsFrom(s);  // s.spp and s.seed: this run's (above)
     opt.threads = c.threads;
     opt.quiet = true;  // the sweep's own bar is the one on screen
     opt.cancel = c.cancel;
@@ -604,14 +602,11 @@ Command addSweepCommand(CLI::App& app) {
                   "runs of every setting with seeds S, S+1, ...; 2 or more adds one row a "
                   "setting with mean time, mean error and bias^2/variance")
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed,
-                  "first seed (default 1: references use seed 0, and a run that shares the "
-                  "reference's random numbers scores too well)")
-      ->transform(seedSetting());
-  cmd->add_option("--resolution", a->resolution,
-                  "image size WxH, e.g. 256x256 (default: the scene camera's)");
-  cmd->add_option("--threads", a->threads, "worker threads (0 = all cores)")
-      ->transform(intSetting({0, 1024}));
+  addSettingOption(*cmd, "seed", a->seed,
+                   "the first run's; default 1: references use seed 0, and a run that shares "
+                   "the reference's random numbers scores too well");
+  addResolutionOption(*cmd, a->resolution);
+  addThreadsOption(*cmd, a->threads);
   cmd->add_option("--reference", a->reference,
                   "converged reference EXR of the sweep's size to score against (default: gspm "
                   "reference's cached image of the scene at this size, rendered once if missing)");
@@ -641,7 +636,7 @@ Command addSweepCommand(CLI::App& app) {
   cmd->add_option("--python", a->python,
                   "python with matplotlib that runs the script (Debian's python3-matplotlib)")
       ->capture_default_str();
-  cmd->add_flag("--quiet,-q", a->quiet, "no progress bar and no log lines on stderr");
+  addQuietFlag(*cmd, a->quiet);
   return {cmd, [a] { return runSweep(*a); }};
 }
 

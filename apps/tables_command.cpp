@@ -64,9 +64,8 @@ Command addTablesCommand(CLI::App& app) {
   cmd->add_option("--repeats", args->tables.table2Repeats,
                   "Table 2: timed passes, the fastest counts (default 5)")
       ->transform(intSetting({1, 1000}));
-  cmd->add_option("--seed", args->tables.seed,
-                  "seed of the rotations, the points and the random sets (default 1)")
-      ->transform(seedSetting());
+  addSettingOption(*cmd, "seed", args->tables.seed,
+                   "of the rotations, the points and the random sets; default 1");
   cmd->add_option("--dome-shape", args->tables.domeShape,
                   "the geodesic dome's shape a (DESIGN.md 3.1; default 0.70710678, the "
                   "octahedron): to measure how the dome's rows depend on it")

@@ -47,7 +47,7 @@ std::vector<SettingDescription> makeDescriptions() {
   {
     SettingDescription d{
         "seed", "render", SettingType::Seed,
-        {},     {},       "random seed; the same seed gives the same image for any --threads"};
+        {},     {},       "random seed; the same seed gives the same results for any --threads"};
     d.get = [](const RenderSettings& s) -> SettingValue { return s.seed; };
     d.set = [](RenderSettings& s, const SettingValue& v) { s.seed = std::get<uint64_t>(v); };
     all.push_back(d);

@@ -40,6 +40,17 @@ struct RenderResult {
   bool cancelled = false;
 };
 
+// The options that a scene's render settings choose: spp, sampler, gathers
+// per pixel and seed (threads, quiet, tiles and cancel stay the caller's).
+inline RenderOptions renderOptionsFrom(const RenderSettings& s) {
+  RenderOptions o;
+  o.spp = s.spp;
+  o.sampler = s.sampler;
+  o.gathersPerPixel = s.gathersPerPixel;
+  o.seed = s.seed;
+  return o;
+}
+
 RenderResult renderImage(const Camera& camera, const Integrator& integrator,
                          const RenderOptions& options);
 
