@@ -335,28 +335,24 @@ TriangleMesh loadObj(const std::string& objPath, const MeshReference& ref) {
         throw InputError(objPath, "",
                          "face " + std::to_string(f + 1) + " of '" + shape.name + "' has " +
                              std::to_string(n) + " vertices after triangulation");
+      // An index into the file's vertices, normals or texture coordinates.
+      auto checkIndex = [&](int index, size_t count, const char* what) {
+        if (index < 0 || size_t(index) >= count)
+          throw InputError(objPath, "",
+                           "face " + std::to_string(f + 1) + " of '" + shape.name + "' refers to " +
+                               what + " " + std::to_string(index + 1) + ", but the file has " +
+                               std::to_string(count));
+      };
       glm::ivec3 face, faceNormal(-1), faceUv(-1);
       for (size_t k = 0; k < 3; ++k) {
         const int ti = m.indices[offset + k].texcoord_index;
-        if (ti >= 0 && size_t(ti) >= uvCount)
-          throw InputError(objPath, "",
-                           "face " + std::to_string(f + 1) + " of '" + shape.name +
-                               "' refers to texture coordinate " + std::to_string(ti + 1) +
-                               ", but the file has " + std::to_string(uvCount));
+        if (ti >= 0) checkIndex(ti, uvCount, "texture coordinate");
         faceUv[int(k)] = ti;
         const int ni = m.indices[offset + k].normal_index;
-        if (ni >= 0 && size_t(ni) >= normalCount)
-          throw InputError(objPath, "",
-                           "face " + std::to_string(f + 1) + " of '" + shape.name +
-                               "' refers to normal " + std::to_string(ni + 1) +
-                               ", but the file has " + std::to_string(normalCount));
+        if (ni >= 0) checkIndex(ni, normalCount, "normal");
         if (ni >= 0 && usableNormal[size_t(ni)]) faceNormal[int(k)] = ni;
         const int vi = m.indices[offset + k].vertex_index;
-        if (vi < 0 || size_t(vi) >= vertexCount)
-          throw InputError(objPath, "",
-                           "face " + std::to_string(f + 1) + " of '" + shape.name +
-                               "' refers to vertex " + std::to_string(vi + 1) +
-                               ", but the file has " + std::to_string(vertexCount));
+        checkIndex(vi, vertexCount, "vertex");
         face[int(k)] = vi;
       }
       offset += 3;

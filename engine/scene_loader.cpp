@@ -413,12 +413,17 @@ Scene parseScene(const std::string& jsonText, const std::string& fileName,
   return SceneReader(doc, baseDir, checks).read();
 }
 
-Scene loadScene(const std::string& path, const SceneChecks& checks) {
+std::string readSceneFile(const std::string& path) {
   std::string text;
   const InputRead read = readInputFile(path, kMaxSceneFileBytes, text);
   if (read == InputRead::CannotOpen) throw InputError(path, "", "cannot open scene file");
   if (read != InputRead::Ok)
     throw InputError(path, "", describeInputRead(read, kMaxSceneFileBytes, "a scene file"));
+  return text;
+}
+
+Scene loadScene(const std::string& path, const SceneChecks& checks) {
+  const std::string text = readSceneFile(path);
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
   return parseScene(text, path, baseDir, checks);

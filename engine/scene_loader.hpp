@@ -82,6 +82,10 @@ struct SceneChecks {
   std::function<void(const std::string& spec)> samples;  // "render": {"samples": ...}
 };
 
+// The text of the scene file at `path` (at most kMaxSceneFileBytes); throws
+// InputError naming the file when it cannot be read.
+std::string readSceneFile(const std::string& path);
+
 // Reads the scene file at `path`; meshes are found relative to its folder.
 Scene loadScene(const std::string& path, const SceneChecks& checks = {});
 

@@ -4,9 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
@@ -34,14 +32,6 @@ std::string fixed2(float x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", double(x));
   return buf;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, "", "cannot read the Cornell box scene file");
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // Bounds of each group of shapes named alike -- the name up to its last '-'
@@ -310,7 +300,7 @@ std::vector<std::string> writeScaleScene(const ScaleSceneSpec& spec, const std::
   }
   const std::string path = base.string() + ".json";
   writeTextAtomically(path,
-                      sceneJson(readText(cornellPath), cornellPath, objFile, shapeName(spec)));
+                      sceneJson(readSceneFile(cornellPath), cornellPath, objFile, shapeName(spec)));
   written.push_back(path);
   return written;
 }

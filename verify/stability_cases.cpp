@@ -1,9 +1,7 @@
 #include "verify/stability_cases.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/camera.hpp"
 #include "engine/embree_scene.hpp"
@@ -44,6 +42,18 @@ class CaseBuilder : public SceneBuilder {
 
 float randomPhi(Rng& rng) {
   return 2.0f * kPi * rng.uniform();
+}
+
+// The case's random points: uniform on the square |x|, |z| <= half at
+// height y, facing +y, each frame turned by a random angle; from the
+// suite's seed, stream `stream`.
+void addSquarePoints(StabilityCase& c, const StabilityCaseOptions& opt, uint64_t stream, float half,
+                     float y) {
+  Rng rng(opt.seed, RngDomain::Test, stream);
+  for (size_t i = 0; i < opt.pointsPerCase; ++i)
+    c.points.push_back({{2.0f * half * rng.uniform() - half, y, 2.0f * half * rng.uniform() - half},
+                        {0, 1, 0},
+                        randomPhi(rng)});
 }
 
 StabilityCase gatherCase(std::string name, std::string stresses, Scene scene) {
@@ -154,12 +164,8 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
                    b.finish({0, 0.5f, -0.9f}, {0, 0.3f, 1}));
     c.analytic = true;
     const float eps = c.scene.surfaceOffsetBound();
-    Rng rng(opt.seed, RngDomain::Test, 10 + uint64_t(index++));
     c.points.push_back({{0, -eps, 0}, {0, 1, 0}, 0.0f});
-    for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{0.8f * rng.uniform() - 0.4f, -eps, 0.8f * rng.uniform() - 0.4f},
-                          {0, 1, 0},
-                          randomPhi(rng)});
+    addSquarePoints(c, opt, 10 + uint64_t(index++), 0.4f, -eps);
     out.push_back(std::move(c));
   }
   {
@@ -174,11 +180,7 @@ void grazingCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
                    b.finish({0, 1, -10}, {0, 1, 1}));
     c.analytic = true;
     const float eps = c.scene.surfaceOffsetBound();
-    Rng rng(opt.seed, RngDomain::Test, 20);
-    for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{20.0f * rng.uniform() - 10.0f, -eps, 20.0f * rng.uniform() - 10.0f},
-                          {0, 1, 0},
-                          randomPhi(rng)});
+    addSquarePoints(c, opt, 20, 10.0f, -eps);
     out.push_back(std::move(c));
   }
   {
@@ -268,11 +270,7 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
                    "culled) under an emitting ceiling",
                    fans("coplanar-neighbours"));
     c.analytic = true;
-    Rng rng(opt.seed, RngDomain::Test, 32);
-    for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f},
-                          {0, 1, 0},
-                          randomPhi(rng)});
+    addSquarePoints(c, opt, 32, 0.95f, 0.0f);
     out.push_back(std::move(c));
   }
   {
@@ -332,11 +330,7 @@ void edgeCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt)
 
 void triangleCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt) {
   auto ceilingPoints = [&](StabilityCase& c, uint64_t stream) {
-    Rng rng(opt.seed, RngDomain::Test, stream);
-    for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.6f * rng.uniform() - 0.8f, 0, 1.6f * rng.uniform() - 0.8f},
-                          {0, 1, 0},
-                          randomPhi(rng)});
+    addSquarePoints(c, opt, stream, 0.8f, 0.0f);
   };
   {
     // A ceiling square cut with a vertex 1e-6 off its diagonal: one sliver
@@ -397,11 +391,7 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     return b.finish({0, 0.5f, -2.5f}, {0, 0.5f, 0});
   };
   auto floorPoints = [&](StabilityCase& c, uint64_t stream) {
-    Rng rng(opt.seed, RngDomain::Test, stream);
-    for (size_t i = 0; i < opt.pointsPerCase; ++i)
-      c.points.push_back({{1.9f * rng.uniform() - 0.95f, 0, 1.9f * rng.uniform() - 0.95f},
-                          {0, 1, 0},
-                          randomPhi(rng)});
+    addSquarePoints(c, opt, stream, 0.95f, 0.0f);
   };
   {
     StabilityCase c = gatherCase(
@@ -500,14 +490,6 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
 
 // ---- the Cornell box, scaled and translated ----
 
-std::string readText(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, "", "cannot read the scene file (stability suite)");
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // First diffuse hit through the centres of a grid of `side` x `side` pixels.
 std::vector<GatherPoint> pixelPoints(const Scene& scene, int side, uint64_t seed) {
   EmbreeScene embree(scene, 1);
@@ -528,7 +510,7 @@ std::vector<GatherPoint> pixelPoints(const Scene& scene, int side, uint64_t seed
 
 void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt) {
   const std::string path = opt.scenesDir + "/cornell-box.json";
-  const std::string text = readText(path);
+  const std::string text = readSceneFile(path);
   StabilityCase original =
       gatherCase("cornell", "the Cornell box as published (the reference of the next three)",
                  parseScene(text, path, opt.scenesDir));

@@ -193,23 +193,25 @@ def box(lo, hi, material, name):
     return {"type": "box", "name": name, "min": lo, "max": hi, "material": material}
 
 
+def legs(x, z, dxs, dzs, side, height, material, name, shapes):
+    """Square legs of the given side from the floor up to height, at (x + dx, z + dz)."""
+    for dx in dxs:
+        for dz in dzs:
+            shapes.append(box([x + dx, 0, z + dz], [x + dx + side, height, z + dz + side],
+                              material, name))
+
+
 def table(x, z, shapes):
     top = 0.75
     shapes.append(box([x - 0.7, top - 0.04, z - 0.45], [x + 0.7, top, z + 0.45], "oak", "table-top"))
-    for dx in (-0.62, 0.58):
-        for dz in (-0.38, 0.34):
-            shapes.append(box([x + dx, 0, z + dz], [x + dx + 0.04, top - 0.04, z + dz + 0.04],
-                              "oak", "table-leg"))
+    legs(x, z, (-0.62, 0.58), (-0.38, 0.34), 0.04, top - 0.04, "oak", "table-leg", shapes)
 
 
 def chair(x, z, facing, shapes):
     """facing: +1 looks toward +z, -1 toward -z."""
     seat = 0.45
     shapes.append(box([x - 0.22, seat - 0.04, z - 0.22], [x + 0.22, seat, z + 0.22], "painted", "chair-seat"))
-    for dx in (-0.2, 0.17):
-        for dz in (-0.2, 0.17):
-            shapes.append(box([x + dx, 0, z + dz], [x + dx + 0.03, seat - 0.04, z + dz + 0.03],
-                              "painted", "chair-leg"))
+    legs(x, z, (-0.2, 0.17), (-0.2, 0.17), 0.03, seat - 0.04, "painted", "chair-leg", shapes)
     back_z = z - 0.22 * facing
     shapes.append(box([x - 0.22, seat, min(back_z, back_z + 0.03 * facing)],
                       [x + 0.22, seat + 0.45, max(back_z, back_z + 0.03 * facing)], "painted", "chair-back"))

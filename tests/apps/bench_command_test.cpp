@@ -10,6 +10,7 @@
 #include <set>
 
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace gspm {
 namespace {
@@ -21,11 +22,7 @@ using test::slurp;
 constexpr auto& gspm = test::runGspm;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("gspm-bench-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::freshFolder("gspm-bench-" + name);
 }
 
 TEST(BenchGather, QuickRunWritesRowsWithPositiveTimes) {

@@ -15,6 +15,7 @@
 #include "engine/film.hpp"
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 #include "tests/support/spawn_gspm.hpp"
 #include "verify/image_metrics.hpp"
 
@@ -29,11 +30,7 @@ using test::slurp;
 constexpr auto& gspm = test::runGspm;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("gspm-cli-out-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::freshFolder("gspm-cli-out-" + name);
 }
 
 class BadInput : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};

@@ -14,6 +14,7 @@
 
 #include "engine/image_io.hpp"
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 #include "tests/support/spawn_gspm.hpp"
 
 namespace gspm {
@@ -28,11 +29,7 @@ const std::string kScene = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.j
 const std::string kQuick = " --resolution 16x16 --spp 1 --quiet";
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("gspm-outfail-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::freshFolder("gspm-outfail-" + name);
 }
 
 std::vector<std::string> namesIn(const fs::path& d) {

@@ -32,33 +32,25 @@ const fs::path& root() {
   return r;
 }
 
-// A 64-spp path-traced reference of the Cornell box at 32x32, made once.
+// A path-traced render of the Cornell box into `file` under root().
+std::string renderReference(const std::string& file, int spp, const std::string& size) {
+  fs::create_directories(root());
+  const std::string path = (root() / file).string();
+  const CommandRun r = gspm("render scenes/cornell-box.json --integrator path --spp " +
+                            std::to_string(spp) + " --resolution " + size + " -q -o " + path);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return path;
+}
+
+// 64 spp at 32x32, made once.
 const std::string& reference() {
-  static const std::string ref = [] {
-    fs::create_directories(root());
-    const std::string path = (root() / "ref.exr").string();
-    const CommandRun r = gspm(
-        "render scenes/cornell-box.json --integrator path --spp 64 "
-        "--resolution 32x32 -q -o " +
-        path);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    return path;
-  }();
+  static const std::string ref = renderReference("ref.exr", 64, "32x32");
   return ref;
 }
 
-// The same at 64x64, for a sweep slow enough to interrupt.
+// 16 spp at 64x64, for a sweep slow enough to interrupt.
 const std::string& reference64() {
-  static const std::string ref = [] {
-    fs::create_directories(root());
-    const std::string path = (root() / "ref64.exr").string();
-    const CommandRun r = gspm(
-        "render scenes/cornell-box.json --integrator path --spp 16 "
-        "--resolution 64x64 -q -o " +
-        path);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    return path;
-  }();
+  static const std::string ref = renderReference("ref64.exr", 16, "64x64");
   return ref;
 }
 
@@ -147,27 +139,45 @@ TEST_F(SweepCommand, ResumeRendersOnlyWhatIsMissing) {
   EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
 }
 
-// Ctrl-C once the first run is in the tables: the sweep stops (exit 130),
-// keeps what it finished, and --resume renders only the rest.
-TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
-  const fs::path d = root() / "interrupted";
-  fs::remove_all(d);
-  const std::string args =
+// A sweep of nine runs slow enough to interrupt, into root()/name, sent
+// `signal` (kill's name for it) once its first run is in the tables: its
+// arguments, folder, exit code as the shell echoed it, and stderr.
+struct InterruptedSweep {
+  std::string args;
+  fs::path dir;
+  std::string exitCode, err;
+};
+InterruptedSweep interruptSweep(const std::string& name, const std::string& signal) {
+  InterruptedSweep s;
+  s.dir = root() / name;
+  fs::remove_all(s.dir);
+  s.args =
       "sweep scenes/cornell-box.json --photons 1e3,2e3,3e3,4e3,5e3,6e3,7e3,8e3 "
       "--samples geodesic:2113 --gather rays --spp 4 --resolution 64x64 --threads 1 "
       "--path-spp 1 -q --reference " +
-      reference64() + " --out " + d.string();
-  const fs::path rc = root() / "interrupted.rc";
+      reference64() + " --out " + s.dir.string();
+  const fs::path rc = root() / (name + ".rc"), err = root() / (name + ".err");
   std::ostringstream sh;
-  sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << args
-     << " >/dev/null 2>&1 & p=$!; while [ ! -s " << (d / "sweep.json").string()
-     << " ]; do sleep 0.02; done; kill -INT $p; wait $p; echo $? >" << rc.string() << "; }";
-  ASSERT_EQ(std::system(sh.str().c_str()), 0) << sh.str();
-  EXPECT_EQ(slurp(rc), "130\n");
+  sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << s.args
+     << " >/dev/null 2>" << err.string() << " & p=$!; while [ ! -s "
+     << (s.dir / "sweep.json").string() << " ]; do sleep 0.02; done; kill -" << signal
+     << " $p; wait $p; echo $? >" << rc.string() << "; }";
+  EXPECT_EQ(std::system(sh.str().c_str()), 0) << sh.str();
+  s.exitCode = slurp(rc);
+  s.err = slurp(err);
+  return s;
+}
+
+// Ctrl-C once the first run is in the tables: the sweep stops (exit 130),
+// keeps what it finished, and --resume renders only the rest.
+TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
+  const InterruptedSweep s = interruptSweep("interrupted", "INT");
+  const fs::path& d = s.dir;
+  EXPECT_EQ(s.exitCode, "130\n");
   const size_t kept = readJson(d / "sweep.json")["runs"].size();
   EXPECT_GE(kept, 1u);
   EXPECT_LT(kept, 9u);
-  const CommandRun r = gspm(args + " --resume");
+  const CommandRun r = gspm(s.args + " --resume");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(std::to_string(9 - kept) + " runs rendered, " + std::to_string(kept) +
                        " kept from before"),
@@ -180,21 +190,10 @@ TEST_F(SweepCommand, InterruptKeepsFinishedRunsAndResumeFinishes) {
 // the temporaries of the write in progress left behind): exit 143, the
 // finished runs kept, the tables whole, no temporary file anywhere in --out.
 TEST_F(SweepCommand, TermKeepsFinishedRunsAndLeavesNoTemporaries) {
-  const fs::path d = root() / "terminated";
-  fs::remove_all(d);
-  const std::string args =
-      "sweep scenes/cornell-box.json --photons 1e3,2e3,3e3,4e3,5e3,6e3,7e3,8e3 "
-      "--samples geodesic:2113 --gather rays --spp 4 --resolution 64x64 --threads 1 "
-      "--path-spp 1 -q --reference " +
-      reference64() + " --out " + d.string();
-  const fs::path rc = root() / "terminated.rc", err = root() / "terminated.err";
-  std::ostringstream sh;
-  sh << "cd " << GSPM_SOURCE_DIR << " && { " << GSPM_GSPM_BINARY << " " << args << " >/dev/null 2>"
-     << err.string() << " & p=$!; while [ ! -s " << (d / "sweep.json").string()
-     << " ]; do sleep 0.02; done; kill -TERM $p; wait $p; echo $? >" << rc.string() << "; }";
-  ASSERT_EQ(std::system(sh.str().c_str()), 0) << sh.str();
-  EXPECT_EQ(slurp(rc), "143\n");
-  EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
+  const InterruptedSweep s = interruptSweep("terminated", "TERM");
+  const fs::path& d = s.dir;
+  EXPECT_EQ(s.exitCode, "143\n");
+  EXPECT_NE(s.err.find("interrupted"), std::string::npos) << s.err;
   const size_t kept = readJson(d / "sweep.json")["runs"].size();
   EXPECT_GE(kept, 1u);
   EXPECT_LT(kept, 9u);

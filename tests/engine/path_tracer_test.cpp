@@ -11,15 +11,7 @@ namespace gspm {
 namespace {
 
 RenderResult renderFurnace(const Scene& scene, int spp, int threads) {
-  EmbreeScene embree(scene, threads);
-  LightSampler lights(scene);
-  PathTracer pt(scene, embree, lights, 256);
-  RenderOptions opt;
-  opt.spp = spp;
-  opt.threads = threads;
-  opt.quiet = true;
-  opt.seed = 5;
-  return renderImage(Camera(scene, 16, 16), pt, opt);
+  return test::renderPath(scene, {.spp = spp, .maxDepth = 256, .threads = threads, .seed = 5});
 }
 
 TEST(PathTracer, FurnaceBoxRadianceIsLeOverOneMinusAlbedo) {

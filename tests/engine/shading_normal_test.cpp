@@ -206,14 +206,7 @@ TEST(ShadingNormalGuards, ABoxWithWildNormalsStaysDarkWithALightOutside) {
   cam.width = cam.height = 16;
   s.camera = cam;
   s.finalize();
-  const EmbreeScene embree(s, 1);
-  const LightSampler lights(s);
-  PathTracer pt(s, embree, lights, 64);
-  RenderOptions opt;
-  opt.spp = 16;
-  opt.threads = 1;
-  opt.quiet = true;
-  const RenderResult r = renderImage(Camera(s, 16, 16), pt, opt);
+  const RenderResult r = test::renderPath(s, {.spp = 16, .maxDepth = 64});
   for (const Color& c : r.image.pixels) ASSERT_EQ(c, Color(0.0f));
 }
 

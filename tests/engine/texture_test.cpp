@@ -198,14 +198,7 @@ Image renderFloor(const std::string& floor) {
                {"type": "quad", "vertices": [[0.3, 1, 0.3], [0.7, 1, 0.3], [0.7, 1, 0.7],
                 [0.3, 1, 0.7]], "material": "light"}]})";
   const Scene s = parseScene(scene, "scene.json", scratch().string());
-  const EmbreeScene embree(s, 1);
-  const LightSampler lights(s);
-  PathTracer pt(s, embree, lights, 8);
-  RenderOptions opt;
-  opt.spp = 4;
-  opt.threads = 1;
-  opt.quiet = true;
-  return renderImage(Camera(s, 24, 24), pt, opt).image;
+  return test::renderPath(s, {.width = 24, .height = 24, .spp = 4, .maxDepth = 8}).image;
 }
 
 TEST(TexturedAlbedo, AnSrgbHalfTextureRendersAsAlbedo0214) {
@@ -251,13 +244,7 @@ TEST(TexturedAlbedo, FurnaceWithAConstantTextureIsTheConstantAlbedosFurnace) {
   const float a = 0.5f, Le = 1.0f;
   for (const bool textured : {false, true}) {
     const Scene s = textured ? texturedFurnace(a, Le) : test::makeFurnaceBox(a, Le);
-    const EmbreeScene embree(s, 0);
-    const LightSampler lights(s);
-    PathTracer pt(s, embree, lights, 256);
-    RenderOptions opt;
-    opt.spp = 64;
-    opt.quiet = true;
-    const Image image = renderImage(Camera(s, 16, 16), pt, opt).image;
+    const Image image = test::renderPath(s, {.spp = 64, .maxDepth = 256, .threads = 0}).image;
     double mean = 0.0;
     for (const Color& c : image.pixels) mean += double(c.g) / double(image.pixels.size());
     const double expected = double(Le) / (1.0 - double(a));

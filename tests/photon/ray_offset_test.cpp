@@ -22,14 +22,7 @@ using test::setUp;
 
 // The closed Cornell-like room of the photon tests, seen from inside.
 Scene room() {
-  Scene s = test::cornellRoom(false);
-  CameraDesc cam;
-  cam.position = glm::dvec3(0.5, 0.5, 0.02);
-  cam.lookAt = glm::dvec3(0.5, 0.45, 1.0);
-  cam.fovYDegrees = 70.0f;
-  cam.width = cam.height = 24;
-  s.camera = cam;
-  return s;
+  return test::cornellRoomFromFront(0.45, 24);
 }
 
 enum class Extra { None, Far, BelowFloor, Huge };

@@ -132,14 +132,7 @@ TEST(SampleRate, MisDirectLightHasLightSamplingsMean) {
 }
 
 Image renderRoom(SamplerKind sampler, int threads, int gathers) {
-  Scene scene = test::cornellRoom(false);
-  CameraDesc cam;
-  cam.position = glm::dvec3(0.5, 0.5, 0.02);
-  cam.lookAt = glm::dvec3(0.5, 0.5, 1.0);
-  cam.fovYDegrees = 70.0f;
-  cam.width = cam.height = 16;
-  scene.camera = cam;
-  auto t = setUp(std::move(scene));
+  auto t = setUp(test::cornellRoomFromFront(0.5, 16));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherProjection(5000), true);
   RenderStats stats;
   runWithThreads(threads, [&] { integrator.prepare(stats); });

@@ -145,22 +145,19 @@ inline void writeGltf(const std::string& path, const IndexedMesh& m, const GltfO
                                  {"componentType", 5125},
                                  {"count", m.faces.size() * 3},
                                  {"type", "SCALAR"}}});
-  if (!m.normals.empty()) {
-    views.push_back({{"buffer", 0}, {"byteOffset", normalsAt}, {"byteLength", uvsAt - normalsAt}});
+  // A float attribute of `count` elements in bin[from, to), with its own view.
+  auto addAttribute = [&](const char* name, size_t from, size_t to, size_t count,
+                          const char* type) {
+    if (count == 0) return;
+    views.push_back({{"buffer", 0}, {"byteOffset", from}, {"byteLength", to - from}});
     accessors.push_back({{"bufferView", views.size() - 1},
                          {"componentType", 5126},
-                         {"count", m.normals.size()},
-                         {"type", "VEC3"}});
-    attributes["NORMAL"] = accessors.size() - 1;
-  }
-  if (!m.uvs.empty()) {
-    views.push_back({{"buffer", 0}, {"byteOffset", uvsAt}, {"byteLength", indicesAt - uvsAt}});
-    accessors.push_back({{"bufferView", views.size() - 1},
-                         {"componentType", 5126},
-                         {"count", m.uvs.size()},
-                         {"type", "VEC2"}});
-    attributes["TEXCOORD_0"] = accessors.size() - 1;
-  }
+                         {"count", count},
+                         {"type", type}});
+    attributes[name] = accessors.size() - 1;
+  };
+  addAttribute("NORMAL", normalsAt, uvsAt, m.normals.size(), "VEC3");
+  addAttribute("TEXCOORD_0", uvsAt, indicesAt, m.uvs.size(), "VEC2");
   json primitive = {{"attributes", attributes}, {"indices", 1}};
   if (!o.materials.empty()) primitive["material"] = 0;
   json g = {{"asset", {{"version", "2.0"}}},

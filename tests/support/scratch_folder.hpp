@@ -15,6 +15,16 @@
 
 namespace gspm::test {
 
+// The folder <temp>/<name>-<pid>, emptied and created: one test's own (ctest
+// -j runs test programs side by side, hence the pid).
+inline std::filesystem::path freshFolder(const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 class ScratchFolderTest : public ::testing::Test {
  protected:
   // The folder is <temp>/<prefix><test name>-<pid>, with out/ and `more` in it.
@@ -24,9 +34,7 @@ class ScratchFolderTest : public ::testing::Test {
   }
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = std::filesystem::temp_directory_path() /
-            (prefix_ + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(root_);
+    root_ = freshFolder(prefix_ + info->name());
     for (const std::string& sub : subFolders_) std::filesystem::create_directories(root_ / sub);
   }
   void TearDown() override { std::filesystem::remove_all(root_); }

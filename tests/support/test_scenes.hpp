@@ -9,9 +9,12 @@
 #include <memory>
 #include <string_view>
 
+#include "engine/camera.hpp"
 #include "engine/embree_scene.hpp"
 #include "engine/integrator.hpp"
 #include "engine/light_sampler.hpp"
+#include "engine/path_tracer.hpp"
+#include "engine/renderer.hpp"
 #include "engine/rng.hpp"
 #include "engine/scene.hpp"
 #include "engine/scene_builder.hpp"
@@ -155,6 +158,40 @@ inline Scene cornellRoom(bool specularObjects) {
   addBox(b, {0.6f, 0.001f, 0.55f}, {0.85f, 0.5f, 0.8f},
          {second, second, second, second, second, second}, Facing::Outward);
   return b.finish();
+}
+
+// cornellRoom(false) seen from just inside its z = 0 wall, toward the point
+// (0.5, lookAtY, 1) of the far one, 70 degrees high, `size` pixels square.
+inline Scene cornellRoomFromFront(double lookAtY, int size) {
+  Scene s = cornellRoom(false);
+  CameraDesc cam;
+  cam.position = glm::dvec3(0.5, 0.5, 0.02);
+  cam.lookAt = glm::dvec3(0.5, lookAtY, 1.0);
+  cam.fovYDegrees = 70.0f;
+  cam.width = cam.height = size;
+  s.camera = cam;
+  return s;
+}
+
+// How renderPath renders: the image size, spp, path length, seed, and the
+// threads of the BVH build and of the render (0: all cores).
+struct PathRender {
+  int width = 16, height = 16, spp = 16, maxDepth = 64, threads = 1;
+  uint64_t seed = 0;
+};
+
+// The reference path tracer's image of `scene` (its BVH and light sampler
+// built here), no progress bar.
+inline RenderResult renderPath(const Scene& scene, const PathRender& r) {
+  const EmbreeScene embree(scene, r.threads);
+  const LightSampler lights(scene);
+  PathTracer pt(scene, embree, lights, r.maxDepth);
+  RenderOptions opt;
+  opt.spp = r.spp;
+  opt.threads = r.threads;
+  opt.seed = r.seed;
+  opt.quiet = true;
+  return renderImage(Camera(scene, r.width, r.height), pt, opt);
 }
 
 // A scene with its BVH and light sampler, which keep references to it (hence
