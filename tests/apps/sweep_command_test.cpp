@@ -77,6 +77,14 @@ class SweepCommand : public ::testing::Test {
     first_ = gspm(smallSweep(dir_, "--budget 10"));
   }
   static void TearDownTestSuite() { fs::remove_all(root()); }
+  // A copy of the first sweep's folder, root()/name, to resume from.
+  static fs::path copyOfFirst(const std::string& name) {
+    const fs::path d = root() / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    fs::copy(dir_, d, fs::copy_options::recursive);
+    return d;
+  }
   static inline std::string dir_;
   static inline CommandRun first_;
 };
@@ -117,10 +125,7 @@ TEST_F(SweepCommand, WritesEveryFileWithOneRowPerRun) {
 
 TEST_F(SweepCommand, ResumeRendersOnlyWhatIsMissing) {
   ASSERT_EQ(first_.exitCode, 0) << first_.err;
-  const fs::path d = root() / "resume";
-  fs::remove_all(d);
-  fs::create_directories(d);
-  fs::copy(dir_, d, fs::copy_options::recursive);
+  const fs::path d = copyOfFirst("resume");
   const fs::path exr = d / "runs" / "photon-1000-geodesic_145-rays-2spp-seed1.exr";
   const auto before = fs::last_write_time(exr);
   CommandRun r = gspm(smallSweep(d.string(), "--resume"));
@@ -203,10 +208,7 @@ TEST_F(SweepCommand, TermKeepsFinishedRunsAndLeavesNoTemporaries) {
 
 TEST_F(SweepCommand, ResumeAgainstAnotherReferenceRendersAgain) {
   ASSERT_EQ(first_.exitCode, 0) << first_.err;
-  const fs::path d = root() / "other-ref";
-  fs::remove_all(d);
-  fs::create_directories(d);
-  fs::copy(dir_, d, fs::copy_options::recursive);
+  const fs::path d = copyOfFirst("other-ref");
   Image ref = readImage(reference());
   ref.at(0, 0) = ref.at(0, 0) + Color(0.5f);
   const std::string other = (root() / "other-ref.exr").string();
