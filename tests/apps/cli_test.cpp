@@ -11,6 +11,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "engine/film.hpp"
 #include "engine/image_io.hpp"
@@ -159,6 +160,44 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+// Issue 15: the flags several commands share are one definition each, so a
+// bad value gets the same answer under every command (bench gather's --seed
+// took -1 as 2^64-1 and ran).
+TEST(Cli, SharedFlagsTakeTheSameRangeUnderEveryCommand) {
+  const fs::path d = scratch("shared-flags");
+  const std::string sweep = "sweep scenes/cornell-box.json --out " + (d / "sweep").string();
+  const struct {
+    const char* flag;
+    const char* message;
+    std::vector<std::string> commands;
+  } cases[] = {
+      {"--seed -1",
+       "--seed: must be in 0..18446744073709551615, got -1",
+       {"render scenes/cornell-box.json", "compare scenes/cornell-box.json",
+        "reference scenes/cornell-box.json", sweep, "tables", "stability", "bench gather"}},
+      {"--seed 1.5",
+       "--seed: must be an integer in 0..18446744073709551615, got '1.5'",
+       {"render scenes/cornell-box.json", "reference scenes/cornell-box.json", sweep, "tables",
+        "stability", "bench gather"}},
+      {"--spp 0",
+       "--spp: must be in 1..1048576, got 0",
+       {"render scenes/cornell-box.json", "reference scenes/cornell-box.json", sweep}},
+      {"--threads 1025",
+       "--threads: must be in 0..1024, got 1025",
+       {"render scenes/cornell-box.json", "compare scenes/cornell-box.json",
+        "reference scenes/cornell-box.json", sweep, "bench gather"}},
+  };
+  for (const auto& c : cases)
+    for (const std::string& command : c.commands) {
+      const CommandRun r = gspm(command + " " + c.flag);
+      EXPECT_EQ(r.exitCode, 2) << command << " " << c.flag << ": " << r.err;
+      EXPECT_EQ(lineCount(r.err), 1) << command << " " << c.flag << ": " << r.err;
+      EXPECT_NE(r.err.find(c.message), std::string::npos)
+          << command << " " << c.flag << ": " << r.err;
+    }
+  EXPECT_TRUE(fs::is_empty(d)) << "nothing written on bad input";
+}
 
 // Issue 14: --stats naming the scene, or an image -o writes, and -o naming
 // the --reference overwrote them silently. Refused before any work: one
