@@ -41,18 +41,6 @@ double relativeDifference(const Color& a, const Color& b) {
   return worst;
 }
 
-RelativeDifference summarise(std::vector<double> d) {
-  RelativeDifference r;
-  if (d.empty()) return r;
-  double sum = 0.0;
-  for (double x : d) sum += x;
-  r.mean = sum / double(d.size());
-  std::sort(d.begin(), d.end());
-  r.max = d.back();
-  r.p99 = d[size_t(std::ceil(0.99 * double(d.size()))) - 1];
-  return r;
-}
-
 bool finite(const Color& c) {
   return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
@@ -67,6 +55,18 @@ double microsecondsPerPoint(size_t points, Body&& body) {
 }
 
 }  // namespace
+
+RelativeDifference summarise(std::vector<double> d) {
+  RelativeDifference r;
+  if (d.empty()) return r;
+  double sum = 0.0;
+  for (double x : d) sum += x;
+  r.mean = sum / double(d.size());
+  std::sort(d.begin(), d.end());
+  r.max = d.back();
+  r.p99 = d[size_t(std::ceil(0.99 * double(d.size()))) - 1];
+  return r;
+}
 
 GatherComparison compareGathers(const EmbreeScene& embree, std::shared_ptr<const SampleSet> samples,
                                 const std::vector<GatherPoint>& points,

@@ -41,6 +41,9 @@ struct RelativeDifference {  // over gather points, of |Ep - Er| / max(|Ep|, |Er
   double mean = 0.0, max = 0.0, p99 = 0.0;
 };
 
+// The mean, max and 99th percentile of relative differences d (zeros if d is empty).
+RelativeDifference summarise(std::vector<double> d);
+
 struct GatherComparisonOptions {
   // Also compare E = sum w L(y) with this radiance and time the gathers with
   // it; without one, emission-only radiance is used for both.

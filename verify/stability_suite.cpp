@@ -15,6 +15,7 @@
 #include "engine/renderer.hpp"
 #include "engine/scene_loader.hpp"
 #include "gather/gather.hpp"
+#include "gather/gather_comparison.hpp"
 #include "gather/hit_radiance.hpp"
 #include "gather/lambert.hpp"
 #include "gather/sample_set_factory.hpp"
@@ -92,13 +93,10 @@ uint64_t nonFiniteHits(const GatherHits& h) {
 }
 
 void summarise(std::vector<double> d, StabilityRow& row) {
-  if (d.empty()) return;
-  double sum = 0.0;
-  for (double x : d) sum += x;
-  row.meanRelErr = sum / double(d.size());
-  std::sort(d.begin(), d.end());
-  row.maxRelErr = d.back();
-  row.p99RelErr = d[size_t(std::ceil(0.99 * double(d.size()))) - 1];
+  const RelativeDifference r = gspm::summarise(std::move(d));
+  row.meanRelErr = r.mean;
+  row.maxRelErr = r.max;
+  row.p99RelErr = r.p99;
 }
 
 // What one method produced at every point of a case.
