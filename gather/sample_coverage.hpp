@@ -78,22 +78,8 @@ class SampleCoverage {
 
   bool mayBeSeen(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0, Real v1,
                  Real wNear) const {
-    using V = typename simd::Lanes<Real>::V;
-    using I = typename simd::Lanes<Real>::I;
-    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
-    const Real* depth = scratch;
-    for (int r = range.r0; r <= range.r1; ++r) {
-      int begin, end;
-      if (!rowSpan(scratch, r, range, wNear, begin, end)) continue;
-      for (int i = begin; i < end; i += simd::kBlock) {
-        const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
-        const V d = simd::load<V>(depth + i);
-        const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
-                     (lanes < typename simd::Lanes<Real>::I{} + (end - i));
-        if (simd::laneBits(in) != 0u) return true;
-      }
-    }
-    return false;
+    return !scanRectangle(scratch, range, u0, u1, v0, v1, wNear,
+                          [](int, unsigned bits) { return bits == 0u; });
   }
 
   // The samples (cell-ordered indices) inside the rectangle whose copy is
@@ -102,26 +88,16 @@ class SampleCoverage {
   // more than the grid).
   int collect(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0, Real v1,
               Real wNear, int32_t* out, int max) const {
-    using V = typename simd::Lanes<Real>::V;
-    using I = typename simd::Lanes<Real>::I;
-    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
-    const Real* depth = scratch;
     int count = 0;
-    for (int r = range.r0; r <= range.r1; ++r) {
-      int begin, end;
-      if (!rowSpan(scratch, r, range, wNear, begin, end)) continue;
-      for (int i = begin; i < end; i += simd::kBlock) {
-        const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
-        const V d = simd::load<V>(depth + i);
-        const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
-                     (lanes < typename simd::Lanes<Real>::I{} + (end - i));
-        for (unsigned bits = simd::laneBits(in); bits != 0u; bits &= bits - 1u) {
-          if (count == max) return -1;
-          out[count++] = i + __builtin_ctz(bits);
-        }
-      }
-    }
-    return count;
+    const bool all =
+        scanRectangle(scratch, range, u0, u1, v0, v1, wNear, [&](int i, unsigned bits) {
+          for (; bits != 0u; bits &= bits - 1u) {
+            if (count == max) return false;
+            out[count++] = i + __builtin_ctz(bits);
+          }
+          return true;
+        });
+    return all ? count : -1;
   }
 
   // Of a list from collect(), those inside box (u0, u1, v0, v1) whose copy is
@@ -295,6 +271,29 @@ class SampleCoverage {
   }
 
  private:
+  // Calls f(i, bits) for each block of kBlock samples from i on, in the
+  // rows' runs (rowSpan), bits: those inside the rectangle whose copy is no
+  // nearer than wNear; stops, returning false, when f does.
+  template <typename F>
+  bool scanRectangle(const Real* scratch, const CellRange& range, Real u0, Real u1, Real v0,
+                     Real v1, Real wNear, F&& f) const {
+    using V = typename simd::Lanes<Real>::V;
+    using I = typename simd::Lanes<Real>::I;
+    const I lanes = __builtin_convertvector(simd::Lanes<Real>::lanes(), I);
+    const Real* depth = scratch;
+    for (int r = range.r0; r <= range.r1; ++r) {
+      int begin, end;
+      if (!rowSpan(scratch, r, range, wNear, begin, end)) continue;
+      for (int i = begin; i < end; i += simd::kBlock) {
+        const V u = simd::load<V>(u_.data() + i), v = simd::load<V>(v_.data() + i);
+        const V d = simd::load<V>(depth + i);
+        const I in = (u >= u0) & (u <= u1) & (v >= v0) & (v <= v1) & (d <= wNear) &
+                     (lanes < typename simd::Lanes<Real>::I{} + (end - i));
+        if (!f(i, simd::laneBits(in))) return false;
+      }
+    }
+    return true;
+  }
   // Row r's samples from the first to the last cell of `range` whose
   // farthest copy is no nearer than wNear, one contiguous run [begin, end)
   // (a row's cells are consecutive): scanned whole rather than cell by cell

@@ -1,6 +1,7 @@
 # photon: photon emission and tracing, photon maps (nanoflann), estimates,
 # precomputed irradiance and the "photon" integrator (issue 3).
 add_library(gspm_photon
+  irradiance_lookup.cpp
   pass_plan.cpp
   photon_gather_radiance.cpp
   photon_integrator.cpp

@@ -7,6 +7,7 @@
 #include "engine/direct_light.hpp"
 #include "gather/gather_frame.hpp"
 #include "gather/sample_set_factory.hpp"
+#include "photon/irradiance_lookup.hpp"
 #include "photon/photon_gather_radiance.hpp"
 #include "photon/photon_tracer.hpp"  // rouletteSurvival
 
@@ -64,17 +65,8 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
   if (plan_.irradiancePrecompute.run && !maps_.global.empty()) {
     StageTimer timer(stats, "irradiance_precompute");
-    const EstimateParams params = estimateParams(PhotonFilter::kAllPaths);
-    // The texels' own estimates need the points only to say where photons are.
-    precomputed_.build(maps_.global, params, std::move(maps_.precomputeSites),
-                       settings_.texelFill == TexelFill::NearestPoint);
-    const float texel = RadianceLookup::texelSizeFor(scene_, maps_.global.size(), settings_.k,
-                                                     settings_.resolvedPrecomputeStride(),
-                                                     settings_.maxRadius, &maps_.litTriangles);
-    lookup_.build(scene_, maps_.global, precomputed_, params, texel, settings_.texelFill);
-    section["precomputed_points"] = precomputed_.size();
-    section["lookup_texels"] = lookup_.texelCount();
-    section["lookup_texel_size"] = lookup_.texelSize();
+    buildIrradianceLookup(scene_, maps_, settings_, estimateParams(PhotonFilter::kAllPaths),
+                          precomputed_, lookup_, section);
   }
 
   prepareGather();
