@@ -398,12 +398,27 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
   const Real far = Real(1) / (Real(16) * std::numeric_limits<Real>::epsilon());
   // Rectangles and depths of polygons 0-3 in lanes 0-3, again in 4-7.
   alignas(64) Real r[5][kBlock];
+  // Per half (polygons 2 half and 2 half + 1, four lanes each), the edge
+  // functions e = ea u + eb v + ec of vertex k to k + 1 (a triangle's
+  // repeated last vertex gives one edge of zero, true everywhere).
+  V ea[2] = {}, eb[2] = {}, ec[2] = {}, tol[2] = {};
   unsigned kept = 0u;  // not tested: kept whatever the samples
   for (uint32_t half = 0; 2 * half < count; ++half) {
     const V X = load<V>(x + kBlock * half), Y = load<V>(y + kBlock * half),
             Z = load<V>(z + kBlock * half);
     const V zmin = groupMin(Z), iz = Real(1) / Z;
     const V U = X * iz, W = Y * iz;
+    {
+      const V Un = __builtin_shufflevector(U, U, 1, 2, 3, 0, 5, 6, 7, 4),
+              Wn = __builtin_shufflevector(W, W, 1, 2, 3, 0, 5, 6, 7, 4);
+      ea[half] = W - Wn;
+      eb[half] = Un - U;
+      ec[half] = -(ea[half] * U + eb[half] * W);
+      // SmallEdges' tolerance, four times: rasterizeList's own test, of
+      // either winding, is inside this one whatever the rounding.
+      tol[half] = (Real(4) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
+                  (Real(1) + absV(U) + absV(W));
+    }
     V u0 = groupMin(U), u1 = groupMax(U), v0 = groupMin(W), v1 = groupMax(W);
     const I tested = (zmin > Real(0)) & (absV(u0) < far) & (absV(u1) < far) & (absV(v0) < far) &
                      (absV(v1) < far);
@@ -430,6 +445,19 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
     for (const uint32_t slot : {k, k + 4}) r[0][slot] = Real(1), r[1][slot] = Real(-1);
   const V u0 = load<V>(r[0]), u1 = load<V>(r[1]), v0 = load<V>(r[2]), v1 = load<V>(r[3]),
           wNear = load<V>(r[4]);
+  // Of polygons `of` (bit p: polygon p), those whose edges hold (u, v):
+  // without branches, bit 4 p + k of ge and le for edge k of polygon p.
+  const auto insideEdges = [&](unsigned of, Real u, Real v) {
+    const V e0 = eb[0] * v + (ea[0] * u + ec[0]), e1 = eb[1] * v + (ea[1] * u + ec[1]);
+    const unsigned ge = laneBits(e0 >= -tol[0]) | laneBits(e1 >= -tol[1]) << 8;
+    const unsigned le = laneBits(e0 <= tol[0]) | laneBits(e1 <= tol[1]) << 8;
+    const auto allFour = [](unsigned b) {  // bit p: the four bits of group p set
+      b &= b >> 1;
+      b &= b >> 2;
+      return (b & 1u) | (b >> 3 & 2u) | (b >> 6 & 4u) | (b >> 9 & 8u);
+    };
+    return of & (allFour(ge) | allFour(le));
+  };
   unsigned hit = 0u;
   const int n = view.listCount;
   for (int k = 0; k < n && (hit | kept) != all; k += 2) {
@@ -438,7 +466,12 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
                vb = coverage_->v(b), da = view.coverage[a], db = view.coverage[b];
     const V U = {ua, ua, ua, ua, ub, ub, ub, ub}, W = {va, va, va, va, vb, vb, vb, vb},
             D = {da, da, da, da, db, db, db, db};
-    const unsigned in = laneBits((U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) & (D <= wNear));
+    unsigned in = laneBits((U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) & (D <= wNear));
+    // Of those, the polygons whose edges hold the sample: a rectangle holds
+    // about twice a small triangle's area, and a polygon kept for nothing
+    // costs project() its whole setup (at 2113 samples on the 10k sphere
+    // almost half of the listed polygons wrote no sample).
+    if (in != 0u) in = insideEdges(in & 15u, ua, va) | insideEdges(in >> 4, ub, vb) << 4;
     hit |= (in | in >> 4) & 15u;
   }
   return (hit | kept) & all;
