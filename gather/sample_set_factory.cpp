@@ -195,7 +195,14 @@ ParsedSpec parseUnordered(UnorderedKind kind, const std::string& spec,
 }  // namespace
 
 std::string domeShapeRange() {
-  return "[" + formatNumber(kDomeMinShape) + ", " + formatNumber(kDomeMaxShape) + "]";
+  // (Appended, not "[" + ...: GCC 12 warns falsely of an overlapping
+  // memcpy in operator+(const char*, std::string&&), -Wrestrict.)
+  std::string range = "[";
+  range += formatNumber(kDomeMinShape);
+  range += ", ";
+  range += formatNumber(kDomeMaxShape);
+  range += "]";
+  return range;
 }
 
 std::string sampleSetSpecHelp() {
