@@ -14,8 +14,10 @@ class PathTracer final : public Integrator {
  public:
   // Mis: direct light by light and BSDF sampling with the power heuristic
   // (the continuation ray is the BSDF sample); Light: light sampling only.
+  // No default: the renders' is the "direct_light" setting's (light), and
+  // a default here once said the opposite (mis).
   PathTracer(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
-             int maxDepth, DirectLightMode directLight = DirectLightMode::Mis);
+             int maxDepth, DirectLightMode directLight);
   std::string name() const override { return "path"; }
   void prepare(RenderStats& stats) override;
   Color radiance(const Ray& ray, Rng& rng) const override;

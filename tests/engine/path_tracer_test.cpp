@@ -42,7 +42,7 @@ TEST(PathTracer, CancelledRenderKeepsFinishedTilesOnly) {
   const Scene scene = test::makeFurnaceBox(0.5f, 1.0f);
   EmbreeScene embree(scene, 1);
   LightSampler lights(scene);
-  PathTracer pt(scene, embree, lights, 16);
+  PathTracer pt(scene, embree, lights, 16, DirectLightMode::Light);
   std::atomic<bool> cancel{true};
   RenderOptions opt;
   opt.spp = 1;

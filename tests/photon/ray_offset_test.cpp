@@ -81,7 +81,7 @@ RenderOptions options() {
 
 double pathTracedMean(const Scene& scene) {
   auto t = setUp(scene);
-  PathTracer integrator(t->scene, *t->embree, *t->lights, 64);
+  PathTracer integrator(t->scene, *t->embree, *t->lights, 64, DirectLightMode::Mis);
   RenderStats stats;
   integrator.prepare(stats);
   return meanOf(renderImage(Camera(t->scene), integrator, options()).image);

@@ -178,6 +178,8 @@ inline Scene cornellRoomFromFront(double lookAtY, int size) {
 struct PathRender {
   int width = 16, height = 16, spp = 16, maxDepth = 64, threads = 1;
   uint64_t seed = 0;
+  // The tests' bounds were set with MIS (the path tracer's default then).
+  DirectLightMode directLight = DirectLightMode::Mis;
 };
 
 // The reference path tracer's image of `scene` (its BVH and light sampler
@@ -185,7 +187,7 @@ struct PathRender {
 inline RenderResult renderPath(const Scene& scene, const PathRender& r) {
   const EmbreeScene embree(scene, r.threads);
   const LightSampler lights(scene);
-  PathTracer pt(scene, embree, lights, r.maxDepth);
+  PathTracer pt(scene, embree, lights, r.maxDepth, r.directLight);
   RenderOptions opt;
   opt.spp = r.spp;
   opt.threads = r.threads;
