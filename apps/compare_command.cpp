@@ -10,6 +10,7 @@
 #include "engine/image_io.hpp"
 #include "engine/renderer.hpp"
 #include "gather/gather_comparison.hpp"
+#include "gather/gather_settings.hpp"
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_integrator.hpp"
 #include "photon/photon_radiance_source.hpp"
@@ -99,7 +100,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
   for (int i = 0; i < 2; ++i) {
     RenderSettings s = scene.settings;
     s.integrator = IntegratorKind::Photon;
-    s.gather = *enumFromName<GatherMethod>(names[i]);
+    GatherSettings::of(s).method = *enumFromName<GatherMethod>(names[i]);
     PhotonIntegrator integrator(scene, embree, lights, s, /*quiet=*/true);
     RenderStats stats;
     runWithThreads(threads, [&] { integrator.prepare(stats); });
@@ -147,7 +148,7 @@ int runCompare(CompareArgs& a) {
     checkOutputFile(a.jsonPath, "--json");
     checkNotOverwriting(a.jsonPath, "--json", inputs);
   }
-  const auto samples = sampleSetFromSpec(scene.settings.samples);
+  const auto samples = sampleSetFromSpec(GatherSettings::of(scene.settings).samples);
   const int threads = effectiveThreads(a.flags.threads);
   EmbreeScene embree(scene, threads);
   LightSampler lights(scene);

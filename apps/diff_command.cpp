@@ -10,6 +10,7 @@
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 #include "verify/difference_image.hpp"
 #include "verify/emitter_mask.hpp"
 #include "verify/image_inputs.hpp"
@@ -77,7 +78,7 @@ int runDiff(const DiffArgs& a) {
 
   std::optional<PixelMask> mask;
   if (!a.scene.empty()) {
-    const Scene scene = loadScene(a.scene);  // (a scene without a camera is an InputError)
+    const Scene scene = loadScene(a.scene, renderSettingDescriptions());  // (a scene without a camera is an InputError)
     mask = emitterMask(scene, reference.width, reference.height);
   }
   const ImageMetrics m = measureError(image, reference, mask ? &*mask : nullptr, names);

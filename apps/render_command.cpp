@@ -17,6 +17,7 @@
 #include "engine/image_io.hpp"
 #include "engine/renderer.hpp"
 #include "gather/cpu_isa.hpp"
+#include "photon/render_settings_table.hpp"
 #include "verify/emitter_mask.hpp"
 #include "verify/image_metrics.hpp"
 

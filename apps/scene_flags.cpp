@@ -9,6 +9,7 @@
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
 #include "gather/sample_set_factory.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm::app {
 
@@ -97,7 +98,7 @@ Scene loadSceneWithFlags(const std::string& path, const SceneFlags& f) {
   // the file's at its JSON path, the flag's naming the flag.
   SceneChecks checks;
   checks.samples = checkSampleSetSpec;
-  Scene scene = loadScene(path, checks);
+  Scene scene = loadScene(path, renderSettingDescriptions(), checks);
   // Like the no-light warning: printed even with --quiet, since it is about the input.
   for (const std::string& w : scene.loadWarnings)
     std::fprintf(stderr, "gspm: warning: %s\n", w.c_str());

@@ -27,7 +27,10 @@
 #include "engine/image_io.hpp"
 #include "engine/progress.hpp"
 #include "engine/renderer.hpp"
+#include "gather/gather_settings.hpp"
 #include "gather/sample_set_factory.hpp"
+#include "photon/photon_render_settings.hpp"
+#include "photon/render_settings_table.hpp"
 #include "verify/difference_image.hpp"
 #include "verify/emitter_mask.hpp"
 #include "verify/image_inputs.hpp"
@@ -175,9 +178,9 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
     // The names were checked when the plan was made (makePlan).
     s.integrator = *enumFromName<IntegratorKind>(st.integrator);
     if (s.integrator == IntegratorKind::Photon) {
-      s.photons = st.photons;
-      s.samples = st.samples;
-      s.gather = *enumFromName<GatherMethod>(st.gather);
+      PhotonRenderSettings::of(s).photons = st.photons;
+      GatherSettings::of(s).samples = st.samples;
+      GatherSettings::of(s).method = *enumFromName<GatherMethod>(st.gather);
     }
     s.spp = st.spp;
     s.seed = seed;

@@ -1,11 +1,16 @@
 // The settings a scene carries under "render" and the command line
-// overrides, and one description of each (name, type, range, default, help,
-// the part that reads it). The scene loader's JSON reader, the flags of
-// apps/scene_flags.cpp, the stats JSON ("settings") and docs/settings.md are
-// all made from renderSettingDescriptions(): adding a knob is one field
-// here and one row in render_settings.cpp.
+// overrides: the machinery that describes one (key, type, range, default,
+// help, the part that reads it) and the engine's own knobs. Each part owns
+// its knobs and their descriptions next to them (the engine's here,
+// gather/gather_settings.hpp, photon/photon_render_settings.hpp); the parts
+// above the engine keep their structs in RenderSettings::parts, which the
+// engine holds without knowing their types. photon/render_settings_table.hpp
+// composes every part's list, from which the scene loader's JSON reader
+// (given the list), the flags of apps/scene_flags.cpp, the stats JSON
+// ("settings") and docs/settings.md are all made.
 #pragma once
 
+#include <any>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -13,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -23,12 +29,6 @@ namespace gspm {
 class JsonObject;
 
 enum class IntegratorKind { Path, Photon };
-// What the photon integrator's indirect term reads: the photon map, the
-// direct light at the gather's hits (no photon pass), or nothing.
-enum class IndirectMode { Photons, SingleBounce, None };
-// The final gather: gradient-space projection, Embree rays in the same
-// directions, or none (the global map read directly).
-enum class GatherMethod { Projection, Rays, None };
 // Where the camera paths' random numbers come from (engine/sampler.hpp):
 // independent streams, jittered strata, or padded Owen-scrambled Sobol'.
 enum class SamplerKind { Independent, Stratified, Sobol };
@@ -43,15 +43,6 @@ template <>
 struct EnumNames<IntegratorKind> {
   static constexpr std::array<std::string_view, 2> names{"path", "photon"};
 };
-template <>
-struct EnumNames<IndirectMode> {
-  static constexpr std::array<std::string_view, 3> names{"photons", "single-bounce", "none"};
-};
-template <>
-struct EnumNames<GatherMethod> {
-  static constexpr std::array<std::string_view, 3> names{"projection", "rays", "none"};
-};
-
 template <>
 struct EnumNames<SamplerKind> {
   static constexpr std::array<std::string_view, 3> names{"independent", "stratified", "sobol"};
@@ -72,26 +63,42 @@ std::optional<E> enumFromName(std::string_view name) {
   return std::nullopt;
 }
 
+// The settings structs of the parts above the engine (GatherSettings,
+// PhotonRenderSettings), one of each type, held without the engine knowing
+// them. A part that was never written reads as its defaults.
+class SettingParts {
+ public:
+  template <class Part>
+  Part& get() {
+    for (std::any& p : parts_)
+      if (Part* part = std::any_cast<Part>(&p)) return *part;
+    return parts_.emplace_back(std::in_place_type<Part>).template emplace<Part>();
+  }
+  template <class Part>
+  const Part& get() const {
+    for (const std::any& p : parts_)
+      if (const Part* part = std::any_cast<Part>(&p)) return *part;
+    static const Part defaults{};
+    return defaults;
+  }
+
+ private:
+  std::vector<std::any> parts_;
+};
+
+// The render settings: the engine's own knobs (the render loop's and the
+// path tracer's), and each other part's struct in `parts`.
 struct RenderSettings {
-  // render (engine, apps)
   IntegratorKind integrator = IntegratorKind::Path;
   int spp = 16;
   uint64_t seed = 0;
   int maxDepth = 64;  // hard cap on path length; Russian roulette ends most paths earlier
   SamplerKind sampler = SamplerKind::Sobol;
   DirectLightMode directLight = DirectLightMode::Light;
-  // photon integrator (photon/)
-  IndirectMode indirect = IndirectMode::Photons;
-  int64_t photons = 200000;
-  int64_t causticPhotons = 100000;
-  int k = 64;
-  float maxRadius = 0.0f;  // world units; 0: relative to scene size (photon map decides)
-  // final gather (gather/)
-  GatherMethod gather = GatherMethod::Projection;
-  std::string samples = "geodesic:145";
   // Final gathers per pixel: the first min(G, spp) samples of a pixel gather,
   // weighted spp / G; 0 gathers at every sample (docs/quality.md).
   int gathersPerPixel = 4;
+  SettingParts parts;  // gather/gather_settings.hpp, photon/photon_render_settings.hpp
 };
 
 enum class SettingType {
@@ -131,13 +138,94 @@ struct SettingDescription {
   void readJson(JsonObject& render, RenderSettings& s) const;
 };
 
-// Every render setting, in the order of the docs table and of --help.
-const std::vector<SettingDescription>& renderSettingDescriptions();
-const SettingDescription* findRenderSetting(std::string_view key);
+using SettingDescriptions = std::vector<SettingDescription>;
 
-// {"spp": 16, "gather": "projection", ...}: the settings a run used, for the stats.
-nlohmann::json renderSettingsJson(const RenderSettings& s);
-// docs/settings.md, generated from the descriptions.
-std::string renderSettingsMarkdown();
+// The field a member pointer names in the render settings: the engine's own
+// (a member of RenderSettings) or a part's (a member of that part's struct).
+template <class M>
+struct MemberPointer;
+template <class Part, class T>
+struct MemberPointer<T Part::*> {
+  using PartType = Part;
+  using FieldType = T;
+};
+template <auto Field>
+auto& settingField(RenderSettings& s) {
+  using Part = typename MemberPointer<decltype(Field)>::PartType;
+  if constexpr (std::is_same_v<Part, RenderSettings>)
+    return s.*Field;
+  else
+    return s.parts.get<Part>().*Field;
+}
+template <auto Field>
+const auto& settingField(const RenderSettings& s) {
+  using Part = typename MemberPointer<decltype(Field)>::PartType;
+  if constexpr (std::is_same_v<Part, RenderSettings>)
+    return s.*Field;
+  else
+    return s.parts.get<Part>().*Field;
+}
+
+// One description of the field `Field` of any part's struct, its type from
+// the field's: an enum is a Choice (its EnumNames), a std::string Text, a
+// float a Radius (the one float knob: max_radius), a uint64_t a Seed. An
+// integer field takes its range.
+template <auto Field>
+SettingDescription settingRow(std::string key, std::string owner, std::string help) {
+  using T = typename MemberPointer<decltype(Field)>::FieldType;
+  SettingDescription d;
+  d.key = std::move(key);
+  d.owner = std::move(owner);
+  d.help = std::move(help);
+  if constexpr (std::is_enum_v<T>) {
+    d.type = SettingType::Choice;
+    d.choices.assign(EnumNames<T>::names.begin(), EnumNames<T>::names.end());
+    d.get = [](const RenderSettings& s) -> SettingValue { return nameOf(settingField<Field>(s)); };
+    d.set = [](RenderSettings& s, const SettingValue& v) {
+      settingField<Field>(s) = *enumFromName<T>(std::get<std::string>(v));
+    };
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    d.type = SettingType::Text;
+    d.get = [](const RenderSettings& s) -> SettingValue { return settingField<Field>(s); };
+    d.set = [](RenderSettings& s, const SettingValue& v) {
+      settingField<Field>(s) = std::get<std::string>(v);
+    };
+  } else if constexpr (std::is_same_v<T, float>) {
+    d.type = SettingType::Radius;
+    d.get = [](const RenderSettings& s) -> SettingValue { return double(settingField<Field>(s)); };
+    // In float's range: parse() and readJson() keep it there.
+    d.set = [](RenderSettings& s, const SettingValue& v) {
+      settingField<Field>(s) = float(std::get<double>(v));
+    };
+  } else {
+    static_assert(std::is_same_v<T, uint64_t>, "an integer setting takes its range");
+    d.type = SettingType::Seed;
+    d.get = [](const RenderSettings& s) -> SettingValue { return settingField<Field>(s); };
+    d.set = [](RenderSettings& s, const SettingValue& v) {
+      settingField<Field>(s) = std::get<uint64_t>(v);
+    };
+  }
+  return d;
+}
+template <auto Field>
+SettingDescription settingRow(std::string key, std::string owner, IntRange range,
+                              std::string help) {
+  using T = typename MemberPointer<decltype(Field)>::FieldType;
+  static_assert(std::is_integral_v<T> && !std::is_same_v<T, uint64_t>, "a seed has no range");
+  SettingDescription d;
+  d.key = std::move(key);
+  d.owner = std::move(owner);
+  d.type = SettingType::Integer;
+  d.range = range;
+  d.help = std::move(help);
+  d.get = [](const RenderSettings& s) -> SettingValue { return int64_t(settingField<Field>(s)); };
+  d.set = [](RenderSettings& s, const SettingValue& v) {
+    settingField<Field>(s) = T(std::get<int64_t>(v));
+  };
+  return d;
+}
+
+// The engine's own settings (owner "render"), in the order of the docs table.
+const SettingDescriptions& engineSettingDescriptions();
 
 }  // namespace gspm

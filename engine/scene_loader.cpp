@@ -90,8 +90,9 @@ std::string joinNames(const std::map<std::string, uint32_t>& names) {
 
 class SceneReader {
  public:
-  SceneReader(const JsonDocument& doc, std::string baseDir, const SceneChecks& checks)
-      : doc_(doc), baseDir_(std::move(baseDir)), checks_(checks) {}
+  SceneReader(const JsonDocument& doc, std::string baseDir, const SettingDescriptions& settings,
+              const SceneChecks& checks)
+      : doc_(doc), baseDir_(std::move(baseDir)), settings_(settings), checks_(checks) {}
 
   Scene read() {
     JsonObject root(JsonValue(doc_, doc_.root(), "", "scene"));
@@ -138,15 +139,15 @@ class SceneReader {
     scene_.camera = cam;
   }
 
-  // Every key through its description (render_settings.cpp), whose ranges
-  // the command line shares.
+  // Every key through its description (each part's, given by the caller),
+  // whose ranges the command line shares.
   void readRender(const JsonValue& value) {
     JsonObject o = value.asObject();
-    for (const SettingDescription& d : renderSettingDescriptions()) d.readJson(o, scene_.settings);
+    for (const SettingDescription& d : settings_) d.readJson(o, scene_.settings);
     if (checks_.samples)
       if (auto samples = o.find("samples")) {
         try {
-          checks_.samples(scene_.settings.samples);
+          checks_.samples(samples->asString());
         } catch (const InputError& e) {
           samples->fail(e.what());  // "sample set \"geodesic:150\": 150 is not ..."
         }
@@ -398,6 +399,7 @@ class SceneReader {
 
   const JsonDocument& doc_;
   std::string baseDir_;
+  const SettingDescriptions& settings_;
   const SceneChecks& checks_;
   Scene scene_;
   Transform sceneTransform_;
@@ -408,9 +410,10 @@ class SceneReader {
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir, const SceneChecks& checks) {
+                 const std::string& baseDir, const SettingDescriptions& settings,
+                 const SceneChecks& checks) {
   const JsonDocument doc(jsonText, fileName);
-  return SceneReader(doc, baseDir, checks).read();
+  return SceneReader(doc, baseDir, settings, checks).read();
 }
 
 std::string readSceneFile(const std::string& path) {
@@ -422,11 +425,12 @@ std::string readSceneFile(const std::string& path) {
   return text;
 }
 
-Scene loadScene(const std::string& path, const SceneChecks& checks) {
+Scene loadScene(const std::string& path, const SettingDescriptions& settings,
+                const SceneChecks& checks) {
   const std::string text = readSceneFile(path);
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return parseScene(text, path, baseDir, checks);
+  return parseScene(text, path, baseDir, settings, checks);
 }
 
 }  // namespace gspm

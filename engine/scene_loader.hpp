@@ -16,9 +16,11 @@
 //     "resolution": [w, h]                   each 1..16384, default [512, 512]
 //   (the ranges below are engine/setting_ranges.hpp's, which the flags share)
 //   },
-//   "render": {...}                          optional; every key, its range and default
-//                                            are in docs/settings.md, generated from
-//                                            engine/render_settings.cpp (the flags share them)
+//   "render": {...}                          optional; the keys are those of the
+//                                            descriptions the loader is given (every
+//                                            part's: photon/render_settings_table.hpp);
+//                                            each key, its range and default are in
+//                                            docs/settings.md (the flags share them)
 //   "materials": {                           optional; name -> material
 //     "<name>": {"type": "diffuse",    "albedo": [r, g, b]}             albedo required
 //             | {"type": "diffuse",    "texture": "wood.png", "albedo": [r, g, b] (default 1)}
@@ -87,11 +89,17 @@ struct SceneChecks {
 std::string readSceneFile(const std::string& path);
 
 // Reads the scene file at `path`; meshes are found relative to its folder.
-Scene loadScene(const std::string& path, const SceneChecks& checks = {});
+// `settings` are the keys "render" may hold, each read and checked by its
+// description; any other key is an error. The engine knows only its own
+// (engineSettingDescriptions()); every part's are
+// photon/render_settings_table.hpp's renderSettingDescriptions().
+Scene loadScene(const std::string& path, const SettingDescriptions& settings,
+                const SceneChecks& checks = {});
 
 // Parses scene JSON text. `fileName` is used in messages and as
 // scene.sourcePath; `baseDir` is where relative mesh paths start.
 Scene parseScene(const std::string& jsonText, const std::string& fileName,
-                 const std::string& baseDir, const SceneChecks& checks = {});
+                 const std::string& baseDir, const SettingDescriptions& settings,
+                 const SceneChecks& checks = {});
 
 }  // namespace gspm

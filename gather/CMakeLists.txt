@@ -8,6 +8,7 @@ add_library(gspm_gather
   cpu_isa.cpp
   gather.cpp
   gather_comparison.cpp
+  gather_settings.cpp
   geodesic_dome.cpp
   gradient_space_gather.cpp
   polygon_hierarchy.cpp

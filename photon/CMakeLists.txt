@@ -8,8 +8,10 @@ add_library(gspm_photon
   photon_map.cpp
   photon_maps.cpp
   photon_radiance_source.cpp
+  photon_render_settings.cpp
   photon_tracer.cpp
   precomputed_irradiance.cpp
+  render_settings_table.cpp
 )
 target_link_libraries(gspm_photon
   PUBLIC gspm_engine gspm_gather nanoflann::nanoflann TBB::tbb

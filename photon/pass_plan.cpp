@@ -4,31 +4,32 @@
 
 namespace gspm {
 
-PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
+PassPlan planPhotonPasses(const Scene& scene, const PhotonRenderSettings& photon,
+                          const GatherSettings& gather) {
   PassPlan plan;
   auto skipAll = [&](const std::string& why) {
     plan.globalPhotons.why = plan.causticPhotons.why = plan.irradiancePrecompute.why = why;
     return plan;
   };
-  if (settings.indirect == IndirectMode::None) {
+  if (photon.indirect == IndirectMode::None) {
     plan.finalGather.why = "--indirect none: no indirect light to gather";
     return skipAll("--indirect none: no indirect light, so no photons");
   }
-  if (settings.gather == GatherMethod::None) {
+  if (gather.method == GatherMethod::None) {
     plan.finalGather.why = "--gather none: indirect light is read from the global map directly";
   } else {
     plan.finalGather.run = true;
     plan.finalGather.why =
-        nameOf(settings.gather) + " gather over " + settings.samples + ", Lo(y) from " +
-        (settings.indirect == IndirectMode::SingleBounce ? "direct light at the hits"
+        nameOf(gather.method) + " gather over " + gather.samples + ", Lo(y) from " +
+        (photon.indirect == IndirectMode::SingleBounce ? "direct light at the hits"
                                                          : "the photon map");
   }
-  if (settings.indirect == IndirectMode::SingleBounce)
+  if (photon.indirect == IndirectMode::SingleBounce)
     return skipAll(
         "--indirect single-bounce: the gather reads direct light at its hits, no photons");
   if (!scene.hasEmitters()) return skipAll("the scene has no emitters");
 
-  if (settings.photons <= 0) {
+  if (photon.photons <= 0) {
     plan.globalPhotons.why = "--photons 0";
   } else {
     plan.globalPhotons.run = true;
@@ -37,7 +38,7 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
 
   if (!scene.hasSpecular()) {
     plan.causticPhotons.why = "the scene has no specular (mirror or dielectric) surface";
-  } else if (settings.causticPhotons <= 0) {
+  } else if (photon.causticPhotons <= 0) {
     plan.causticPhotons.why = "--caustic-photons 0";
   } else {
     plan.causticPhotons.run = true;
@@ -46,7 +47,7 @@ PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings) {
 
   if (!plan.globalPhotons.run) {
     plan.irradiancePrecompute.why = "no global photon map";
-  } else if (settings.gather == GatherMethod::None) {
+  } else if (gather.method == GatherMethod::None) {
     plan.irradiancePrecompute.why = "--gather none reads the global map directly";
   } else {
     plan.irradiancePrecompute.run = true;

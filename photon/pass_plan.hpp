@@ -7,6 +7,8 @@
 
 #include "engine/scene.hpp"
 #include "engine/stats.hpp"
+#include "gather/gather_settings.hpp"
+#include "photon/photon_render_settings.hpp"
 
 namespace gspm {
 
@@ -25,8 +27,10 @@ struct PassPlan {
   PlannedPass finalGather{"final_gather"};
 };
 
-// Decides from the scene and the settings (integrator "photon" assumed).
-PassPlan planPhotonPasses(const Scene& scene, const RenderSettings& settings);
+// Decides from the scene and the photon and gather settings (integrator
+// "photon" assumed).
+PassPlan planPhotonPasses(const Scene& scene, const PhotonRenderSettings& photon,
+                          const GatherSettings& gather);
 
 // Adds the passes to stats.passes() and, unless quiet, prints one line per
 // pass to stderr.

@@ -39,7 +39,9 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeScene& embree
     : scene_(scene),
       embree_(embree),
       lights_(lights),
-      render_(settings),
+      directLight_(settings.directLight),
+      photon_(PhotonRenderSettings::of(settings)),
+      gatherSettings_(GatherSettings::of(settings)),
       settings_(PhotonSettings::fromRender(settings, scene, quiet)) {}
 
 EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
@@ -54,7 +56,7 @@ EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
 }
 
 void PhotonIntegrator::prepare(RenderStats& stats) {
-  plan_ = planPhotonPasses(scene_, render_);
+  plan_ = planPhotonPasses(scene_, photon_, gatherSettings_);
   recordPlan(plan_, stats, settings_.quiet);
   nlohmann::json& section = stats.section("photons");
   section["warnings"] = nlohmann::json::array();
@@ -80,14 +82,15 @@ void PhotonIntegrator::prepare(RenderStats& stats) {
 
 void PhotonIntegrator::prepareGather() {
   if (!plan_.finalGather.run) return;
-  if (render_.indirect == IndirectMode::SingleBounce) {
+  if (photon_.indirect == IndirectMode::SingleBounce) {
     hitRadiance_ = std::make_unique<DirectLightRadiance>(embree_, lights_);
   } else if (!lookup_.empty()) {
     hitRadiance_ = std::make_unique<PhotonMapRadiance>(lookup_);
   } else {
     return;  // no photons stored: nothing to gather (checkMap warned)
   }
-  gather_ = makeGather(nameOf(render_.gather), embree_, sampleSetFromSpec(render_.samples));
+  gather_ = makeGather(nameOf(gatherSettings_.method), embree_,
+                       sampleSetFromSpec(gatherSettings_.samples));
 }
 
 void PhotonIntegrator::report(RenderStats& stats) const {
@@ -143,7 +146,7 @@ Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
 Color PhotonIntegrator::direct(const SurfaceHit& s, Sampler& sampler) const {
   const float u0 = sampler.get1D();
   const Vec2 u = sampler.get2D();
-  if (render_.directLight != DirectLightMode::Mis)
+  if (directLight_ != DirectLightMode::Mis)
     return directLight(embree_, lights_, s, u0, u.x, u.y);
   const Vec2 ub = sampler.get2D();
   return directLightMisLight(embree_, lights_, s, u0, u.x, u.y) +

@@ -24,10 +24,12 @@
 #include "engine/scene.hpp"
 #include "engine/surface.hpp"
 #include "gather/gather.hpp"
+#include "gather/gather_settings.hpp"
 #include "gather/hit_radiance.hpp"
 #include "photon/pass_plan.hpp"
 #include "photon/photon_map.hpp"
 #include "photon/photon_maps.hpp"
+#include "photon/photon_render_settings.hpp"
 #include "photon/photon_settings.hpp"
 #include "photon/precomputed_irradiance.hpp"
 
@@ -88,7 +90,9 @@ class PhotonIntegrator : public Integrator {
   const Scene& scene_;
   const EmbreeScene& embree_;
   const LightSampler& lights_;
-  RenderSettings render_;
+  DirectLightMode directLight_;    // the engine's: light samples or MIS
+  PhotonRenderSettings photon_;   // the indirect mode (and the plan's photon counts)
+  GatherSettings gatherSettings_;  // the final gather's method and sample set
   PhotonSettings settings_;
   PassPlan plan_;
   PhotonMaps maps_;

@@ -1,10 +1,12 @@
-// The photon mapper's knobs, read from the render settings (scene "render"
-// block, overridden by --photons, --caustic-photons, --k, --max-radius).
+// The photon mapper's knobs, resolved from the render settings: the photon
+// part's (photon_render_settings.hpp: --photons, --caustic-photons, --k,
+// --max-radius) and the engine's seed and max depth.
 #pragma once
 
 #include <cstdint>
 
 #include "engine/scene.hpp"
+#include "photon/photon_render_settings.hpp"
 #include "photon/precomputed_irradiance.hpp"
 
 namespace gspm {
@@ -45,14 +47,15 @@ struct PhotonSettings {
   static PhotonSettings fromRender(const RenderSettings& rs, const Scene& scene,
                                    bool quiet = false) {
     // No clamping here: the values are in the ranges of their descriptions
-    // (engine/render_settings.cpp), which the scene file and the flags both check.
+    // (photon_render_settings.cpp), which the scene file and the flags both check.
+    const PhotonRenderSettings& photon = PhotonRenderSettings::of(rs);
     PhotonSettings s;
-    s.globalPhotons = rs.photons;
-    s.causticPhotons = rs.causticPhotons;
-    s.k = rs.k;
+    s.globalPhotons = photon.photons;
+    s.causticPhotons = photon.causticPhotons;
+    s.k = photon.k;
     // The setting is in world units, the photon map in the scene's frame.
-    s.maxRadius = rs.maxRadius > 0.0f ? float(double(rs.maxRadius) / scene.frame.scale)
-                                      : defaultMaxRadius(scene);
+    s.maxRadius = photon.maxRadius > 0.0f ? float(double(photon.maxRadius) / scene.frame.scale)
+                                          : defaultMaxRadius(scene);
     s.maxDepth = rs.maxDepth;
     s.seed = rs.seed;
     s.quiet = quiet;

@@ -20,6 +20,7 @@
 #include "gather/hit_radiance.hpp"
 #include "gather/lambert.hpp"
 #include "gather/sample_set_factory.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 
@@ -68,7 +69,7 @@ struct FramePoint {
 };
 
 void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
-  const Scene scene = loadScene(opt.scenesDir + "/paper/figure6.json");
+  const Scene scene = loadScene(opt.scenesDir + "/paper/figure6.json", renderSettingDescriptions());
   if (!scene.camera)
     throw InputError(scene.sourcePath, "/camera", "Table 1 needs the scene's camera");
   enableFlushToZero();
@@ -181,7 +182,7 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
 }
 
 void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
-  const Scene scene = loadScene(opt.scenesDir + "/paper/cornell-box.json");
+  const Scene scene = loadScene(opt.scenesDir + "/paper/cornell-box.json", renderSettingDescriptions());
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
   const float eps = scene.surfaceOffsetBound();

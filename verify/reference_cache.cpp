@@ -20,6 +20,7 @@
 #include "engine/renderer.hpp"
 #include "engine/scene_loader.hpp"
 #include "engine/setting_ranges.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 
@@ -90,7 +91,7 @@ ReferenceKey keyOf(const std::string& scenePath, const Scene& scene, ReferenceSe
 }
 
 Scene loadReferenceScene(const std::string& scenePath) {
-  Scene scene = loadScene(scenePath);
+  Scene scene = loadScene(scenePath, renderSettingDescriptions());
   if (!scene.camera) throw InputError(scenePath, "/camera", "missing camera");
   return scene;
 }

@@ -9,6 +9,7 @@
 #include "engine/error.hpp"
 #include "engine/image_io.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 
@@ -262,7 +263,7 @@ GeneratedMesh scaleSceneMesh(const ScaleSceneSpec& spec, const Scene& cornell) {
 ScaleScene makeScaleScene(const ScaleSceneSpec& spec, const std::string& cornellPath) {
   ScaleScene out;
   out.name = spec.name;
-  out.scene = loadScene(cornellPath);
+  out.scene = loadScene(cornellPath, renderSettingDescriptions());
   Scene& s = out.scene;
   const GeneratedMesh mesh = scaleSceneMesh(spec, s);
   out.meshTriangles = mesh.faces.size();
@@ -288,7 +289,7 @@ ScaleScene makeScaleScene(const ScaleSceneSpec& spec, const std::string& cornell
 
 std::vector<std::string> writeScaleScene(const ScaleSceneSpec& spec, const std::string& cornellPath,
                                          const std::string& dir) {
-  const Scene cornell = loadScene(cornellPath);
+  const Scene cornell = loadScene(cornellPath, renderSettingDescriptions());
   const GeneratedMesh mesh = scaleSceneMesh(spec, cornell);
   const std::filesystem::path base = std::filesystem::path(dir) / spec.name;
   std::vector<std::string> written;

@@ -10,6 +10,9 @@
 #include "engine/scene_builder.hpp"
 #include "engine/scene_loader.hpp"
 #include "engine/surface.hpp"
+#include "gather/gather_settings.hpp"
+#include "photon/photon_render_settings.hpp"
+#include "photon/render_settings_table.hpp"
 
 #ifndef GSPM_SCENES_DIR
 #define GSPM_SCENES_DIR "scenes"
@@ -416,11 +419,12 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     c.kind = StabilityCaseKind::Photon;
     c.photon = RenderSettings{};
     c.photon.integrator = IntegratorKind::Photon;
-    c.photon.indirect = IndirectMode::Photons;
-    c.photon.gather = GatherMethod::Projection;
-    c.photon.photons = photons;
-    c.photon.causticPhotons = 0;
-    c.photon.k = k;
+    GatherSettings::of(c.photon).method = GatherMethod::Projection;
+    PhotonRenderSettings& p = PhotonRenderSettings::of(c.photon);
+    p.indirect = IndirectMode::Photons;
+    p.photons = photons;
+    p.causticPhotons = 0;
+    p.k = k;
     c.photon.spp = 1;
     c.points = randomSurfacePoints(c.scene, opt.pointsPerCase, opt.seed + stream);
     return c;
@@ -513,7 +517,7 @@ void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
   const std::string text = readSceneFile(path);
   StabilityCase original =
       gatherCase("cornell", "the Cornell box as published (the reference of the next three)",
-                 parseScene(text, path, opt.scenesDir));
+                 parseScene(text, path, opt.scenesDir, renderSettingDescriptions()));
   original.points = pixelPoints(original.scene, 16, opt.seed);
   const auto random = randomSurfacePoints(original.scene, opt.pointsPerCase, opt.seed);
   original.points.insert(original.points.end(), random.begin(), random.end());
@@ -537,7 +541,7 @@ void cornellCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& o
     StabilityCase c =
         gatherCase(cp.name, cp.stresses,
                    parseScene(j.dump(), std::string(cp.name) + " (cornell-box.json + transform)",
-                              opt.scenesDir));
+                              opt.scenesDir, renderSettingDescriptions()));
     c.sameAs = original.name;
     for (const GatherPoint& p : original.points) {
       GatherPoint q = p;

@@ -21,6 +21,7 @@
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_gather_radiance.hpp"
 #include "photon/photon_integrator.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 
@@ -381,7 +382,7 @@ class Suite {
     r.ok = false;
     const std::string path = opt_.cases.scenesDir + "/" + c.badFile;
     try {
-      loadScene(path);
+      loadScene(path, renderSettingDescriptions());
       r.note = "accepted: " + path;
     } catch (const InputError& e) {
       const std::string msg = e.what();

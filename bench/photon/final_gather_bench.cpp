@@ -30,6 +30,7 @@
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_gather_radiance.hpp"
 #include "photon/photon_integrator.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -44,7 +45,7 @@ struct World {
   std::vector<GatherFrame> frames;
 
   World() {
-    scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json");
+    scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
     embree = std::make_unique<EmbreeScene>(scene);
     lights = std::make_unique<LightSampler>(scene);
     integrator = std::make_unique<PhotonIntegrator>(scene, *embree, *lights, scene.settings, true);

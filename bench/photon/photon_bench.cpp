@@ -28,6 +28,7 @@
 #include "photon/photon_map.hpp"
 #include "photon/photon_tracer.hpp"
 #include "photon/precomputed_irradiance.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -54,7 +55,7 @@ World& world() {
   static World* instance = [] {
     auto* w = new World;
     const std::string path = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
-    w->scene = loadScene(path);
+    w->scene = loadScene(path, renderSettingDescriptions());
     w->embree = std::make_unique<EmbreeScene>(w->scene);
     w->lights = std::make_unique<LightSampler>(w->scene);
     w->maxRadius = PhotonSettings::defaultMaxRadius(w->scene);

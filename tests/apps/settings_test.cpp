@@ -1,5 +1,7 @@
-// Issue 15 item 1: every render setting has one description
-// (engine/render_settings.cpp), and the scene file and the command line take
+// Issue 15 item 1: every render setting has one description (beside the
+// struct of the part that reads it: engine/render_settings.cpp,
+// gather/gather_settings.cpp, photon/photon_render_settings.cpp; all of them
+// in photon/render_settings_table.cpp), and the scene file and the command line take
 // the same values for it. For each knob the test derives the edge values
 // from the description (min - 1, min, max, max + 1; each choice and a wrong
 // one) and sets each both ways: through a scene file's "render" block, and
@@ -20,6 +22,7 @@
 #include "apps/scene_flags.hpp"
 #include "engine/error.hpp"
 #include "engine/render_settings.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {

@@ -16,6 +16,7 @@
 #include "engine/error.hpp"
 #include "engine/mesh_loader.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -42,7 +43,7 @@ std::string readAll(const fs::path& p) {
 // As scene_fuzzer.cpp reads its input. Returns the InputError's text, "" if it loaded.
 std::string loadSceneInput(const std::string& text) {
   try {
-    parseScene(text, "fuzz.json", (kFuzz / "meshes").string());
+    parseScene(text, "fuzz.json", (kFuzz / "meshes").string(), renderSettingDescriptions());
   } catch (const InputError& e) {
     return e.what();
   }

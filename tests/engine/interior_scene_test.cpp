@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -18,7 +19,7 @@ TEST(InteriorScene, TheScriptWritesAFurnishedTexturedRoom) {
   const std::string cmd = std::string("/usr/bin/python3 ") + GSPM_SOURCE_DIR +
                           "/scenes/interior/make_interior.py " + out.string() + " >/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const Scene s = loadScene((out / "interior.json").string());
+  const Scene s = loadScene((out / "interior.json").string(), renderSettingDescriptions());
   EXPECT_TRUE(s.loadWarnings.empty()) << s.loadWarnings[0];
   // Several thousand to a few hundred thousand triangles.
   EXPECT_GT(s.triangleCount(), 5000u);

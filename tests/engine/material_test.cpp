@@ -51,7 +51,7 @@ TEST(MaterialTable, SceneFileTypesAreTheTable) {
   try {
     parseScene(R"({"camera": {"position": [0, 1, 5], "look_at": [0, 1, 0]},
         "materials": {"m": {"type": "velvet"}}})",
-               "inline.json", GSPM_SOURCE_DIR);
+               "inline.json", GSPM_SOURCE_DIR, engineSettingDescriptions());
     FAIL() << "velvet loaded";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("type must be one of " + list + ", got 'velvet'"),

@@ -6,6 +6,7 @@
 
 #include "engine/scene_builder.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
@@ -54,7 +55,7 @@ TEST(QuadPairs, DegenerateTrianglesArePairedWithNothing) {
 }
 
 TEST(QuadPairs, TheCornellBoxIsQuadsAndItsLightIsApartFromTheCeiling) {
-  const Scene s = loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json");
+  const Scene s = loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json", renderSettingDescriptions());
   size_t paired = 0;
   for (uint32_t t = 0; t < s.triangleCount(); ++t) {
     const uint32_t u = s.quadPartner[t];

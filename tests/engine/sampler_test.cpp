@@ -185,10 +185,12 @@ TEST(Sampler, GatherWeightsAverageToOnePerPixel) {
   EXPECT_EQ(effectiveGathersPerPixel(opt), 3);
 }
 
-// The names are the setting's choices (one description, render_settings.cpp):
+// The names are the setting's choices (one description, engine/render_settings.cpp):
 // each one makes the sampler of that name, and another is refused.
 TEST(Sampler, NamesAreTheSettingsChoices) {
-  const SettingDescription* d = findRenderSetting("sampler");
+  const SettingDescription* d = nullptr;
+  for (const SettingDescription& e : engineSettingDescriptions())
+    if (e.key == "sampler") d = &e;
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->choices.size(), EnumNames<SamplerKind>::names.size());
   for (const auto& [kind, name] : allSamplers())

@@ -17,6 +17,9 @@
 #include "engine/error.hpp"
 #include "engine/input_file.hpp"
 #include "engine/json_reader.hpp"
+#include "gather/gather_settings.hpp"
+#include "photon/photon_render_settings.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -27,7 +30,7 @@ const std::string kData = kSourceDir + "/tests/data/";
 // What loading `file` throws; fails the test if it loads.
 std::string loadError(const std::string& file) {
   try {
-    loadScene(file);
+    loadScene(file, renderSettingDescriptions());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -37,7 +40,7 @@ std::string loadError(const std::string& file) {
 
 std::string parseError(const std::string& json) {
   try {
-    parseScene(json, "inline.json", kData);
+    parseScene(json, "inline.json", kData, renderSettingDescriptions());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -54,7 +57,7 @@ Vec3 centroid(const Scene& s, uint32_t tri) {
 // ---- the Cornell box ---------------------------------------------------------
 
 TEST(SceneLoaderCornellBox, Loads) {
-  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
   // floor, back, 2 side walls, light: 1 quad each; ceiling: 4; blocks: 5 each.
   EXPECT_EQ(s.triangleCount(), 2u * (5 + 4 + 5 + 5));
   EXPECT_EQ(s.shapeNames.size(), 19u);
@@ -90,7 +93,7 @@ TEST(SceneLoaderCornellBox, Loads) {
 }
 
 TEST(SceneLoaderCornellBox, NormalsPointIntoTheRoomAndOutOfTheBlocks) {
-  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
   const Vec3 room(278.0f, 274.4f, 279.6f);
   const Vec3 shortBlock(186.0f, 82.5f, 168.5f), tallBlock(368.5f, 165.0f, 351.5f);
   for (uint32_t t = 0; t < s.triangleCount(); ++t) {
@@ -110,7 +113,7 @@ TEST(SceneLoaderCornellBox, NormalsPointIntoTheRoomAndOutOfTheBlocks) {
 TEST(SceneLoaderCornellBox, LightFillsAHoleInTheCeiling) {
   // The light is not coplanar-overlapping the ceiling: no ceiling triangle's
   // interior reaches into the light's rectangle x 213..343, z 227..332.
-  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  const Scene s = loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
   float ceilingArea = 0.0f;
   for (uint32_t t = 0; t < s.triangleCount(); ++t) {
     const std::string& name = s.shapeNames[s.triangleShape[t]];
@@ -126,7 +129,7 @@ TEST(SceneLoaderCornellBox, LightFillsAHoleInTheCeiling) {
 // ---- meshes, defaults, transforms --------------------------------------------
 
 TEST(SceneLoaderMesh, ObjAndMtl) {
-  const Scene s = loadScene(kData + "mesh-scene.json");
+  const Scene s = loadScene(kData + "mesh-scene.json", renderSettingDescriptions());
   // tiny.obj: a quad (2 triangles) and 3 triangles; no-material.obj: 1.
   ASSERT_EQ(s.triangleCount(), 6u);
   std::set<std::string> names;
@@ -160,28 +163,28 @@ TEST(SceneLoaderMesh, ObjAndMtl) {
 // What a cache of renders must hash besides the scene file: each OBJ, then the
 // MTL it named; no-material.obj names none.
 TEST(SceneLoaderMesh, RecordsEveryMeshFileItRead) {
-  const Scene s = loadScene(kData + "mesh-scene.json");
+  const Scene s = loadScene(kData + "mesh-scene.json", renderSettingDescriptions());
   const std::vector<std::string> expected = {kData + "tiny.obj", kData + "tiny.mtl",
                                              kData + "no-material.obj"};
   EXPECT_EQ(s.meshFiles, expected);
-  EXPECT_TRUE(loadScene(kSourceDir + "/scenes/cornell-box.json").meshFiles.empty());
+  EXPECT_TRUE(loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions()).meshFiles.empty());
 }
 
 TEST(SceneLoaderDefaults, NoEmittersLoadsAndRenderDefaultsApply) {
-  const Scene s = loadScene(kData + "no-emitters.json");
+  const Scene s = loadScene(kData + "no-emitters.json", renderSettingDescriptions());
   EXPECT_FALSE(s.hasEmitters());
   EXPECT_EQ(s.triangleCount(), 12u);
   const RenderSettings defaults;
   EXPECT_EQ(s.settings.integrator, defaults.integrator);
   EXPECT_EQ(s.settings.spp, defaults.spp);
-  EXPECT_EQ(s.settings.photons, defaults.photons);
-  EXPECT_EQ(s.settings.samples, defaults.samples);
+  EXPECT_EQ(PhotonRenderSettings::of(s.settings).photons, PhotonRenderSettings{}.photons);
+  EXPECT_EQ(GatherSettings::of(s.settings).samples, GatherSettings{}.samples);
   EXPECT_EQ(s.camera->width, 512);
   EXPECT_FLOAT_EQ(s.camera->fovYDegrees, CameraDesc{}.fovYDegrees);
 }
 
 TEST(SceneLoaderDefaults, EmptySceneLoads) {
-  const Scene s = parseScene(std::string("{") + kCamera + "}", "inline.json", kData);
+  const Scene s = parseScene(std::string("{") + kCamera + "}", "inline.json", kData, renderSettingDescriptions());
   EXPECT_EQ(s.triangleCount(), 0u);
   EXPECT_FALSE(s.hasEmitters());
 }
@@ -191,19 +194,21 @@ TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
       "integrator": "photon", "spp": 3, "seed": 7, "max_depth": 5, "indirect": "single-bounce",
       "gather": "rays", "samples": "uniform:64", "photons": 2e5, "caustic_photons": 0,
       "k": 8, "max_radius": 0.25}})",
-                             "inline.json", kData);
+                             "inline.json", kData, renderSettingDescriptions());
   const RenderSettings& r = s.settings;
   EXPECT_EQ(r.integrator, IntegratorKind::Photon);
   EXPECT_EQ(r.spp, 3);
   EXPECT_EQ(r.seed, 7u);
   EXPECT_EQ(r.maxDepth, 5);
-  EXPECT_EQ(r.indirect, IndirectMode::SingleBounce);
-  EXPECT_EQ(r.gather, GatherMethod::Rays);
-  EXPECT_EQ(r.samples, "uniform:64");
-  EXPECT_EQ(r.photons, 200000);
-  EXPECT_EQ(r.causticPhotons, 0);
-  EXPECT_EQ(r.k, 8);
-  EXPECT_FLOAT_EQ(r.maxRadius, 0.25f);
+  const GatherSettings& g = GatherSettings::of(r);
+  EXPECT_EQ(g.method, GatherMethod::Rays);
+  EXPECT_EQ(g.samples, "uniform:64");
+  const PhotonRenderSettings& p = PhotonRenderSettings::of(r);
+  EXPECT_EQ(p.indirect, IndirectMode::SingleBounce);
+  EXPECT_EQ(p.photons, 200000);
+  EXPECT_EQ(p.causticPhotons, 0);
+  EXPECT_EQ(p.k, 8);
+  EXPECT_FLOAT_EQ(p.maxRadius, 0.25f);
 }
 
 // Issue 14: a bad "samples" spec is reported at load, at its file, JSON path
@@ -219,7 +224,7 @@ TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
     throw InputError("sample set \"" + spec + "\"", "", "not a dome count");
   };
   try {
-    parseScene(json, "inline.json", kData, checks);
+    parseScene(json, "inline.json", kData, renderSettingDescriptions(), checks);
     ADD_FAILURE() << "loaded";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -227,7 +232,10 @@ TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
     EXPECT_EQ(e.jsonPath(), "/render/samples");
   }
   EXPECT_EQ(seen, std::vector<std::string>{"geodesic:150"});
-  EXPECT_EQ(parseScene(json, "inline.json", kData).settings.samples, "geodesic:150");
+  EXPECT_EQ(GatherSettings::of(parseScene(json, "inline.json", kData, renderSettingDescriptions())
+                                   .settings)
+                .samples,
+            "geodesic:150");
 }
 
 // Issue 14: a key given twice was read silently as its last value.
@@ -256,7 +264,7 @@ TEST(SceneLoaderErrors, DuplicateKeysNameTheKeyThePathAndBothLines) {
   EXPECT_NO_THROW(
       parseScene(std::string("{") + kCamera +
                      R"(, "materials": {"a": {"type": "mirror"}, "b": {"type": "mirror"}}})",
-                 "inline.json", kData));
+                 "inline.json", kData, renderSettingDescriptions()));
 }
 
 TEST(SceneLoaderBox, NormalsOutAndIn) {
@@ -267,7 +275,7 @@ TEST(SceneLoaderBox, NormalsOutAndIn) {
           "shapes": [{"type": "box", "min": [-1, -2, -3], "max": [1, 2, 3], "material": "m",
                       "normals": ")" +
                        mode + R"("}]})",
-                   "inline.json", kData);
+                   "inline.json", kData, renderSettingDescriptions());
     ASSERT_EQ(s.triangleCount(), 12u);
     float area = 0.0f;
     for (uint32_t t = 0; t < 12; ++t) {
@@ -280,7 +288,7 @@ TEST(SceneLoaderBox, NormalsOutAndIn) {
 }
 
 TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
-  const Scene plain = loadScene(kSourceDir + "/scenes/cornell-box.json");
+  const Scene plain = loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
   for (const auto& scaleShift :
        {std::pair{1e-4, 0.0}, std::pair{1e6, 0.0}, std::pair{1.0, 1e6}, std::pair{-2.0, 3.0}}) {
     // Plain variables, not a structured binding: the lambdas below capture
@@ -293,7 +301,7 @@ TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
     std::string json = text.str();
     json.insert(json.find('{') + 1, "\"transform\": {\"scale\": " + std::to_string(scale) +
                                         ", \"translate\": [" + std::to_string(shift) + ", 0, 0]},");
-    const Scene s = parseScene(json, "scaled.json", kSourceDir + "/scenes");
+    const Scene s = parseScene(json, "scaled.json", kSourceDir + "/scenes", renderSettingDescriptions());
     ASSERT_EQ(s.triangleCount(), plain.triangleCount());
     auto moved = [&](const glm::dvec3& p) { return p * scale + glm::dvec3(shift, 0.0, 0.0); };
     // Local coordinates keep float's relative precision whatever the shift.
@@ -327,7 +335,7 @@ TEST(SceneLoaderTransform, ShapeTransformScaleRotateTranslate) {
                                  R"(, "materials": {"m": {"type": "diffuse", "albedo": [1, 1, 1]}},
         "shapes": [{"type": "triangle", "material": "m", "vertices": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
                     "transform": {"scale": [2, 3, 4], "rotate_y": 90, "translate": [10, 20, 30]}}]})",
-                             "inline.json", kData);
+                             "inline.json", kData, renderSettingDescriptions());
   // (1,0,0) -> scale (2,0,0) -> rotate +90 about y (x -> -z) -> (0,0,-2) -> +t.
   EXPECT_EQ(s.frame.toWorld(s.vertex(0, 0)), glm::dvec3(10, 20, 28));
   EXPECT_EQ(s.frame.toWorld(s.vertex(0, 1)), glm::dvec3(10, 23, 30));
@@ -523,7 +531,7 @@ Scene loadGreyObj(const std::string& name, const std::string& obj) {
       << R"(, "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
   "shapes": [{"type": "obj", "file": ")"
       << name << R"(.obj", "material": "grey"}]})";
-  return loadScene(dir + "scene.json");
+  return loadScene(dir + "scene.json", renderSettingDescriptions());
 }
 
 TEST(SceneLoaderObjErrors, OverflowingFaceIndexIsRejected) {
@@ -655,8 +663,10 @@ TEST(SceneLoaderErrors, NumberThatUnderflowsToZeroIsRejected) {
   EXPECT_NE(albedo.find("/materials/m/albedo/1: number -25E-1000 underflows"), std::string::npos)
       << albedo;
   // Zeros written any way are zeros; a subnormal reaches the range check.
-  EXPECT_EQ(parseScene(cam + R"(, "render": {"max_radius": 0e-400}})", "t.json", kData)
-                .settings.maxRadius,
+  EXPECT_EQ(PhotonRenderSettings::of(parseScene(cam + R"(, "render": {"max_radius": 0e-400}})",
+                                                 "t.json", kData, renderSettingDescriptions())
+                                          .settings)
+                .maxRadius,
             0.0f);
   EXPECT_NE(parseError(cam + R"(, "render": {"max_radius": 1e-310}})")
                 .find("max_radius must be 0 (automatic) or in"),

@@ -11,6 +11,7 @@
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -21,7 +22,7 @@ const char* kCamera = R"("camera": {"position": [0, 1, 5], "look_at": [0, 1, 0]}
 std::string renderError(const std::string& key, const std::string& value) {
   try {
     parseScene(std::string("{") + kCamera + R"(, "render": {")" + key + "\": " + value + "}}",
-               "inline.json", GSPM_SOURCE_DIR);
+               "inline.json", GSPM_SOURCE_DIR, renderSettingDescriptions());
   } catch (const InputError& e) {
     return e.what();
   }

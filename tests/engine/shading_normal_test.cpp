@@ -220,7 +220,7 @@ TEST(ShadingNormal, ObjNormalsTurnWithANonUniformScaleAndAMirror) {
     "materials": {"w": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
     "shapes": [{"type": "mesh", "file": "lean.obj", "material": "w",
                 "transform": {"scale": [-2, 1, 1]}}]})";
-  const Scene s = parseScene(scene, "scene.json", dir.string());
+  const Scene s = parseScene(scene, "scene.json", dir.string(), engineSettingDescriptions());
   // Inverse transpose of diag(-2, 1, 1) on (1, 1, 0): (-1/2, 1, 0).
   const Vec3 expected = glm::normalize(Vec3(-0.5f, 1.0f, 0.0f));
   EXPECT_NEAR(glm::length(s.shadingNormal(0, 0.2f, 0.2f) - expected), 0.0f, 1e-6f);

@@ -15,6 +15,7 @@
 #include "engine/scene_loader.hpp"
 #include "engine/surface.hpp"
 #include "photon/photon_integrator.hpp"
+#include "photon/render_settings_table.hpp"
 #include "tests/support/mesh_files.hpp"
 #include "tests/support/test_scenes.hpp"
 
@@ -149,7 +150,7 @@ TEST(TexturedQuad, AppearsTheRightWayUpAndUnflipped) {
     "materials": {"m": {"type": "diffuse", "texture": "marked.exr"}},
     "shapes": [{"type": "quad", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
                 "material": "m"}]})";
-  const Scene s = parseScene(scene, "scene.json", scratch().string());
+  const Scene s = parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions());
   ASSERT_EQ(s.textures.size(), 1u);
   EXPECT_EQ(s.meshFiles, std::vector<std::string>{(scratch() / "marked.exr").string()});
   expectRedTopLeftOnly(s);
@@ -163,7 +164,7 @@ TEST(TexturedQuad, FromAnObjWithMapKd) {
          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3 4/4\n";
   const std::string scene =
       std::string("{") + kCameraAtQuad + R"(, "shapes": [{"type": "mesh", "file": "quad.obj"}]})";
-  expectRedTopLeftOnly(parseScene(scene, "scene.json", scratch().string()));
+  expectRedTopLeftOnly(parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions()));
 }
 
 TEST(TexturedQuad, FromAGltfBaseColourTexture) {
@@ -181,7 +182,7 @@ TEST(TexturedQuad, FromAGltfBaseColourTexture) {
   test::writeGltf((scratch() / "quad.gltf").string(), quad, o);
   const std::string scene =
       std::string("{") + kCameraAtQuad + R"(, "shapes": [{"type": "mesh", "file": "quad.gltf"}]})";
-  const Scene s = parseScene(scene, "scene.json", scratch().string());
+  const Scene s = parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions());
   EXPECT_TRUE(s.loadWarnings.empty()) << s.loadWarnings[0];
   expectRedTopLeftOnly(s);
 }
@@ -197,7 +198,7 @@ Image renderFloor(const std::string& floor) {
                 "material": "floor"},
                {"type": "quad", "vertices": [[0.3, 1, 0.3], [0.7, 1, 0.3], [0.7, 1, 0.7],
                 [0.3, 1, 0.7]], "material": "light"}]})";
-  const Scene s = parseScene(scene, "scene.json", scratch().string());
+  const Scene s = parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions());
   return test::renderPath(s, {.width = 24, .height = 24, .spp = 4, .maxDepth = 8}).image;
 }
 
@@ -260,9 +261,9 @@ double photonFurnaceMean(const Scene& s) {
   const LightSampler lights(s);
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  rs.gather = GatherMethod::None;
-  rs.photons = 200000;
-  rs.causticPhotons = 0;
+  GatherSettings::of(rs).method = GatherMethod::None;
+  PhotonRenderSettings::of(rs).photons = 200000;
+  PhotonRenderSettings::of(rs).causticPhotons = 0;
   PhotonIntegrator integrator(s, embree, lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

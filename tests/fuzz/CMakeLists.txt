@@ -18,9 +18,14 @@ add_library(gspm_loader OBJECT
   ${GSPM_ROOT}/engine/input_file.cpp
   ${GSPM_ROOT}/engine/json_reader.cpp
   ${GSPM_ROOT}/engine/mesh_loader.cpp
+  ${GSPM_ROOT}/engine/render_settings.cpp
   ${GSPM_ROOT}/engine/scene.cpp
   ${GSPM_ROOT}/engine/scene_loader.cpp
   ${GSPM_ROOT}/engine/setting_ranges.cpp
+  # Every part's render keys (the seeds set them): these three need only the engine.
+  ${GSPM_ROOT}/gather/gather_settings.cpp
+  ${GSPM_ROOT}/photon/photon_render_settings.cpp
+  ${GSPM_ROOT}/photon/render_settings_table.cpp
   tinyobj_implementation.cpp)
 target_include_directories(gspm_loader PUBLIC ${GSPM_ROOT})
 # The Debian package is built with doubles; the loader expects them.

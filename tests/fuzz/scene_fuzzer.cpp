@@ -7,11 +7,12 @@
 
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    gspm::parseScene(text, "fuzz.json", GSPM_FUZZ_DIR "/meshes");
+    gspm::parseScene(text, "fuzz.json", GSPM_FUZZ_DIR "/meshes", renderSettingDescriptions());
   } catch (const gspm::InputError&) {
   }
   return 0;

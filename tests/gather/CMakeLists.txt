@@ -3,13 +3,14 @@
 gspm_test(sample_set_test sample_set_test.cpp LIBS gspm_gather)
 gspm_test(lambert_test lambert_test.cpp LIBS gspm_gather)
 gspm_test(sample_window_clip_test sample_window_clip_test.cpp LIBS gspm_gather)
-gspm_test(gather_test gather_test.cpp LIBS gspm_gather)
-gspm_test(irradiance_test irradiance_test.cpp LIBS gspm_gather)
-gspm_test(sample_sets_paper_test sample_sets_paper_test.cpp LIBS gspm_gather)
+gspm_test(gather_test gather_test.cpp LIBS gspm_gather gspm_photon)
+gspm_test(irradiance_test irradiance_test.cpp LIBS gspm_gather gspm_photon)
+gspm_test(sample_sets_paper_test sample_sets_paper_test.cpp LIBS gspm_gather gspm_photon)
 gspm_test(unordered_sets_test unordered_sets_test.cpp LIBS gspm_gather)
 gspm_test(coincident_faces_test coincident_faces_test.cpp LIBS gspm_gather)
 gspm_test(culling_test culling_test.cpp LIBS gspm_gather gspm_verify)
 gspm_test(convex_solids_test convex_solids_test.cpp LIBS gspm_gather)
+gspm_test(gather_settings_test gather_settings_test.cpp LIBS gspm_gather)
 gspm_test(isa_test isa_test.cpp LIBS gspm_gather gspm_verify)
 # The baseline kernels (gather/cpu_isa.hpp) forced, as on a CPU without
 # AVX2: the gather tests again, each as x86-64/<name>.

@@ -15,11 +15,12 @@
 #include "engine/math.hpp"
 #include "engine/scene.hpp"
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm::test {
 
 inline Scene cornellBox() {
-  return loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json");
+  return loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json", renderSettingDescriptions());
 }
 
 // The box without the shapes named short-block-* and tall-block-*.

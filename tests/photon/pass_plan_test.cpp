@@ -8,16 +8,10 @@
 namespace gspm {
 namespace {
 
-RenderSettings photonSettings() {
-  RenderSettings rs;
-  rs.integrator = IntegratorKind::Photon;
-  return rs;
-}
-
 TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
-  RenderSettings rs = photonSettings();
-  rs.gather = GatherMethod::None;
-  const PassPlan plan = planPhotonPasses(test::cornellRoom(false), rs);
+  GatherSettings gather;
+  gather.method = GatherMethod::None;
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(false), {}, gather);
   EXPECT_TRUE(plan.globalPhotons.run);
   EXPECT_FALSE(plan.causticPhotons.run);
   EXPECT_NE(plan.causticPhotons.why.find("no specular"), std::string::npos);
@@ -26,7 +20,7 @@ TEST(PassPlan, NoSpecularSurfaceNoCausticMap) {
 }
 
 TEST(PassPlan, GlassOrMirrorGetsCausticMap) {
-  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), photonSettings());
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), {}, {});
   EXPECT_TRUE(plan.globalPhotons.run);
   EXPECT_TRUE(plan.causticPhotons.run);
   EXPECT_TRUE(plan.irradiancePrecompute.run);  // default gather: projection
@@ -34,9 +28,9 @@ TEST(PassPlan, GlassOrMirrorGetsCausticMap) {
 
 TEST(PassPlan, IndirectNoneAndSingleBounceRunNoPhotonPass) {
   for (const char* mode : {"none", "single-bounce"}) {
-    RenderSettings rs = photonSettings();
-    rs.indirect = *enumFromName<IndirectMode>(mode);
-    const PassPlan plan = planPhotonPasses(test::cornellRoom(true), rs);
+    PhotonRenderSettings photon;
+    photon.indirect = *enumFromName<IndirectMode>(mode);
+    const PassPlan plan = planPhotonPasses(test::cornellRoom(true), photon, {});
     EXPECT_FALSE(plan.globalPhotons.run) << mode;
     EXPECT_FALSE(plan.causticPhotons.run) << mode;
     EXPECT_FALSE(plan.irradiancePrecompute.run) << mode;
@@ -45,10 +39,10 @@ TEST(PassPlan, IndirectNoneAndSingleBounceRunNoPhotonPass) {
 }
 
 TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
-  RenderSettings rs = photonSettings();
-  rs.photons = 0;
-  rs.causticPhotons = 0;
-  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), rs);
+  PhotonRenderSettings photon;
+  photon.photons = 0;
+  photon.causticPhotons = 0;
+  const PassPlan plan = planPhotonPasses(test::cornellRoom(true), photon, {});
   EXPECT_FALSE(plan.globalPhotons.run);
   EXPECT_EQ(plan.globalPhotons.why, "--photons 0");
   EXPECT_FALSE(plan.causticPhotons.run);
@@ -57,7 +51,7 @@ TEST(PassPlan, ZeroPhotonCountsAreSkippedWithReasons) {
 
 TEST(PassPlan, RecordsEveryPassInStats) {
   RenderStats stats;
-  recordPlan(planPhotonPasses(test::cornellRoom(false), photonSettings()), stats, true);
+  recordPlan(planPhotonPasses(test::cornellRoom(false), {}, {}), stats, true);
   ASSERT_EQ(stats.passes().size(), 4u);  // global, caustic, irradiance precompute, final gather
   EXPECT_EQ(stats.passes()[1].name, "photon_caustic");
   EXPECT_FALSE(stats.passes()[1].ran);

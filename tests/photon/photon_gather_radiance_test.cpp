@@ -16,6 +16,7 @@
 #include "gather/gather_comparison.hpp"
 #include "gather/sample_set_factory.hpp"
 #include "photon/photon_integrator.hpp"
+#include "photon/render_settings_table.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
@@ -31,7 +32,7 @@ struct Prepared {
 // triangles: a gather point near it meets hundreds of charts.
 Prepared cornell(int stacks = 0, int slices = 0) {
   Prepared p;
-  Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json");
+  Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
   if (stacks > 0) {
     uint32_t white = 0;
     while (scene.materials[white].name != "white") ++white;
@@ -54,7 +55,7 @@ Prepared cornell(int stacks = 0, int slices = 0) {
   }
   p.t = test::setUp(std::move(scene));
   RenderSettings rs = p.t->scene.settings;
-  rs.photons = 40000;
+  PhotonRenderSettings::of(rs).photons = 40000;
   p.integrator =
       std::make_unique<PhotonIntegrator>(p.t->scene, *p.t->embree, *p.t->lights, rs, true);
   RenderStats stats;

@@ -14,6 +14,7 @@
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
 #include "engine/scene_builder.hpp"
+#include "photon/render_settings_table.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
@@ -24,9 +25,9 @@ using test::setUp;
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  rs.gather = GatherMethod::None;
-  rs.photons = photons;
-  rs.causticPhotons = photons / 2;
+  GatherSettings::of(rs).method = GatherMethod::None;
+  PhotonRenderSettings::of(rs).photons = photons;
+  PhotonRenderSettings::of(rs).causticPhotons = photons / 2;
   return rs;
 }
 
@@ -99,7 +100,7 @@ TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
 TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
   auto t = setUp(test::closedBoxWithLight(Color(0.5f), Color(10.0f)));
   RenderSettings rs = gatherNone(10);
-  rs.k = 1000;
+  PhotonRenderSettings::of(rs).k = 1000;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -117,7 +118,7 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
 TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
   auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(10000);
-  rs.indirect = IndirectMode::None;
+  PhotonRenderSettings::of(rs).indirect = IndirectMode::None;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -132,7 +133,7 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
   auto t = setUp(test::closedBox("mirror", Color(1.0f)));
   RenderSettings rs = gatherNone(0);
-  rs.indirect = IndirectMode::None;
+  PhotonRenderSettings::of(rs).indirect = IndirectMode::None;
   rs.maxDepth = std::numeric_limits<int32_t>::max();
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
@@ -236,7 +237,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 TEST(RadianceLookup, CloseToDirectEstimate) {
   auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
-  rs.gather = GatherMethod::Projection;
+  GatherSettings::of(rs).method = GatherMethod::Projection;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -269,10 +270,10 @@ namespace {
 
 // The shipped Cornell box (diffuse only): no caustic pass, with its reason.
 TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
-  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json"));
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions()));
   ASSERT_FALSE(t->scene.hasSpecular()) << "the shipped Cornell box is meant to be diffuse only";
   RenderSettings rs = gatherNone(200000);
-  rs.gather = GatherMethod::Projection;  // also times the precomputation
+  GatherSettings::of(rs).method = GatherMethod::Projection;  // also times the precomputation
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

@@ -1,6 +1,7 @@
 // The paper's tables (verify/paper_tables.hpp): Lambert's exact irradiance on
 // the Figure 6 scene against numerical integration, and small runs of both
 // tables -- complete rows, the JSON keys, projection and rays alike.
+#include "photon/render_settings_table.hpp"
 #include "verify/paper_tables.hpp"
 
 #include <gtest/gtest.h>
@@ -49,7 +50,7 @@ double numericalIrradiance(const Scene& scene, const glm::dvec3& x, const glm::d
 }
 
 TEST(PaperTables, LambertIrradianceMatchesNumericalIntegration) {
-  const Scene scene = loadScene(kScenes + "/paper/figure6.json");
+  const Scene scene = loadScene(kScenes + "/paper/figure6.json", renderSettingDescriptions());
   const glm::dvec3 up(0, 1, 0);
   for (const glm::dvec3 x : {glm::dvec3(0, 0, 0), glm::dvec3(0.5, 0, 0.5), glm::dvec3(-1.7, 0, 3.0),
                              glm::dvec3(1.95, 0, -3.9), glm::dvec3(0.3, 0, -0.2)}) {

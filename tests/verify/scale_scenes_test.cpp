@@ -2,6 +2,7 @@
 // count the bench reports and faces outward; the files --write-scenes writes
 // load into the very scene the bench times; the boxes of the occlusion scene
 // stay off the walls and out of the blocks.
+#include "photon/render_settings_table.hpp"
 #include "verify/scale_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 const std::string kCornell = std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json";
 
 TEST(ScaleScenes, SphereSceneHasTheReportedTriangleCount) {
-  const size_t cornell = loadScene(kCornell).triangleCount();
+  const size_t cornell = loadScene(kCornell, renderSettingDescriptions()).triangleCount();
   for (const auto& [name, reported] :
        {std::pair{"sphere-1k", "= 960 triangles"}, std::pair{"sphere-10k", "= 10,000 triangles"}}) {
     const ScaleSceneSpec& spec = scaleSceneSpec(name);
@@ -63,7 +64,7 @@ TEST(ScaleScenes, WrittenFilesLoadIntoTheSameScene) {
     const ScaleSceneSpec& spec = scaleSceneSpec(name);
     const std::vector<std::string> files = writeScaleScene(spec, kCornell, dir.string());
     ASSERT_FALSE(files.empty());
-    const Scene loaded = loadScene((dir / (std::string(name) + ".json")).string());
+    const Scene loaded = loadScene((dir / (std::string(name) + ".json")).string(), renderSettingDescriptions());
     const ScaleScene made = makeScaleScene(spec, kCornell);
     ASSERT_EQ(loaded.triangleCount(), made.scene.triangleCount()) << name;
     for (uint32_t t = 0; t < loaded.triangleCount(); ++t) {
@@ -76,7 +77,7 @@ TEST(ScaleScenes, WrittenFilesLoadIntoTheSameScene) {
 }
 
 TEST(ScaleScenes, OcclusionBoxesStayInsideTheRoomAndOutOfTheBlocks) {
-  const Scene cornell = loadScene(kCornell);
+  const Scene cornell = loadScene(kCornell, renderSettingDescriptions());
   const ScaleScene s = makeScaleScene(scaleSceneSpec("occlusion"), kCornell);
   EXPECT_EQ(s.meshTriangles % 12, 0u);
   EXPECT_GE(s.meshTriangles / 12, 2000u) << "a few thousand boxes";
