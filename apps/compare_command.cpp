@@ -100,7 +100,7 @@ void renderBoth(const Scene& scene, const EmbreeScene& embree, const LightSample
   for (int i = 0; i < 2; ++i) {
     RenderSettings s = scene.settings;
     s.integrator = IntegratorKind::Photon;
-    GatherSettings::of(s).method = *enumFromName<GatherMethod>(names[i]);
+    s.parts.get<GatherSettings>().method = *enumFromName<GatherMethod>(names[i]);
     PhotonIntegrator integrator(scene, embree, lights, s, /*quiet=*/true);
     RenderStats stats;
     runWithThreads(threads, [&] { integrator.prepare(stats); });
@@ -148,7 +148,7 @@ int runCompare(CompareArgs& a) {
     checkOutputFile(a.jsonPath, "--json");
     checkNotOverwriting(a.jsonPath, "--json", inputs);
   }
-  const auto samples = sampleSetFromSpec(GatherSettings::of(scene.settings).samples);
+  const auto samples = sampleSetFromSpec(scene.settings.parts.get<GatherSettings>().samples);
   const int threads = effectiveThreads(a.flags.threads);
   EmbreeScene embree(scene, threads);
   LightSampler lights(scene);

@@ -178,9 +178,9 @@ std::optional<SweepRun> runOne(Context& c, const SweepSetting& st, uint64_t seed
     // The names were checked when the plan was made (makePlan).
     s.integrator = *enumFromName<IntegratorKind>(st.integrator);
     if (s.integrator == IntegratorKind::Photon) {
-      PhotonRenderSettings::of(s).photons = st.photons;
-      GatherSettings::of(s).samples = st.samples;
-      GatherSettings::of(s).method = *enumFromName<GatherMethod>(st.gather);
+      s.parts.get<PhotonRenderSettings>().photons = st.photons;
+      s.parts.get<GatherSettings>().samples = st.samples;
+      s.parts.get<GatherSettings>().method = *enumFromName<GatherMethod>(st.gather);
     }
     s.spp = st.spp;
     s.seed = seed;

@@ -149,21 +149,14 @@ struct MemberPointer<T Part::*> {
   using PartType = Part;
   using FieldType = T;
 };
-template <auto Field>
-auto& settingField(RenderSettings& s) {
+// `Settings` is RenderSettings or const RenderSettings.
+template <auto Field, class Settings>
+auto& settingField(Settings& s) {
   using Part = typename MemberPointer<decltype(Field)>::PartType;
   if constexpr (std::is_same_v<Part, RenderSettings>)
     return s.*Field;
   else
-    return s.parts.get<Part>().*Field;
-}
-template <auto Field>
-const auto& settingField(const RenderSettings& s) {
-  using Part = typename MemberPointer<decltype(Field)>::PartType;
-  if constexpr (std::is_same_v<Part, RenderSettings>)
-    return s.*Field;
-  else
-    return s.parts.get<Part>().*Field;
+    return s.parts.template get<Part>().*Field;
 }
 
 // One description of the field `Field` of any part's struct, its type from

@@ -1,6 +1,6 @@
 // The final gather's settings (scene "render" block, overridden by --gather
 // and --samples) and their descriptions (engine/render_settings.hpp's
-// machinery). They live in RenderSettings::parts; GatherSettings::of reads them.
+// machinery). They live in RenderSettings::parts (parts.get<GatherSettings>()).
 #pragma once
 
 #include <array>
@@ -24,9 +24,6 @@ struct GatherSettings {
   GatherMethod method = GatherMethod::Projection;  // "gather"
   // The sample-set spec (gather/sample_set_factory.hpp checks it).
   std::string samples = "geodesic:145";
-
-  static const GatherSettings& of(const RenderSettings& s) { return s.parts.get<GatherSettings>(); }
-  static GatherSettings& of(RenderSettings& s) { return s.parts.get<GatherSettings>(); }
 };
 
 // The gather's settings (owner "gather"), in the order of the docs table.

@@ -22,7 +22,7 @@ PassPlan planPhotonPasses(const Scene& scene, const PhotonRenderSettings& photon
     plan.finalGather.why =
         nameOf(gather.method) + " gather over " + gather.samples + ", Lo(y) from " +
         (photon.indirect == IndirectMode::SingleBounce ? "direct light at the hits"
-                                                         : "the photon map");
+                                                       : "the photon map");
   }
   if (photon.indirect == IndirectMode::SingleBounce)
     return skipAll(

@@ -40,8 +40,8 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, const EmbreeScene& embree
       embree_(embree),
       lights_(lights),
       directLight_(settings.directLight),
-      photon_(PhotonRenderSettings::of(settings)),
-      gatherSettings_(GatherSettings::of(settings)),
+      photon_(settings.parts.get<PhotonRenderSettings>()),
+      gatherSettings_(settings.parts.get<GatherSettings>()),
       settings_(PhotonSettings::fromRender(settings, scene, quiet)) {}
 
 EstimateParams PhotonIntegrator::estimateParams(uint32_t pathMask) const {
@@ -146,8 +146,7 @@ Color PhotonIntegrator::direct(const SurfaceHit& s, Rng& rng) const {
 Color PhotonIntegrator::direct(const SurfaceHit& s, Sampler& sampler) const {
   const float u0 = sampler.get1D();
   const Vec2 u = sampler.get2D();
-  if (directLight_ != DirectLightMode::Mis)
-    return directLight(embree_, lights_, s, u0, u.x, u.y);
+  if (directLight_ != DirectLightMode::Mis) return directLight(embree_, lights_, s, u0, u.x, u.y);
   const Vec2 ub = sampler.get2D();
   return directLightMisLight(embree_, lights_, s, u0, u.x, u.y) +
          directLightMisBsdf(embree_, lights_, s, ub.x, ub.y);

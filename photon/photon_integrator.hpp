@@ -91,7 +91,7 @@ class PhotonIntegrator : public Integrator {
   const EmbreeScene& embree_;
   const LightSampler& lights_;
   DirectLightMode directLight_;    // the engine's: light samples or MIS
-  PhotonRenderSettings photon_;   // the indirect mode (and the plan's photon counts)
+  PhotonRenderSettings photon_;    // the indirect mode (and the plan's photon counts)
   GatherSettings gatherSettings_;  // the final gather's method and sample set
   PhotonSettings settings_;
   PassPlan plan_;

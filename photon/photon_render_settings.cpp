@@ -10,9 +10,8 @@ const SettingDescriptions& photonSettingDescriptions() {
           "hits, no photon pass) or none (direct + caustics only)"),
       settingRow<&PhotonRenderSettings::photons>("photons", "photon", settings::kPhotons,
                                                  "photons emitted for the global map"),
-      settingRow<&PhotonRenderSettings::causticPhotons>("caustic_photons", "photon",
-                                                        settings::kPhotons,
-                                                        "photons emitted for the caustic map"),
+      settingRow<&PhotonRenderSettings::causticPhotons>(
+          "caustic_photons", "photon", settings::kPhotons, "photons emitted for the caustic map"),
       settingRow<&PhotonRenderSettings::k>("k", "photon", settings::kK,
                                            "photons per density estimate (k nearest)"),
       settingRow<&PhotonRenderSettings::maxRadius>(

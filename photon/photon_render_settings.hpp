@@ -1,7 +1,8 @@
 // The photon integrator's settings (scene "render" block, overridden by
 // --indirect, --photons, --caustic-photons, --k, --max-radius) and their
 // descriptions (engine/render_settings.hpp's machinery). They live in
-// RenderSettings::parts; PhotonSettings::fromRender resolves them for the
+// RenderSettings::parts (parts.get<PhotonRenderSettings>());
+// PhotonSettings::fromRender resolves them for the
 // photon mapper (photon_settings.hpp).
 #pragma once
 
@@ -28,11 +29,6 @@ struct PhotonRenderSettings {
   int64_t causticPhotons = 100000;
   int k = 64;
   float maxRadius = 0.0f;  // world units; 0: relative to scene size (photon map decides)
-
-  static const PhotonRenderSettings& of(const RenderSettings& s) {
-    return s.parts.get<PhotonRenderSettings>();
-  }
-  static PhotonRenderSettings& of(RenderSettings& s) { return s.parts.get<PhotonRenderSettings>(); }
 };
 
 // The photon integrator's settings (owner "photon"), in the order of the docs table.

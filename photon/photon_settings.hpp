@@ -48,7 +48,7 @@ struct PhotonSettings {
                                    bool quiet = false) {
     // No clamping here: the values are in the ranges of their descriptions
     // (photon_render_settings.cpp), which the scene file and the flags both check.
-    const PhotonRenderSettings& photon = PhotonRenderSettings::of(rs);
+    const PhotonRenderSettings& photon = rs.parts.get<PhotonRenderSettings>();
     PhotonSettings s;
     s.globalPhotons = photon.photons;
     s.causticPhotons = photon.causticPhotons;

@@ -12,8 +12,9 @@ namespace {
 // The docs table's and --help's order, which interleaves the parts (a
 // user reads the gather next to the photon integrator's indirect mode).
 constexpr std::string_view kOrder[] = {
-    "integrator", "spp",     "seed",    "sampler",         "direct_light", "max_depth", "indirect",
-    "gather",     "samples", "gathers_per_pixel", "photons", "caustic_photons", "k", "max_radius"};
+    "integrator", "spp",       "seed",    "sampler",           "direct_light", "max_depth",
+    "indirect",   "gather",    "samples", "gathers_per_pixel", "photons",      "caustic_photons",
+    "k",          "max_radius"};
 
 // Each part's rows in kOrder; a row of a part missing from kOrder, or a key
 // of kOrder no part has, is a programming error (caught by the first use,

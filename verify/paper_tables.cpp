@@ -182,7 +182,8 @@ void table1(const PaperTablesOptions& opt, PaperTablesReport& report) {
 }
 
 void table2(const PaperTablesOptions& opt, PaperTablesReport& report) {
-  const Scene scene = loadScene(opt.scenesDir + "/paper/cornell-box.json", renderSettingDescriptions());
+  const Scene scene =
+      loadScene(opt.scenesDir + "/paper/cornell-box.json", renderSettingDescriptions());
   enableFlushToZero();
   const EmbreeScene embree(scene, 1);
   const float eps = scene.surfaceOffsetBound();

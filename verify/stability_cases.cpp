@@ -419,8 +419,8 @@ void lightCases(std::vector<StabilityCase>& out, const StabilityCaseOptions& opt
     c.kind = StabilityCaseKind::Photon;
     c.photon = RenderSettings{};
     c.photon.integrator = IntegratorKind::Photon;
-    GatherSettings::of(c.photon).method = GatherMethod::Projection;
-    PhotonRenderSettings& p = PhotonRenderSettings::of(c.photon);
+    c.photon.parts.get<GatherSettings>().method = GatherMethod::Projection;
+    PhotonRenderSettings& p = c.photon.parts.get<PhotonRenderSettings>();
     p.indirect = IndirectMode::Photons;
     p.photons = photons;
     p.causticPhotons = 0;

@@ -48,7 +48,8 @@ void loadScene(benchmark::State& state, const char* file) {
                             file + R"(", "material": "w"}]})";
   size_t triangles = 0;
   for (auto _ : state)
-    triangles = parseScene(scene, "bench.json", meshFolder().string(), engineSettingDescriptions()).triangleCount();
+    triangles = parseScene(scene, "bench.json", meshFolder().string(), engineSettingDescriptions())
+                    .triangleCount();
   state.counters["triangles"] = double(triangles);
 }
 

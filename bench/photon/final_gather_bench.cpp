@@ -45,7 +45,8 @@ struct World {
   std::vector<GatherFrame> frames;
 
   World() {
-    scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
+    scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                      renderSettingDescriptions());
     embree = std::make_unique<EmbreeScene>(scene);
     lights = std::make_unique<LightSampler>(scene);
     integrator = std::make_unique<PhotonIntegrator>(scene, *embree, *lights, scene.settings, true);

@@ -47,7 +47,8 @@ std::string sceneWithMesh(const std::string& file, bool withMaterial = true) {
 }
 
 Scene loadWithMesh(const std::string& file, bool withMaterial = true) {
-  return parseScene(sceneWithMesh(file, withMaterial), "scene.json", scratch().string(), engineSettingDescriptions());
+  return parseScene(sceneWithMesh(file, withMaterial), "scene.json", scratch().string(),
+                    engineSettingDescriptions());
 }
 
 std::string errorOf(const std::string& file, bool withMaterial = true) {
@@ -116,7 +117,8 @@ TEST_F(SameMesh, FilesReadAreRecordedForTheReferenceCache) {
 TEST_F(SameMesh, TheObjShapeNameReadsEveryFormatToo) {
   json scene = json::parse(sceneWithMesh("sphere.glb"));
   scene["shapes"][0]["type"] = "obj";
-  EXPECT_EQ(parseScene(scene.dump(), "scene.json", scratch().string(), engineSettingDescriptions()).triangleCount(),
+  EXPECT_EQ(parseScene(scene.dump(), "scene.json", scratch().string(), engineSettingDescriptions())
+                .triangleCount(),
             2u * 12 * 24);
 }
 

@@ -55,7 +55,8 @@ TEST(QuadPairs, DegenerateTrianglesArePairedWithNothing) {
 }
 
 TEST(QuadPairs, TheCornellBoxIsQuadsAndItsLightIsApartFromTheCeiling) {
-  const Scene s = loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json", renderSettingDescriptions());
+  const Scene s =
+      loadScene(GSPM_SOURCE_DIR "/scenes/cornell-box.json", renderSettingDescriptions());
   size_t paired = 0;
   for (uint32_t t = 0; t < s.triangleCount(); ++t) {
     const uint32_t u = s.quadPartner[t];

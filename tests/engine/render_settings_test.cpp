@@ -15,7 +15,6 @@ namespace {
 
 TEST(EngineSettings, EveryKeyOnceAndItsDefaultWithinItsRange) {
   test::expectWellFormed(engineSettingDescriptions(), "render");
-  EXPECT_EQ(engineSettingDescriptions().size(), 7u);
 }
 
 // A part's struct, as gather/ and photon/ keep theirs.

@@ -167,7 +167,8 @@ TEST(SceneLoaderMesh, RecordsEveryMeshFileItRead) {
   const std::vector<std::string> expected = {kData + "tiny.obj", kData + "tiny.mtl",
                                              kData + "no-material.obj"};
   EXPECT_EQ(s.meshFiles, expected);
-  EXPECT_TRUE(loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions()).meshFiles.empty());
+  EXPECT_TRUE(loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions())
+                  .meshFiles.empty());
 }
 
 TEST(SceneLoaderDefaults, NoEmittersLoadsAndRenderDefaultsApply) {
@@ -177,14 +178,15 @@ TEST(SceneLoaderDefaults, NoEmittersLoadsAndRenderDefaultsApply) {
   const RenderSettings defaults;
   EXPECT_EQ(s.settings.integrator, defaults.integrator);
   EXPECT_EQ(s.settings.spp, defaults.spp);
-  EXPECT_EQ(PhotonRenderSettings::of(s.settings).photons, PhotonRenderSettings{}.photons);
-  EXPECT_EQ(GatherSettings::of(s.settings).samples, GatherSettings{}.samples);
+  EXPECT_EQ(s.settings.parts.get<PhotonRenderSettings>().photons, PhotonRenderSettings{}.photons);
+  EXPECT_EQ(s.settings.parts.get<GatherSettings>().samples, GatherSettings{}.samples);
   EXPECT_EQ(s.camera->width, 512);
   EXPECT_FLOAT_EQ(s.camera->fovYDegrees, CameraDesc{}.fovYDegrees);
 }
 
 TEST(SceneLoaderDefaults, EmptySceneLoads) {
-  const Scene s = parseScene(std::string("{") + kCamera + "}", "inline.json", kData, renderSettingDescriptions());
+  const Scene s = parseScene(std::string("{") + kCamera + "}", "inline.json", kData,
+                             renderSettingDescriptions());
   EXPECT_EQ(s.triangleCount(), 0u);
   EXPECT_FALSE(s.hasEmitters());
 }
@@ -200,10 +202,10 @@ TEST(SceneLoaderDefaults, RenderSettingsAreRead) {
   EXPECT_EQ(r.spp, 3);
   EXPECT_EQ(r.seed, 7u);
   EXPECT_EQ(r.maxDepth, 5);
-  const GatherSettings& g = GatherSettings::of(r);
+  const GatherSettings& g = r.parts.get<GatherSettings>();
   EXPECT_EQ(g.method, GatherMethod::Rays);
   EXPECT_EQ(g.samples, "uniform:64");
-  const PhotonRenderSettings& p = PhotonRenderSettings::of(r);
+  const PhotonRenderSettings& p = r.parts.get<PhotonRenderSettings>();
   EXPECT_EQ(p.indirect, IndirectMode::SingleBounce);
   EXPECT_EQ(p.photons, 200000);
   EXPECT_EQ(p.causticPhotons, 0);
@@ -232,8 +234,8 @@ TEST(SceneLoaderDefaults, SamplesSpecIsCheckedAtLoad) {
     EXPECT_EQ(e.jsonPath(), "/render/samples");
   }
   EXPECT_EQ(seen, std::vector<std::string>{"geodesic:150"});
-  EXPECT_EQ(GatherSettings::of(parseScene(json, "inline.json", kData, renderSettingDescriptions())
-                                   .settings)
+  EXPECT_EQ(parseScene(json, "inline.json", kData, renderSettingDescriptions())
+                .settings.parts.get<GatherSettings>()
                 .samples,
             "geodesic:150");
 }
@@ -288,7 +290,8 @@ TEST(SceneLoaderBox, NormalsOutAndIn) {
 }
 
 TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
-  const Scene plain = loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
+  const Scene plain =
+      loadScene(kSourceDir + "/scenes/cornell-box.json", renderSettingDescriptions());
   for (const auto& scaleShift :
        {std::pair{1e-4, 0.0}, std::pair{1e6, 0.0}, std::pair{1.0, 1e6}, std::pair{-2.0, 3.0}}) {
     // Plain variables, not a structured binding: the lambdas below capture
@@ -301,7 +304,8 @@ TEST(SceneLoaderTransform, SceneTransformMovesCameraAndGeometry) {
     std::string json = text.str();
     json.insert(json.find('{') + 1, "\"transform\": {\"scale\": " + std::to_string(scale) +
                                         ", \"translate\": [" + std::to_string(shift) + ", 0, 0]},");
-    const Scene s = parseScene(json, "scaled.json", kSourceDir + "/scenes", renderSettingDescriptions());
+    const Scene s =
+        parseScene(json, "scaled.json", kSourceDir + "/scenes", renderSettingDescriptions());
     ASSERT_EQ(s.triangleCount(), plain.triangleCount());
     auto moved = [&](const glm::dvec3& p) { return p * scale + glm::dvec3(shift, 0.0, 0.0); };
     // Local coordinates keep float's relative precision whatever the shift.
@@ -663,9 +667,9 @@ TEST(SceneLoaderErrors, NumberThatUnderflowsToZeroIsRejected) {
   EXPECT_NE(albedo.find("/materials/m/albedo/1: number -25E-1000 underflows"), std::string::npos)
       << albedo;
   // Zeros written any way are zeros; a subnormal reaches the range check.
-  EXPECT_EQ(PhotonRenderSettings::of(parseScene(cam + R"(, "render": {"max_radius": 0e-400}})",
-                                                 "t.json", kData, renderSettingDescriptions())
-                                          .settings)
+  EXPECT_EQ(parseScene(cam + R"(, "render": {"max_radius": 0e-400}})", "t.json", kData,
+                       renderSettingDescriptions())
+                .settings.parts.get<PhotonRenderSettings>()
                 .maxRadius,
             0.0f);
   EXPECT_NE(parseError(cam + R"(, "render": {"max_radius": 1e-310}})")

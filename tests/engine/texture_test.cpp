@@ -164,7 +164,8 @@ TEST(TexturedQuad, FromAnObjWithMapKd) {
          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3 4/4\n";
   const std::string scene =
       std::string("{") + kCameraAtQuad + R"(, "shapes": [{"type": "mesh", "file": "quad.obj"}]})";
-  expectRedTopLeftOnly(parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions()));
+  expectRedTopLeftOnly(
+      parseScene(scene, "scene.json", scratch().string(), renderSettingDescriptions()));
 }
 
 TEST(TexturedQuad, FromAGltfBaseColourTexture) {
@@ -261,9 +262,9 @@ double photonFurnaceMean(const Scene& s) {
   const LightSampler lights(s);
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  GatherSettings::of(rs).method = GatherMethod::None;
-  PhotonRenderSettings::of(rs).photons = 200000;
-  PhotonRenderSettings::of(rs).causticPhotons = 0;
+  rs.parts.get<GatherSettings>().method = GatherMethod::None;
+  rs.parts.get<PhotonRenderSettings>().photons = 200000;
+  rs.parts.get<PhotonRenderSettings>().causticPhotons = 0;
   PhotonIntegrator integrator(s, embree, lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

@@ -1,18 +1,12 @@
-// The gather's render settings (gather/gather_settings.cpp): its descriptions
-// and the names of its methods.
+// The gather's render settings (gather/gather_settings.cpp): its rows set
+// its part, and the names of its methods (its list's keys and defaults:
+// tests/photon/render_settings_table_test.cpp, with every part's).
 #include "gather/gather_settings.hpp"
 
 #include <gtest/gtest.h>
 
-#include "tests/support/setting_descriptions.hpp"
-
 namespace gspm {
 namespace {
-
-TEST(GatherSettings, EveryKeyOnceAndItsDefaultWithinItsRange) {
-  test::expectWellFormed(gatherSettingDescriptions(), "gather");
-  EXPECT_EQ(gatherSettingDescriptions().size(), 2u);
-}
 
 TEST(GatherSettings, TheRowsSetTheGathersPart) {
   RenderSettings s;
@@ -20,8 +14,8 @@ TEST(GatherSettings, TheRowsSetTheGathersPart) {
     if (d.key == "gather") d.set(s, std::string("rays"));
     if (d.key == "samples") d.set(s, std::string("geodesic:2113"));
   }
-  EXPECT_EQ(GatherSettings::of(s).method, GatherMethod::Rays);
-  EXPECT_EQ(GatherSettings::of(s).samples, "geodesic:2113");
+  EXPECT_EQ(s.parts.get<GatherSettings>().method, GatherMethod::Rays);
+  EXPECT_EQ(s.parts.get<GatherSettings>().samples, "geodesic:2113");
 }
 
 TEST(GatherSettings, EnumNamesRoundTrip) {

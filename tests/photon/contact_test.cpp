@@ -75,7 +75,8 @@ Band faceBand(const test::TracedScene& t, const PhotonIntegrator& integrator,
 // box's shadow in front of it), +24.8% (seeds +9.0, +33.1, +26.3, +30.9%;
 // 40-70 mm: +6.2%); after, +1.0% (+2.5, -3.8, +1.9, +3.4%; 40-70 mm: -0.8%).
 TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
-  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/contact.json", renderSettingDescriptions()));
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/contact.json",
+                           renderSettingDescriptions()));
   Band base, above;
   constexpr int kSeeds = 4;
   for (int seed = 0; seed < kSeeds; ++seed) {
@@ -111,7 +112,8 @@ TEST(Contact, BoxFaceAlongTheFloorMatchesPathTracing) {
 // itself. Measured: Estimate -0.25%, NearestPoint +3.6% (seed 0, 200k
 // photons, 20000 points).
 TEST(Contact, AtlasHasNoBiasOfItsOwn) {
-  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions()));
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                           renderSettingDescriptions()));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, t->scene.settings, true);
   RenderStats stats;
   integrator.prepare(stats);

@@ -32,7 +32,8 @@ struct Prepared {
 // triangles: a gather point near it meets hundreds of charts.
 Prepared cornell(int stacks = 0, int slices = 0) {
   Prepared p;
-  Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
+  Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                          renderSettingDescriptions());
   if (stacks > 0) {
     uint32_t white = 0;
     while (scene.materials[white].name != "white") ++white;
@@ -55,7 +56,7 @@ Prepared cornell(int stacks = 0, int slices = 0) {
   }
   p.t = test::setUp(std::move(scene));
   RenderSettings rs = p.t->scene.settings;
-  PhotonRenderSettings::of(rs).photons = 40000;
+  rs.parts.get<PhotonRenderSettings>().photons = 40000;
   p.integrator =
       std::make_unique<PhotonIntegrator>(p.t->scene, *p.t->embree, *p.t->lights, rs, true);
   RenderStats stats;

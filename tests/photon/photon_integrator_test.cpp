@@ -25,9 +25,9 @@ using test::setUp;
 RenderSettings gatherNone(int64_t photons) {
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  GatherSettings::of(rs).method = GatherMethod::None;
-  PhotonRenderSettings::of(rs).photons = photons;
-  PhotonRenderSettings::of(rs).causticPhotons = photons / 2;
+  rs.parts.get<GatherSettings>().method = GatherMethod::None;
+  rs.parts.get<PhotonRenderSettings>().photons = photons;
+  rs.parts.get<PhotonRenderSettings>().causticPhotons = photons / 2;
   return rs;
 }
 
@@ -100,7 +100,7 @@ TEST(PhotonIntegrator, ZeroPhotonsStoredGivesDirectOnlyWithWarning) {
 TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
   auto t = setUp(test::closedBoxWithLight(Color(0.5f), Color(10.0f)));
   RenderSettings rs = gatherNone(10);
-  PhotonRenderSettings::of(rs).k = 1000;
+  rs.parts.get<PhotonRenderSettings>().k = 1000;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -118,7 +118,7 @@ TEST(PhotonIntegrator, KLargerThanPhotonsStoredWarnsAndStaysFinite) {
 TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
   auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(10000);
-  PhotonRenderSettings::of(rs).indirect = IndirectMode::None;
+  rs.parts.get<PhotonRenderSettings>().indirect = IndirectMode::None;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -133,7 +133,7 @@ TEST(PhotonIntegrator, NoPhotonPassWhenIndirectNone) {
 TEST(PhotonIntegrator, CameraRayInAMirrorBoxEnds) {
   auto t = setUp(test::closedBox("mirror", Color(1.0f)));
   RenderSettings rs = gatherNone(0);
-  PhotonRenderSettings::of(rs).indirect = IndirectMode::None;
+  rs.parts.get<PhotonRenderSettings>().indirect = IndirectMode::None;
   rs.maxDepth = std::numeric_limits<int32_t>::max();
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
@@ -237,7 +237,7 @@ TEST(PhotonIntegrator, ErrorAgainstPathTracedReferenceFallsWithPhotons) {
 TEST(RadianceLookup, CloseToDirectEstimate) {
   auto t = setUp(test::cornellRoom(true));
   RenderSettings rs = gatherNone(300000);
-  GatherSettings::of(rs).method = GatherMethod::Projection;
+  rs.parts.get<GatherSettings>().method = GatherMethod::Projection;
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);
@@ -270,10 +270,12 @@ namespace {
 
 // The shipped Cornell box (diffuse only): no caustic pass, with its reason.
 TEST(PhotonIntegrator, CornellBoxSceneFilePlansNoCausticMap) {
-  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions()));
+  auto t = setUp(loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                           renderSettingDescriptions()));
   ASSERT_FALSE(t->scene.hasSpecular()) << "the shipped Cornell box is meant to be diffuse only";
   RenderSettings rs = gatherNone(200000);
-  GatherSettings::of(rs).method = GatherMethod::Projection;  // also times the precomputation
+  rs.parts.get<GatherSettings>().method =
+      GatherMethod::Projection;  // also times the precomputation
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

@@ -1,24 +1,19 @@
 // The photon integrator's render settings (photon/photon_render_settings.cpp):
-// its descriptions, the names of its indirect modes, and PhotonSettings
-// resolving them.
+// the names of its indirect modes, and PhotonSettings resolving them (its
+// list's keys and defaults: render_settings_table_test.cpp, with every part's).
 #include "photon/photon_render_settings.hpp"
 
 #include <gtest/gtest.h>
 
 #include "photon/photon_settings.hpp"
-#include "tests/support/setting_descriptions.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
 namespace {
 
-TEST(PhotonRenderSettings, EveryKeyOnceAndItsDefaultWithinItsRange) {
-  test::expectWellFormed(photonSettingDescriptions(), "photon");
-  EXPECT_EQ(photonSettingDescriptions().size(), 5u);
-}
-
 TEST(PhotonRenderSettings, EnumNamesRoundTrip) {
-  for (const IndirectMode m : {IndirectMode::Photons, IndirectMode::SingleBounce, IndirectMode::None})
+  for (const IndirectMode m :
+       {IndirectMode::Photons, IndirectMode::SingleBounce, IndirectMode::None})
     EXPECT_EQ(enumFromName<IndirectMode>(nameOf(m)), m);
   EXPECT_EQ(enumFromName<IndirectMode>("single-bounce"), IndirectMode::SingleBounce);
 }
@@ -26,7 +21,7 @@ TEST(PhotonRenderSettings, EnumNamesRoundTrip) {
 TEST(PhotonRenderSettings, PhotonSettingsReadThePhotonPart) {
   RenderSettings rs;
   rs.seed = 11;
-  PhotonRenderSettings& p = PhotonRenderSettings::of(rs);
+  PhotonRenderSettings& p = rs.parts.get<PhotonRenderSettings>();
   p.photons = 1234;
   p.causticPhotons = 56;
   p.k = 7;

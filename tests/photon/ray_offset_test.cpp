@@ -96,13 +96,13 @@ PhotonImage photonImage(const Scene& scene) {
   auto t = setUp(scene);
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  GatherSettings::of(rs).method = GatherMethod::Projection;
-  GatherSettings::of(rs).samples = "geodesic:145";
-  PhotonRenderSettings::of(rs).photons = 20000;
+  rs.parts.get<GatherSettings>().method = GatherMethod::Projection;
+  rs.parts.get<GatherSettings>().samples = "geodesic:145";
+  rs.parts.get<PhotonRenderSettings>().photons = 20000;
   rs.seed = 3;
   // The room's own radius (5% of its diagonal): the automatic one follows
   // the whole scene's size, which is not the offset's business.
-  PhotonRenderSettings::of(rs).maxRadius = 0.05f * std::sqrt(3.0f);
+  rs.parts.get<PhotonRenderSettings>().maxRadius = 0.05f * std::sqrt(3.0f);
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
   RenderStats stats;
   integrator.prepare(stats);

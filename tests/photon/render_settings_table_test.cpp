@@ -39,6 +39,12 @@ TEST(RenderSettings, EveryKeyOnceAndItsDefaultWithinItsRange) {
   EXPECT_EQ(findRenderSetting("no_such_setting"), nullptr);
 }
 
+TEST(RenderSettings, EachPartsListIsWellFormedAndNamesItsPart) {
+  test::expectWellFormed(engineSettingDescriptions(), "render");
+  test::expectWellFormed(gatherSettingDescriptions(), "gather");
+  test::expectWellFormed(photonSettingDescriptions(), "photon");
+}
+
 // Each part's rows, each once, in its own order: the table only interleaves them.
 TEST(RenderSettings, TheTableIsEveryPartsRows) {
   const SettingDescriptions* parts[] = {&engineSettingDescriptions(), &gatherSettingDescriptions(),
@@ -65,8 +71,8 @@ TEST(RenderSettings, StatsHoldEverySettingAsRead) {
                  "sampler": "stratified", "direct_light": "mis", "gathers_per_pixel": 2}})",
                              "inline.json", GSPM_SOURCE_DIR, renderSettingDescriptions());
   EXPECT_EQ(s.settings.integrator, IntegratorKind::Photon);
-  EXPECT_EQ(GatherSettings::of(s.settings).method, GatherMethod::Rays);
-  EXPECT_EQ(PhotonRenderSettings::of(s.settings).k, 9);
+  EXPECT_EQ(s.settings.parts.get<GatherSettings>().method, GatherMethod::Rays);
+  EXPECT_EQ(s.settings.parts.get<PhotonRenderSettings>().k, 9);
   EXPECT_EQ(s.settings.sampler, SamplerKind::Stratified);
   EXPECT_EQ(s.settings.directLight, DirectLightMode::Mis);
   EXPECT_EQ(s.settings.gathersPerPixel, 2);

@@ -23,10 +23,10 @@ constexpr double kPiD = 3.14159265358979323846;
 RenderSettings gatherProjection(int64_t photons) {
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  GatherSettings::of(rs).method = GatherMethod::Projection;
-  GatherSettings::of(rs).samples = "geodesic:145";
-  PhotonRenderSettings::of(rs).photons = photons;
-  PhotonRenderSettings::of(rs).causticPhotons = photons / 2;
+  rs.parts.get<GatherSettings>().method = GatherMethod::Projection;
+  rs.parts.get<GatherSettings>().samples = "geodesic:145";
+  rs.parts.get<PhotonRenderSettings>().photons = photons;
+  rs.parts.get<PhotonRenderSettings>().causticPhotons = photons / 2;
   return rs;
 }
 

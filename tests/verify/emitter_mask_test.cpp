@@ -2,7 +2,6 @@
 // intersected by hand: the camera (278, 273, -800) looks down +z with up +y,
 // so right is -x, and the light is the ceiling's x 213..343, z 227..332 at
 // y 548.8, seen at the top centre of the image.
-#include "photon/render_settings_table.hpp"
 #include "verify/emitter_mask.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 #include <cmath>
 
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -40,7 +40,8 @@ int lightSide(std::pair<double, double> p, double margin) {
 class CornellBoxMask : public ::testing::TestWithParam<std::pair<int, int>> {};
 
 TEST_P(CornellBoxMask, LeavesOutExactlyThePixelsWhoseCentreOrCornerSeesTheLight) {
-  const Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
+  const Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                                renderSettingDescriptions());
   ASSERT_TRUE(scene.camera);
   ASSERT_EQ(scene.camera->position, glm::dvec3(278, 273, -800)) << "the test's camera";
   const auto [w, h] = GetParam();
@@ -75,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Resolutions, CornellBoxMask,
                          ::testing::Values(std::pair{64, 64}, std::pair{96, 48}));
 
 TEST(EmitterMask, LightAtTheTopCentreAndNotOnTheWalls) {
-  const Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json", renderSettingDescriptions());
+  const Scene scene = loadScene(std::string(GSPM_SOURCE_DIR) + "/scenes/cornell-box.json",
+                                renderSettingDescriptions());
   const int w = 64, h = 64;
   const PixelMask mask = emitterMask(scene, w, h);
   EXPECT_TRUE(mask.at(32, 9)) << "the light, top centre";

@@ -1,7 +1,6 @@
 // The paper's tables (verify/paper_tables.hpp): Lambert's exact irradiance on
 // the Figure 6 scene against numerical integration, and small runs of both
 // tables -- complete rows, the JSON keys, projection and rays alike.
-#include "photon/render_settings_table.hpp"
 #include "verify/paper_tables.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 
 #include "engine/scene_loader.hpp"
 #include "gather/lambert.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {

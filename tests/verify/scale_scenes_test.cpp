@@ -2,7 +2,6 @@
 // count the bench reports and faces outward; the files --write-scenes writes
 // load into the very scene the bench times; the boxes of the occlusion scene
 // stay off the walls and out of the blocks.
-#include "photon/render_settings_table.hpp"
 #include "verify/scale_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +11,7 @@
 #include <string>
 
 #include "engine/scene_loader.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -64,7 +64,8 @@ TEST(ScaleScenes, WrittenFilesLoadIntoTheSameScene) {
     const ScaleSceneSpec& spec = scaleSceneSpec(name);
     const std::vector<std::string> files = writeScaleScene(spec, kCornell, dir.string());
     ASSERT_FALSE(files.empty());
-    const Scene loaded = loadScene((dir / (std::string(name) + ".json")).string(), renderSettingDescriptions());
+    const Scene loaded =
+        loadScene((dir / (std::string(name) + ".json")).string(), renderSettingDescriptions());
     const ScaleScene made = makeScaleScene(spec, kCornell);
     ASSERT_EQ(loaded.triangleCount(), made.scene.triangleCount()) << name;
     for (uint32_t t = 0; t < loaded.triangleCount(); ++t) {
