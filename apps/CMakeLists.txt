@@ -3,7 +3,7 @@
 # own so tests/apps/settings_test.cpp parses them as gspm does.
 add_library(gspm_scene_flags STATIC scene_flags.cpp)
 target_include_directories(gspm_scene_flags PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gspm_scene_flags PUBLIC gspm_engine gspm_gather CLI11::CLI11 TBB::tbb
+target_link_libraries(gspm_scene_flags PUBLIC gspm_engine gspm_gather gspm_photon CLI11::CLI11 TBB::tbb
                       PRIVATE gspm_options)
 add_executable(gspm
   main.cpp

@@ -14,8 +14,9 @@
 namespace gspm::app {
 
 struct SceneFlags {
-  // The render settings given on the command line, by key (render_settings.hpp),
-  // as text already checked against the setting's range.
+  // The render settings given on the command line, by key (every part's:
+  // photon/render_settings_table.hpp), as text already checked against the
+  // setting's range.
   std::map<std::string, std::optional<std::string>> settings;
   std::optional<std::string> resolution;
   int threads = 0;

@@ -1,12 +1,14 @@
 # gather tests (issues 4, 5): sample sets (the paper's four kinds), Lambert's formula, clipping, the two
 # gathers against each other and against analytic irradiance.
+# The tests that load scenes/cornell-box.json (tests/gather/test_scenes.hpp) link
+# gspm_photon for its photon keys (photon/render_settings_table.hpp).
 gspm_test(sample_set_test sample_set_test.cpp LIBS gspm_gather)
 gspm_test(lambert_test lambert_test.cpp LIBS gspm_gather)
 gspm_test(sample_window_clip_test sample_window_clip_test.cpp LIBS gspm_gather)
 gspm_test(gather_test gather_test.cpp LIBS gspm_gather gspm_photon)
 gspm_test(irradiance_test irradiance_test.cpp LIBS gspm_gather gspm_photon)
 gspm_test(sample_sets_paper_test sample_sets_paper_test.cpp LIBS gspm_gather gspm_photon)
-gspm_test(unordered_sets_test unordered_sets_test.cpp LIBS gspm_gather)
+gspm_test(unordered_sets_test unordered_sets_test.cpp LIBS gspm_gather gspm_photon)
 gspm_test(coincident_faces_test coincident_faces_test.cpp LIBS gspm_gather)
 gspm_test(culling_test culling_test.cpp LIBS gspm_gather gspm_verify)
 gspm_test(convex_solids_test convex_solids_test.cpp LIBS gspm_gather)
