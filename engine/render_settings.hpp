@@ -13,6 +13,7 @@
 #include <any>
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -65,7 +66,8 @@ std::optional<E> enumFromName(std::string_view name) {
 
 // The settings structs of the parts above the engine (GatherSettings,
 // PhotonRenderSettings), one of each type, held without the engine knowing
-// them. A part that was never written reads as its defaults.
+// them. A part that was never written reads as its defaults. A deque: a
+// reference to one part stays good while another is added.
 class SettingParts {
  public:
   template <class Part>
@@ -83,7 +85,7 @@ class SettingParts {
   }
 
  private:
-  std::vector<std::any> parts_;
+  std::deque<std::any> parts_;
 };
 
 // The render settings: the engine's own knobs (the render loop's and the

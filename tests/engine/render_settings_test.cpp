@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "engine/error.hpp"
 #include "engine/scene_loader.hpp"
 #include "tests/support/setting_descriptions.hpp"
@@ -31,6 +33,24 @@ TEST(EngineSettings, APartReadsItsDefaultsUntilWrittenAndTravelsWithACopy) {
   EXPECT_EQ(copy.parts.get<ProbePart>().knob, 9);
   s.parts.get<ProbePart>().knob = 1;
   EXPECT_EQ(copy.parts.get<ProbePart>().knob, 9);
+}
+
+template <int N>
+struct NumberedPart {
+  int knob = N;
+};
+template <int... N>
+void addParts(RenderSettings& s, std::integer_sequence<int, N...>) {
+  (s.parts.get<NumberedPart<N>>(), ...);
+}
+
+TEST(EngineSettings, AReferenceToAPartOutlivesAddingOthers) {
+  RenderSettings s;
+  ProbePart& probe = s.parts.get<ProbePart>();
+  addParts(s, std::make_integer_sequence<int, 64>());
+  probe.knob = 8;
+  EXPECT_EQ(std::as_const(s).parts.get<ProbePart>().knob, 8);
+  EXPECT_EQ(std::as_const(s).parts.get<NumberedPart<63>>().knob, 63);
 }
 
 TEST(EngineSettings, ARowOfAPartsFieldSetsThatPart) {
