@@ -78,8 +78,8 @@ int runDiff(const DiffArgs& a) {
 
   std::optional<PixelMask> mask;
   if (!a.scene.empty()) {
-    const Scene scene = loadScene(
-        a.scene, renderSettingDescriptions());  // (a scene without a camera is an InputError)
+    // (a scene without a camera is an InputError)
+    const Scene scene = loadScene(a.scene, renderSettingDescriptions());
     mask = emitterMask(scene, reference.width, reference.height);
   }
   const ImageMetrics m = measureError(image, reference, mask ? &*mask : nullptr, names);
