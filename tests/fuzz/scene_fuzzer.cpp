@@ -12,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    gspm::parseScene(text, "fuzz.json", GSPM_FUZZ_DIR "/meshes", renderSettingDescriptions());
+    gspm::parseScene(text, "fuzz.json", GSPM_FUZZ_DIR "/meshes", gspm::renderSettingDescriptions());
   } catch (const gspm::InputError&) {
   }
   return 0;
