@@ -23,10 +23,10 @@ constexpr double kPiD = 3.14159265358979323846;
 RenderSettings gatherProjection(int64_t photons) {
   RenderSettings rs;
   rs.integrator = IntegratorKind::Photon;
-  rs.gather = GatherMethod::Projection;
-  rs.samples = "geodesic:145";
-  rs.photons = photons;
-  rs.causticPhotons = photons / 2;
+  rs.parts.get<GatherSettings>().method = GatherMethod::Projection;
+  rs.parts.get<GatherSettings>().samples = "geodesic:145";
+  rs.parts.get<PhotonRenderSettings>().photons = photons;
+  rs.parts.get<PhotonRenderSettings>().causticPhotons = photons / 2;
   return rs;
 }
 

@@ -10,6 +10,7 @@
 
 #include "engine/scene_loader.hpp"
 #include "gather/lambert.hpp"
+#include "photon/render_settings_table.hpp"
 
 namespace gspm {
 namespace {
@@ -49,7 +50,7 @@ double numericalIrradiance(const Scene& scene, const glm::dvec3& x, const glm::d
 }
 
 TEST(PaperTables, LambertIrradianceMatchesNumericalIntegration) {
-  const Scene scene = loadScene(kScenes + "/paper/figure6.json");
+  const Scene scene = loadScene(kScenes + "/paper/figure6.json", renderSettingDescriptions());
   const glm::dvec3 up(0, 1, 0);
   for (const glm::dvec3 x : {glm::dvec3(0, 0, 0), glm::dvec3(0.5, 0, 0.5), glm::dvec3(-1.7, 0, 3.0),
                              glm::dvec3(1.95, 0, -3.9), glm::dvec3(0.3, 0, -0.2)}) {
