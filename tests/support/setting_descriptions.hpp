@@ -18,7 +18,9 @@ inline void expectWellFormed(const SettingDescriptions& list, const std::string&
   std::set<std::string> keys;
   for (const SettingDescription& d : list) {
     EXPECT_TRUE(keys.insert(d.key).second) << d.key;
-    if (!owner.empty()) EXPECT_EQ(d.owner, owner) << d.key;
+    if (!owner.empty()) {
+      EXPECT_EQ(d.owner, owner) << d.key;
+    }
     SettingValue v;
     const std::string text = d.text(d.get(defaults));
     EXPECT_EQ(d.parse(text, v), "") << d.key << " default " << text;
