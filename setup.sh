@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # gspm's one set-up script (the README's two commands, and the one package list):
 #   ./setup.sh render   install what is missing, build, render scenes/cornell-box.json
-#   ./setup.sh test     install what is missing, build, run the whole test suite (ctest)
+#   ./setup.sh test     install what is missing (and chromium), build, run the whole test suite (ctest)
 #   ./setup.sh packages print the Debian packages it installs, one a line (nothing else;
 #                       .ci/check-packages reads the list from here)
 # Idempotent: packages already installed are not touched; the build is incremental.
@@ -21,12 +21,17 @@ case "$mode" in render|test|packages) ;; *) echo "usage: $0 render|test|packages
 packages=(g++ cmake ninja-build libembree-dev libglm-dev libnanoflann-dev libopenimageio-dev
           openimageio-tools libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libassimp-dev
           libcli11-dev libgtest-dev libbenchmark-dev fonts-dejavu-core python3-matplotlib)
+# chromium (test only): SweepCommand.PageRendersInHeadlessChromium screenshots the
+# sweep's page headless; without it that test skips.
+test_packages=(chromium)
 if [ "$mode" = packages ]; then
-  printf '%s\n' "${packages[@]}"
+  printf '%s\n' "${packages[@]}" "${test_packages[@]}"
   exit 0
 fi
+wanted=("${packages[@]}")
+[ "$mode" = test ] && wanted+=("${test_packages[@]}")
 missing=()
-for p in "${packages[@]}"; do
+for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
