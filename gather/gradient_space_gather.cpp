@@ -414,9 +414,11 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
       ea[half] = W - Wn;
       eb[half] = Un - U;
       ec[half] = -(ea[half] * U + eb[half] * W);
-      // SmallEdges' tolerance, four times: rasterizeList's own test, of
-      // either winding, is inside this one whatever the rounding.
-      tol[half] = (Real(4) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
+      // SmallEdges' tolerance, 16 times: rasterizeList's own test, of
+      // either winding, and the line rasteriser's slack (a polygon of the
+      // leaf that takes the lines' path) are inside this one whatever the
+      // rounding; still a millionth of a sample spacing.
+      tol[half] = (Real(16) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
                   (Real(1) + absV(U) + absV(W));
     }
     V u0 = groupMin(U), u1 = groupMax(U), v0 = groupMin(W), v1 = groupMax(W);
