@@ -43,15 +43,21 @@ constexpr bool hasAny(BsdfFlags flags, BsdfFlags mask) {
 
 // Which quantity a path carries (pbrt-v4's TransportMode): camera paths
 // carry radiance, photons carry power (importance from the light's side).
-// gspm's BSDFs give the same weights in both modes: no (eta_i/eta_t)^2
-// factor on refraction (see materials/dielectric.cpp). The mode only
-// chooses how a sample is drawn where the two paths differ (the diffuse
-// sample of a photon is about the face normal, drawn without trigonometry).
+// A refraction scales radiance by (eta_i / eta_t)^2 (eta_i on the side the
+// path comes from, eta_t on the side it goes to), power not
+// (materials/dielectric.cpp): a photon estimate on a diffuse surface inside
+// glass is radiance in glass, and a camera path that reaches it through one
+// refraction carries the 1 / eta^2 that takes it out. The mode also chooses
+// how a sample is drawn where the two paths differ (the diffuse sample of a
+// photon is about the face normal, drawn without trigonometry).
 enum class TransportMode { Radiance, Importance };
 
 struct BsdfSample {
   Vec3 wi{0.0f};       // unit direction the path continues in
-  Color weight{0.0f};  // f * |cos| / pdf
+  Color weight{0.0f};  // f * |cos| / pdf, with a refraction's (eta_i / eta_t)^2 for radiance
+  // The inverse of that factor (1 otherwise): roulette on weight * etaScale
+  // does not end paths for having entered glass (pbrt-v4's etaScale).
+  float etaScale = 1.0f;
   bool specular = false;
   bool valid = false;
 };

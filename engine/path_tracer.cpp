@@ -33,6 +33,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
   Ray ray = cameraRay;
   bool countEmission = true;  // camera rays and specular bounces see emitters directly
   float bsdfPdf = 0.0f;       // solid-angle pdf of the diffuse sample that made `ray`
+  float etaScale = 1.0f;      // the refractions' factors taken out again, for roulette
   for (int depth = 0; depth < maxDepth_; ++depth) {
     const RayHit hit = embree_.intersect(ray);
     if (!hit.hit()) break;
@@ -55,11 +56,12 @@ Color PathTracer::radiance(const Ray& cameraRay, Sampler& sampler) const {
     const BsdfSample bs = sampleBsdf(s, rng);
     if (!bs.valid) break;
     throughput *= bs.weight;
+    etaScale *= bs.etaScale;
     countEmission = bs.specular;  // diffuse vertices got their emission by NEE (and MIS)
     bsdfPdf = bs.specular ? 0.0f : diffusePdf(s, bs.wi);
     // Russian roulette after a few bounces, on the throughput's largest channel.
     if (depth >= 3) {
-      const float q = std::min(0.95f, maxComponent(throughput));
+      const float q = std::min(0.95f, maxComponent(throughput) * etaScale);
       if (q <= 0.0f || sampler.get1D() >= q) break;
       throughput /= q;
     }

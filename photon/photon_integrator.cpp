@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "engine/bsdf.hpp"
 #include "engine/direct_light.hpp"
@@ -91,6 +92,11 @@ void PhotonIntegrator::prepareGather() {
   }
   gather_ = makeGather(nameOf(gatherSettings_.method), embree_,
                        sampleSetFromSpec(gatherSettings_.samples));
+  if (scene_.hasSpecular()) {
+    specularTriangle_.resize(scene_.triangleCount());
+    for (uint32_t t = 0; t < scene_.triangleCount(); ++t)
+      specularTriangle_[t] = scene_.materialOf(t).isSpecular();
+  }
 }
 
 void PhotonIntegrator::report(RenderStats& stats) const {
@@ -105,28 +111,34 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
 }
 
 Color PhotonIntegrator::radiance(const Ray& cameraRay, Sampler& sampler) const {
-  Rng& rng = sampler.rng();
-  Ray ray = cameraRay;
   Color throughput(1.0f);
-  for (int depth = 0; depth < settings_.maxDepth; ++depth) {
+  const std::optional<SurfaceHit> s = toDiffuse(cameraRay, 0, throughput, sampler.rng());
+  return s ? throughput * shadeDiffuse(*s, sampler) : Color(0.0f);
+}
+
+std::optional<SurfaceHit> PhotonIntegrator::toDiffuse(Ray ray, int depth, Color& throughput,
+                                                      Rng& rng) const {
+  float etaScale = 1.0f;  // the refractions' factors taken out again, for roulette
+  for (; depth < settings_.maxDepth; ++depth) {
     const RayHit hit = embree_.intersect(ray);
-    if (!hit.hit()) return Color(0.0f);
+    if (!hit.hit()) return std::nullopt;
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
-    if (s.material->isDiffuse()) return throughput * shadeDiffuse(s, sampler);
+    if (s.material->isDiffuse()) return s;
     const BsdfSample bs = sampleBsdf(s, rng);
-    if (!bs.valid) return Color(0.0f);
+    if (!bs.valid) return std::nullopt;
     throughput *= bs.weight;
-    if (maxComponent(throughput) <= 0.0f) return Color(0.0f);
-    // Past the photons' free bounces, their roulette: a camera ray in a
-    // closed mirror box would bounce up to max_depth.
+    etaScale *= bs.etaScale;
+    if (maxComponent(throughput) <= 0.0f) return std::nullopt;
+    // Past the photons' free bounces, their roulette: a ray in a closed
+    // mirror box would bounce up to max_depth.
     if (rouletteSurvival(1.0f, depth) < 1.0f) {
-      const float survive = rouletteSurvival(maxComponent(throughput), depth);
-      if (rng.uniform() >= survive) return Color(0.0f);
+      const float survive = rouletteSurvival(maxComponent(throughput) * etaScale, depth);
+      if (rng.uniform() >= survive) return std::nullopt;
       throughput /= survive;
     }
     ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
-  return Color(0.0f);
+  return std::nullopt;
 }
 
 Color PhotonIntegrator::shadeDiffuse(const SurfaceHit& s, Rng& rng) const {
@@ -172,12 +184,32 @@ Color PhotonIntegrator::indirect(const SurfaceHit& s, Sampler& sampler) const {
     GatherContext& ctx = gatherContexts_.local();
     const GatherFrame frame = GatherFrame::at(s.p, s.n, s.offset, 2.0f * kPi * rotation);
     gather_->gather(frame, ctx);
-    const Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, sampler.rng());
+    Color E = hitRadiance_->irradiance(frame, gather_->samples(), ctx, sampler.rng());
+    if (!specularTriangle_.empty()) E += throughSpecularHits(frame, ctx, sampler.rng());
     return (weight * kInvPi) * s.reflectance() * E;
   }
   if (maps_.global.empty() || plan_.finalGather.run) return Color(0.0f);
   ScopedNanos timer(estimateNanos_);
   return maps_.global.radiance(s.p, s.n, s.reflectance(), estimateParams(indirectMask_));
+}
+
+Color PhotonIntegrator::throughSpecularHits(const GatherFrame& frame, const GatherContext& ctx,
+                                            Rng& rng) const {
+  const SampleSet& samples = gather_->samples();
+  const Vec2* uv = samples.positions().data();
+  const float* weight = samples.weights().data();
+  Color sum(0.0f);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const uint32_t tri = ctx.hits.triangle[i];
+    if (tri == kNoTriangle || !specularTriangle_[tri]) continue;
+    // The ray gather's ray for sample i (same origin and direction), which
+    // finds the specular hit again, with its barycentrics, and goes on from it.
+    const Ray ray{frame.origin, glm::normalize(frame.direction(uv[i])), 0.0f, kInfinity};
+    Color throughput(1.0f);
+    if (const std::optional<SurfaceHit> z = toDiffuse(ray, 1, throughput, rng))
+      sum += weight[i] * throughput * hitRadiance_->radiance(z->triangle, z->p, z->wo, rng);
+  }
+  return sum;
 }
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,

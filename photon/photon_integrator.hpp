@@ -10,13 +10,17 @@
 // term is rho/pi * sum_i w_i Lo(y_i) over the gather's hits y_i, with Lo read
 // from the FULL global map through radianceLookup() (O(1) per sample), or
 // with --indirect single-bounce, the direct light at y_i (no photons at all).
+// A gather hit y_i on a mirror or glass is followed through its specular
+// bounces to the first diffuse z_i, whose Lo counts instead.
 #pragma once
 
 #include <tbb/enumerable_thread_specific.h>
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/embree_scene.hpp"
 #include "engine/integrator.hpp"
@@ -24,6 +28,7 @@
 #include "engine/scene.hpp"
 #include "engine/surface.hpp"
 #include "gather/gather.hpp"
+#include "gather/gather_frame.hpp"
 #include "gather/gather_settings.hpp"
 #include "gather/hit_radiance.hpp"
 #include "photon/pass_plan.hpp"
@@ -86,6 +91,16 @@ class PhotonIntegrator : public Integrator {
 
  private:
   void prepareGather();
+  // Follows `ray` through specular bounces (BSDF sampling; past the photons'
+  // free bounces, their roulette) to its first diffuse hit, multiplying
+  // throughput by the bounces' weights; none if it leaves the scene, is
+  // absorbed or passes max_depth. `depth`: bounces already made.
+  std::optional<SurfaceHit> toDiffuse(Ray ray, int depth, Color& throughput, Rng& rng) const;
+  // The gather's hits on specular triangles: the atlas holds no Lo there, so
+  // each such sample follows its direction through the specular bounces to a
+  // diffuse z and adds w_i T_i Lo(z) (paths L..D S+ D at x; the light seen
+  // through them, L S+ D, is the caustic map's).
+  Color throughSpecularHits(const GatherFrame& frame, const GatherContext& ctx, Rng& rng) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;
@@ -104,6 +119,7 @@ class PhotonIntegrator : public Integrator {
   // hits, and one scratch context per thread.
   std::unique_ptr<Gather> gather_;
   std::unique_ptr<HitRadiance> hitRadiance_;
+  std::vector<uint8_t> specularTriangle_;  // per triangle; empty without specular surfaces
   mutable tbb::enumerable_thread_specific<GatherContext> gatherContexts_;
   mutable std::atomic<uint64_t> gatherNanos_{0};
 };

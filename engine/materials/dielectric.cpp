@@ -29,16 +29,17 @@ class DielectricBsdf : public Bsdf {
   constexpr DielectricBsdf()
       : Bsdf(BsdfFlags::SpecularReflection | BsdfFlags::SpecularTransmission) {}
 
-  // The weight is the albedo whether the path reflects or refracts, in both
-  // transport modes: radiance is NOT scaled by (eta_i/eta_t)^2 across the
-  // boundary (pbrt-v4 does so in TransportMode::Radiance). Both modes use
-  // the convention that is right for power, the photons'; for radiance the
-  // factors of a path that enters and leaves a closed object cancel, and
-  // only a camera path that ends on a diffuse surface inside glass (a
-  // medium gspm's scenes do not have) would be off by eta^2.
+  // The weight is the albedo whether the path reflects or refracts (the
+  // choice is made with probability F), and for radiance a refraction's
+  // (eta_i / eta_t)^2 too, as pbrt-v4's TransportMode::Radiance: the factors
+  // of a path that enters and leaves a closed object cancel, but a camera
+  // path that ends on a diffuse surface inside glass (the floor under the
+  // open-bottomed block of scenes/cornell-box-glass.json) meets photon
+  // estimates there, which are radiance in glass, eta^2 times the basic
+  // radiance the path would carry without it.
   // Directions come from the shading normal, unless the chosen one lies on
   // the wrong side of the geometric surface: then from n, with the same u.
-  BsdfSample sample(const SurfaceHit& s, Rng& rng, TransportMode) const override {
+  BsdfSample sample(const SurfaceHit& s, Rng& rng, TransportMode mode) const override {
     BsdfSample out;
     const float u = rng.uniform();
     bool reflected = false;
@@ -46,6 +47,13 @@ class DielectricBsdf : public Bsdf {
     if ((glm::dot(out.wi, s.n) > 0.0f) != reflected)
       out.wi = scatterDielectric(s, s.n, u, reflected);
     out.weight = s.material->albedo;
+    if (!reflected && mode == TransportMode::Radiance) {
+      const float etaI = s.frontFace ? 1.0f : s.material->ior;
+      const float etaT = s.frontFace ? s.material->ior : 1.0f;
+      const float ratio = etaI / etaT;
+      out.weight *= ratio * ratio;
+      out.etaScale = 1.0f / (ratio * ratio);
+    }
     out.specular = true;
     out.valid = true;
     return out;

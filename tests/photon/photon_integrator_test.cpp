@@ -44,6 +44,31 @@ TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
   EXPECT_NEAR(mean, double(Le / (1.0f - a)), 0.03);
 }
 
+// The furnace with a perfect mirror cube inside: the mirror reflects the
+// uniform field, so the radiance is still Le / (1 - a) everywhere. With the
+// final gather, the samples that hit the mirror (a fifth to a third of the
+// hemisphere of the walls near it) must be followed to the walls they see:
+// counted as dark, they took the mean 9% low (1.81 of 2; now 1.98).
+TEST(PhotonIntegrator, GatherFurnaceWithAMirrorCubeConvergesToLeOverOneMinusA) {
+  const float Le = 1.0f, a = 0.5f;
+  SceneBuilder b(test::makeFurnaceBox(a, Le));
+  const uint32_t mirror = b.material("mirror", "mirror", Color(1.0f));
+  test::addBox(b, Vec3(0.25f), Vec3(0.75f), {mirror, mirror, mirror, mirror, mirror, mirror},
+               test::Facing::Outward);
+  auto t = setUp(b.finish());
+  RenderSettings rs = gatherNone(300000);
+  rs.parts.get<GatherSettings>().method = GatherMethod::Projection;
+  PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+  RenderStats stats;
+  integrator.prepare(stats);
+  ASSERT_TRUE(integrator.hasCausticMap());
+  enableFlushToZero();
+  const double mean = test::meanRadianceAround(integrator, Vec3(0.1f, 0.5f, 0.5f), 4000);
+  std::printf("furnace with a mirror cube, gather: mean radiance %.4f, expected %.4f\n", mean,
+              double(Le / (1.0f - a)));
+  EXPECT_NEAR(mean, double(Le / (1.0f - a)), 0.04);
+}
+
 TEST(PhotonIntegrator, StatsAndPlanWithoutSpecular) {
   auto t = setUp(test::cornellRoom(false));
   PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, gatherNone(20000), true);
@@ -170,6 +195,64 @@ Color pathTrace(const test::TracedScene& t, Ray ray, Rng& rng) {
     ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
   }
   return L;
+}
+
+// A diffuse floor inside glass: like the open-bottomed block of
+// scenes/cornell-box-glass.json, a glass block without a bottom face stands
+// on the floor, so the floor under it is seen, and lit, through glass only.
+// Photon estimates there are radiance in glass; the camera path takes them
+// out through the refraction's 1 / eta^2 (TransportMode::Radiance), and the
+// gather's samples, which all hit the block from inside, follow it out.
+// Measured (ratio to path tracing, gather none / projection): 1.04 / 1.03;
+// without that factor 1.91 / 1.56; with the gather's samples on glass
+// counted as dark, 1.04 / 0.62.
+TEST(PhotonIntegrator, FloorUnderAGlassBlockMatchesPathTracing) {
+  SceneBuilder b(test::closedBoxWithLight(Color(0.6f), Color(4.0f), 0.6f));
+  const uint32_t glass = b.material("glass", "dielectric", Color(1.0f));
+  const glm::dvec3 lo(0.3, 0.0, 0.3), hi(0.7, 0.3, 0.7), centre = 0.5 * (lo + hi);
+  const auto face = [&](glm::dvec3 p0, glm::dvec3 p1, glm::dvec3 p2, glm::dvec3 p3) {
+    const glm::dvec3 m = 0.25 * (p0 + p1 + p2 + p3);
+    b.quadToward(p0, p1, p2, p3, glass, m + (m - centre));  // normals outward
+  };
+  face({lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z});
+  face({lo.x, 0.0, lo.z}, {hi.x, 0.0, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z});
+  face({lo.x, 0.0, hi.z}, {hi.x, 0.0, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z});
+  face({lo.x, 0.0, lo.z}, {lo.x, 0.0, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z});
+  face({hi.x, 0.0, lo.z}, {hi.x, 0.0, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z});
+  auto t = setUp(b.finish());
+  // Rays from above onto the floor under the block, through its top.
+  std::vector<Ray> rays;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      rays.push_back(Ray{Vec3(0.38f + 0.03f * float(i), 0.8f, 0.38f + 0.03f * float(j)),
+                         glm::normalize(Vec3(0.1f, -1.0f, 0.05f))});
+  const auto meanOver = [&](int spp, auto&& radiance) {
+    std::vector<double> sums(rays.size());
+    tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
+      enableFlushToZero();
+      for (int s = 0; s < spp; ++s) {
+        Rng rng(5, RngDomain::Pixel, i * uint64_t(spp) + uint64_t(s));
+        sums[i] += double(luminance(radiance(rays[i], rng)));
+      }
+    });
+    double mean = 0.0;
+    for (double v : sums) mean += v / spp;
+    return mean / double(rays.size());
+  };
+  const double reference =
+      meanOver(2048, [&](const Ray& ray, Rng& rng) { return pathTrace(*t, ray, rng); });
+  for (const GatherMethod method : {GatherMethod::None, GatherMethod::Projection}) {
+    RenderSettings rs = gatherNone(400000);
+    rs.parts.get<GatherSettings>().method = method;
+    PhotonIntegrator integrator(t->scene, *t->embree, *t->lights, rs, true);
+    RenderStats stats;
+    integrator.prepare(stats);
+    const double mean =
+        meanOver(64, [&](const Ray& ray, Rng& rng) { return integrator.radiance(ray, rng); });
+    std::printf("floor under glass, gather %s: photon %.4f, path tracing %.4f (ratio %.3f)\n",
+                nameOf(method).c_str(), mean, reference, mean / reference);
+    EXPECT_NEAR(mean / reference, 1.0, 0.08) << nameOf(method);
+  }
 }
 
 // The --gather none image against a path-traced reference: the error falls as
