@@ -1,5 +1,6 @@
 #include "photon/photon_integrator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -111,32 +112,38 @@ Color PhotonIntegrator::radiance(const Ray& cameraRay, Rng& rng) const {
 }
 
 Color PhotonIntegrator::radiance(const Ray& cameraRay, Sampler& sampler) const {
-  Color throughput(1.0f);
-  const std::optional<SurfaceHit> s = toDiffuse(cameraRay, 0, throughput, sampler.rng());
-  return s ? throughput * shadeDiffuse(*s, sampler) : Color(0.0f);
+  SpecularPath path;
+  const std::optional<SurfaceHit> s = toDiffuse(cameraRay, path, sampler.rng());
+  return s ? path.throughput * shadeDiffuse(*s, sampler) : Color(0.0f);
 }
 
-std::optional<SurfaceHit> PhotonIntegrator::toDiffuse(Ray ray, int depth, Color& throughput,
-                                                      Rng& rng) const {
-  float etaScale = 1.0f;  // the refractions' factors taken out again, for roulette
-  for (; depth < settings_.maxDepth; ++depth) {
+bool PhotonIntegrator::bounceSpecular(const SurfaceHit& s, SpecularPath& path, Rng& rng,
+                                      Ray& next) const {
+  const BsdfSample bs = sampleBsdf(s, rng);
+  if (!bs.valid) return false;
+  path.throughput *= bs.weight;
+  path.etaScale *= bs.etaScale;
+  if (maxComponent(path.throughput) <= 0.0f) return false;
+  // Past the photons' free bounces, their roulette: a ray in a closed
+  // mirror box would bounce up to max_depth.
+  if (rouletteSurvival(1.0f, path.depth) < 1.0f) {
+    const float survive =
+        rouletteSurvival(maxComponent(path.throughput) * path.etaScale, path.depth);
+    if (rng.uniform() >= survive) return false;
+    path.throughput /= survive;
+  }
+  next = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
+  ++path.depth;
+  return true;
+}
+
+std::optional<SurfaceHit> PhotonIntegrator::toDiffuse(Ray ray, SpecularPath& path, Rng& rng) const {
+  while (path.depth < settings_.maxDepth) {
     const RayHit hit = embree_.intersect(ray);
     if (!hit.hit()) return std::nullopt;
     const SurfaceHit s = makeSurfaceHit(scene_, ray, hit);
     if (s.material->isDiffuse()) return s;
-    const BsdfSample bs = sampleBsdf(s, rng);
-    if (!bs.valid) return std::nullopt;
-    throughput *= bs.weight;
-    etaScale *= bs.etaScale;
-    if (maxComponent(throughput) <= 0.0f) return std::nullopt;
-    // Past the photons' free bounces, their roulette: a ray in a closed
-    // mirror box would bounce up to max_depth.
-    if (rouletteSurvival(1.0f, depth) < 1.0f) {
-      const float survive = rouletteSurvival(maxComponent(throughput) * etaScale, depth);
-      if (rng.uniform() >= survive) return std::nullopt;
-      throughput /= survive;
-    }
-    ray = Ray{offsetOrigin(s, bs.wi), bs.wi, 0.0f, kInfinity};
+    if (!bounceSpecular(s, path, rng, ray)) return std::nullopt;
   }
   return std::nullopt;
 }
@@ -199,17 +206,49 @@ Color PhotonIntegrator::throughSpecularHits(const GatherFrame& frame, const Gath
   const Vec2* uv = samples.positions().data();
   const float* weight = samples.weights().data();
   Color sum(0.0f);
+  // One in kSpecularStride of the specular hits, from a random first, is
+  // followed, weighted kSpecularStride: each with probability 1 / stride.
+  constexpr uint32_t stride = kSpecularStride;
+  uint32_t rank = std::min(uint32_t(rng.uniform() * float(stride)), stride - 1);
   for (size_t i = 0; i < samples.size(); ++i) {
     const uint32_t tri = ctx.hits.triangle[i];
     if (tri == kNoTriangle || !specularTriangle_[tri]) continue;
-    // The ray gather's ray for sample i (same origin and direction), which
-    // finds the specular hit again, with its barycentrics, and goes on from it.
+    if (rank++ % stride != 0) continue;
+    // The hit as a ray along sample i would report it (its barycentrics
+    // from the point), then on through the specular bounces: one ray less
+    // a sample than tracing it again.
     const Ray ray{frame.origin, glm::normalize(frame.direction(uv[i])), 0.0f, kInfinity};
-    Color throughput(1.0f);
-    if (const std::optional<SurfaceHit> z = toDiffuse(ray, 1, throughput, rng))
-      sum += weight[i] * throughput * hitRadiance_->radiance(z->triangle, z->p, z->wo, rng);
+    const float t = ctx.hits.height[i] * glm::length(frame.direction(uv[i]));
+    const SurfaceHit y = makeSurfaceHit(scene_, ray, hitAt(tri, ray.origin + t * ray.dir, t));
+    SpecularPath path;
+    path.depth = 1;  // x's diffuse bounce
+    Ray next;
+    if (!bounceSpecular(y, path, rng, next)) continue;
+    if (const std::optional<SurfaceHit> z = toDiffuse(next, path, rng))
+      sum += float(stride) * weight[i] * path.throughput *
+             hitRadiance_->radiance(z->triangle, z->p, z->wo, rng);
   }
   return sum;
+}
+
+RayHit PhotonIntegrator::hitAt(uint32_t tri, const Vec3& point, float t) const {
+  // point = a + b1 (b - a) + b2 (c - a) in the least-squares sense, in
+  // double; clamped to the triangle (the point lies on it up to rounding).
+  const glm::dvec3 a(scene_.vertex(tri, 0)), e1 = glm::dvec3(scene_.vertex(tri, 1)) - a,
+                                             e2 = glm::dvec3(scene_.vertex(tri, 2)) - a,
+                                             d = glm::dvec3(point) - a;
+  const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+  const double p1 = glm::dot(d, e1), p2 = glm::dot(d, e2), det = d11 * d22 - d12 * d12;
+  RayHit hit;
+  hit.triangle = tri;
+  hit.t = t;
+  if (det > 0.0) {
+    const double b1 = std::clamp((d22 * p1 - d12 * p2) / det, 0.0, 1.0);
+    const double b2 = std::clamp((d11 * p2 - d12 * p1) / det, 0.0, 1.0 - b1);
+    hit.b1 = float(b1);
+    hit.b2 = float(b2);
+  }
+  return hit;
 }
 
 std::unique_ptr<Integrator> makePhotonIntegrator(const Scene& scene, const EmbreeScene& embree,

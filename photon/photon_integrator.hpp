@@ -91,16 +91,30 @@ class PhotonIntegrator : public Integrator {
 
  private:
   void prepareGather();
-  // Follows `ray` through specular bounces (BSDF sampling; past the photons'
-  // free bounces, their roulette) to its first diffuse hit, multiplying
-  // throughput by the bounces' weights; none if it leaves the scene, is
-  // absorbed or passes max_depth. `depth`: bounces already made.
-  std::optional<SurfaceHit> toDiffuse(Ray ray, int depth, Color& throughput, Rng& rng) const;
+  // A camera or gather path between its specular bounces.
+  struct SpecularPath {
+    Color throughput{1.0f};  // the bounces' weights so far
+    float etaScale = 1.0f;   // the refractions' factors taken out again, for roulette
+    int depth = 0;           // bounces made
+  };
+  // One specular bounce at s (BSDF sampling; past the photons' free
+  // bounces, their roulette): the path's next ray, or false where it ends.
+  bool bounceSpecular(const SurfaceHit& s, SpecularPath& path, Rng& rng, Ray& next) const;
+  // Follows `ray` through specular bounces to its first diffuse hit; none if
+  // it leaves the scene, is absorbed or passes max_depth.
+  std::optional<SurfaceHit> toDiffuse(Ray ray, SpecularPath& path, Rng& rng) const;
   // The gather's hits on specular triangles: the atlas holds no Lo there, so
   // each such sample follows its direction through the specular bounces to a
   // diffuse z and adds w_i T_i Lo(z) (paths L..D S+ D at x; the light seen
   // through them, L S+ D, is the caustic map's).
+  // Only one in kSpecularStride of them, at random, weighted by it: on
+  // scenes/cornell-box-glass.json's default render (512x512, 16 spp) 4
+  // took 15.7 CPU s against 23.2 for every one and 12.6 for none, the masked
+  // relMSE 0.00247 against 0.00246 (8: 13.7 s, 0.00250; 16: 0.00259).
+  static constexpr uint32_t kSpecularStride = 4;
   Color throughSpecularHits(const GatherFrame& frame, const GatherContext& ctx, Rng& rng) const;
+  // Triangle tri's hit at `point` (on it up to rounding), t along the ray.
+  RayHit hitAt(uint32_t tri, const Vec3& point, float t) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;

@@ -48,7 +48,8 @@ TEST(PhotonIntegrator, FurnaceConvergesToLeOverOneMinusA) {
 // uniform field, so the radiance is still Le / (1 - a) everywhere. With the
 // final gather, the samples that hit the mirror (a fifth to a third of the
 // hemisphere of the walls near it) must be followed to the walls they see:
-// counted as dark, they took the mean 9% low (1.81 of 2; now 1.98).
+// counted as dark, they took the mean 9% low (1.81 of 2; now 1.97, one in
+// four of them followed, weighted 4).
 TEST(PhotonIntegrator, GatherFurnaceWithAMirrorCubeConvergesToLeOverOneMinusA) {
   const float Le = 1.0f, a = 0.5f;
   SceneBuilder b(test::makeFurnaceBox(a, Le));
@@ -63,7 +64,7 @@ TEST(PhotonIntegrator, GatherFurnaceWithAMirrorCubeConvergesToLeOverOneMinusA) {
   integrator.prepare(stats);
   ASSERT_TRUE(integrator.hasCausticMap());
   enableFlushToZero();
-  const double mean = test::meanRadianceAround(integrator, Vec3(0.1f, 0.5f, 0.5f), 4000);
+  const double mean = test::meanRadianceAround(integrator, Vec3(0.1f, 0.5f, 0.5f), 16000);
   std::printf("furnace with a mirror cube, gather: mean radiance %.4f, expected %.4f\n", mean,
               double(Le / (1.0f - a)));
   EXPECT_NEAR(mean, double(Le / (1.0f - a)), 0.04);
