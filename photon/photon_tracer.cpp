@@ -30,6 +30,7 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
 
   bool sawDiffuse = false, sawSpecular = false;
   uint32_t diffuseBounces = 0;
+  static const Bsdf* const lambertian = &diffuseMaterial().bsdf;
   for (int depth = 0; depth < maxDepth; ++depth) {
     const RayHit hit = embree.intersect(ray);
     ++out.rays;
@@ -59,23 +60,29 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       stored.setNormalAndPath(n, path, diffuseBounces);
       if (pass == PhotonPass::Caustic) return;  // a caustic path ends at its first diffuse surface
       sawDiffuse = true;
-      // What a diffuse BSDF reads of the hit: no shading normal (photons
-      // leave about the face normal, TransportMode::Importance).
-      SurfaceHit s;
-      s.p = p;
-      s.n = n;
-      s.wo = wo;
-      s.triangle = hit.triangle;
-      s.material = &m;
-      s.frontFace = frontFace;
-      if (m.texture >= 0) s.texturedAlbedo = scene.albedoAt(hit.triangle, hit.b1, hit.b2);
+      const Color albedo = m.texture < 0 ? m.albedo : scene.albedoAt(hit.triangle, hit.b1, hit.b2);
       // Russian roulette on the largest component of the albedo, before the
       // direction: a diffuse sample's weight is the albedo whatever the
       // direction. A grey surface keeps the photon's power unchanged, a
       // coloured one tints it.
-      const float survive = rouletteSurvival(maxComponent(s.reflectance()), depth);
+      const float survive = rouletteSurvival(maxComponent(albedo), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
-      const BsdfSample bs = sampleBsdf(s, rng, TransportMode::Importance);
+      BsdfSample bs;
+      if (&m.bsdf() == lambertian) {
+        bs = lambertianPhotonSample(n, albedo, rng);  // the Lambertian's own, inline (bsdf.hpp)
+      } else {
+        // What a diffuse BSDF reads of the hit: no shading normal (photons
+        // leave about the face normal, TransportMode::Importance).
+        SurfaceHit s;
+        s.p = p;
+        s.n = n;
+        s.wo = wo;
+        s.triangle = hit.triangle;
+        s.material = &m;
+        s.frontFace = frontFace;
+        if (m.texture >= 0) s.texturedAlbedo = albedo;
+        bs = sampleBsdf(s, rng, TransportMode::Importance);
+      }
       if (!bs.valid) return;
       power *= bs.weight / survive;
       ray = Ray{p + scene.surfaceOffset(hit.triangle) * n, bs.wi, 0.0f, kInfinity};

@@ -16,13 +16,9 @@ class LambertianBsdf : public Bsdf {
   // through the surface). Photons: about the face normal n (the tracer
   // gives no ns), from Malley's disc.
   BsdfSample sample(const SurfaceHit& s, Rng& rng, TransportMode mode) const override {
+    if (mode == TransportMode::Importance) return lambertianPhotonSample(s.n, s.reflectance(), rng);
     BsdfSample out;
     out.weight = s.reflectance();  // (albedo/pi) cos / (cos/pi)
-    if (mode == TransportMode::Importance) {
-      out.wi = cosineDirection(s.n, rng);
-      out.valid = true;
-      return out;
-    }
     const Vec3 ns = s.shadingNormal();
     const Vec3 local = cosineHemisphere(rng.uniform(), rng.uniform());
     out.wi = glm::normalize(Frame::fromNormal(ns).toWorld(local));
