@@ -36,7 +36,9 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
     ++out.rays;
     if (!hit.hit()) return;
     const Material& m = scene.materialOf(hit.triangle);
-    if (m.isDiffuse()) {
+    const Bsdf& bsdf = m.bsdf();
+    const bool isLambertian = &bsdf == lambertian;
+    if (isLambertian || hasAny(bsdf.flags(), BsdfFlags::Diffuse)) {
       // The hot path, without the general SurfaceHit: the hit point from
       // the barycentrics (as makeSurfaceHit: off the plane by the rounding
       // its offset bounds; origin + t dir is off by the rounding of the
@@ -67,25 +69,27 @@ void traceOnePhoton(const Scene& scene, const EmbreeScene& embree, const LightSa
       // coloured one tints it.
       const float survive = rouletteSurvival(maxComponent(albedo), depth);
       if (survive <= 0.0f || rng.uniform() >= survive) return;
-      BsdfSample bs;
-      if (&m.bsdf() == lambertian) {
-        bs = lambertianPhotonSample(n, albedo, rng);  // the Lambertian's own, inline (bsdf.hpp)
-      } else {
-        // What a diffuse BSDF reads of the hit: no shading normal (photons
-        // leave about the face normal, TransportMode::Importance).
-        SurfaceHit s;
-        s.p = p;
-        s.n = n;
-        s.wo = wo;
-        s.triangle = hit.triangle;
-        s.material = &m;
-        s.frontFace = frontFace;
-        if (m.texture >= 0) s.texturedAlbedo = albedo;
-        bs = sampleBsdf(s, rng, TransportMode::Importance);
+      const Vec3 origin = p + scene.surfaceOffset(hit.triangle) * n;
+      if (isLambertian) {  // the Lambertian's own sample, inline (bsdf.hpp)
+        const BsdfSample bs = lambertianPhotonSample(n, albedo, rng);
+        power *= bs.weight / survive;
+        ray = Ray{origin, bs.wi, 0.0f, kInfinity};
+        continue;
       }
+      // What a diffuse BSDF reads of the hit: no shading normal (photons
+      // leave about the face normal, TransportMode::Importance).
+      SurfaceHit s;
+      s.p = p;
+      s.n = n;
+      s.wo = wo;
+      s.triangle = hit.triangle;
+      s.material = &m;
+      s.frontFace = frontFace;
+      if (m.texture >= 0) s.texturedAlbedo = albedo;
+      const BsdfSample bs = bsdf.sample(s, rng, TransportMode::Importance);
       if (!bs.valid) return;
       power *= bs.weight / survive;
-      ray = Ray{p + scene.surfaceOffset(hit.triangle) * n, bs.wi, 0.0f, kInfinity};
+      ray = Ray{origin, bs.wi, 0.0f, kInfinity};
       continue;
     }
     sawSpecular = true;
