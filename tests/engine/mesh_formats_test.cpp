@@ -11,6 +11,7 @@
 #include "engine/mesh_file.hpp"
 #include "engine/scene_loader.hpp"
 #include "tests/support/mesh_files.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace gspm {
 namespace {
@@ -22,10 +23,7 @@ using test::IndexedMesh;
 
 fs::path scratch() {
   static const fs::path d = [] {
-    const fs::path p =
-        fs::temp_directory_path() / ("gspm-mesh-formats-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
+    const fs::path p = test::freshFolder("gspm-mesh-formats");
     // The buffer of triangleGltf() below: three corners, then the indices.
     const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const uint32_t indices[3] = {0, 1, 2};

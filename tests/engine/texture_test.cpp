@@ -17,6 +17,7 @@
 #include "photon/photon_integrator.hpp"
 #include "photon/render_settings_table.hpp"
 #include "tests/support/mesh_files.hpp"
+#include "tests/support/scratch_folder.hpp"
 #include "tests/support/test_scenes.hpp"
 
 namespace gspm {
@@ -29,9 +30,7 @@ const Color kRed(1, 0, 0), kGreen(0, 1, 0), kBlue(0, 0, 1), kWhite(1), kGrey(0.5
 
 fs::path scratch() {
   static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("gspm-texture-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
+    const fs::path p = test::freshFolder("gspm-texture");
     return p;
   }();
   return d;

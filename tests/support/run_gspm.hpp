@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/scratch_folder.hpp"
+
 namespace gspm::test {
 
 struct CommandRun {
@@ -36,8 +38,7 @@ inline int lineCount(const std::string& s) {
 inline CommandRun runGspm(const std::string& args) {
   static int counter = 0;
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("gspm-run-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = freshFolder("gspm-run");  // removed at exit
   const std::string n = std::to_string(counter++);
   const fs::path out = dir / (std::string("o") += n) += ".txt";
   const fs::path err = dir / (std::string("e") += n) += ".txt";

@@ -8,20 +8,45 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
 namespace gspm::test {
 
+// The scratch folders of this test program, removed when it exits (they
+// piled up in /tmp by the hundred); GSPM_KEEP_TEST_FILES=1 keeps them for
+// a look.
+class ScratchFolders {
+ public:
+  static void removeAtExit(const std::filesystem::path& d) { instance().folders_.push_back(d); }
+
+ private:
+  static ScratchFolders& instance() {
+    static ScratchFolders folders;
+    return folders;
+  }
+  ~ScratchFolders() {
+    if (std::getenv("GSPM_KEEP_TEST_FILES")) return;
+    for (const std::filesystem::path& d : folders_) {
+      std::error_code ignored;
+      std::filesystem::remove_all(d, ignored);
+    }
+  }
+  std::vector<std::filesystem::path> folders_;
+};
+
 // The folder <temp>/<name>-<pid>, emptied and created: one test's own (ctest
-// -j runs test programs side by side, hence the pid).
+// -j runs test programs side by side, hence the pid), removed at exit.
 inline std::filesystem::path freshFolder(const std::string& name) {
   const std::filesystem::path d =
       std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  ScratchFolders::removeAtExit(d);
   return d;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tests/support/run_gspm.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace gspm {
 namespace {
@@ -21,10 +22,7 @@ class BadMesh : public ::testing::TestWithParam<std::pair<const char*, const cha
 
 TEST_P(BadMesh, RenderGivesOneLineAndExitCodeTwo) {
   const auto [scene, names] = GetParam();
-  const fs::path outDir =
-      fs::temp_directory_path() / ("gspm-stability-bad-" + std::to_string(::getpid()));
-  fs::remove_all(outDir);
-  fs::create_directories(outDir);
+  const fs::path outDir = test::freshFolder("gspm-stability-bad");
   const CommandRun r = gspm(std::string("render scenes/extreme/") + scene + " --quiet -o " +
                             (outDir / "x.exr").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
