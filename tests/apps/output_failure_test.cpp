@@ -114,10 +114,11 @@ TEST(OutputFailure, ReadOnlyFolderIsFoundBeforeTheRender) {
   const std::string out = (d / "x.exr").string();
   const std::string user =
       ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  const fs::path errFile = test::freshFolder("gspm-outfail-ro-log") / "err.txt";
   const std::string cmd = user + GSPM_GSPM_BINARY + " render " + kScene + kQuick + " -o " + out +
-                          " 2>" + (fs::temp_directory_path() / "gspm-outfail-ro.txt").string();
+                          " 2>" + errFile.string();
   const int status = std::system(cmd.c_str());
-  const std::string err = slurp(fs::temp_directory_path() / "gspm-outfail-ro.txt");
+  const std::string err = slurp(errFile);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2) << err;
   EXPECT_NE(err.find("-o: cannot write '" + out + "': cannot create a file in"), std::string::npos)
@@ -142,7 +143,7 @@ TEST(OutputFailure, FullDiskKeepsTheOldFilesAndExitsOne) {
   for (const size_t limit : {size_t(10), std::min({sizes[0], sizes[1], sizes[2]}) + 1,
                              std::max({sizes[0], sizes[1], sizes[2]}) - 1}) {
     // stderr through a pipe: a file would be cut at the limit too.
-    const std::string errFile = (fs::temp_directory_path() / "gspm-outfail-full.txt").string();
+    const std::string errFile = (test::freshFolder("gspm-outfail-full-log") / "err.txt").string();
     const std::string cmd =
         "set -o pipefail; trap '' XFSZ; prlimit --fsize=" + std::to_string(limit) + " " +
         GSPM_GSPM_BINARY + " " + args + " --seed 9 2>&1 >/dev/null </dev/null | cat >" + errFile;

@@ -41,8 +41,7 @@ INSTANTIATE_TEST_SUITE_P(
     test::FileStemName());
 
 TEST(StabilityCommand, StableCaseExitsZeroAndWritesJson) {
-  const fs::path json =
-      fs::temp_directory_path() / ("gspm-stability-" + std::to_string(::getpid()) + ".json");
+  const fs::path json = test::freshFolder("gspm-stability-json") / "stability.json";
   const CommandRun r = gspm(
       "stability --case wall-foot --case bad-nan-vertex --points 2 --samples geodesic:145 --json " +
       json.string());
@@ -57,8 +56,7 @@ TEST(StabilityCommand, BadFlagExitsTwo) {
 
 // Issue 14: an unknown --case ran nothing and exited 0 with "0 rows".
 TEST(StabilityCommand, UnknownCaseExitsTwoAndListsTheCases) {
-  const fs::path json = fs::temp_directory_path() /
-                        ("gspm-stability-bad-case-" + std::to_string(::getpid()) + ".json");
+  const fs::path json = test::freshFolder("gspm-stability-bad-case") / "stability.json";
   fs::remove(json);
   const CommandRun r =
       gspm("stability --case wall-foot --case nonexistent --points 2 --json " + json.string());
