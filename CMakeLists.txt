@@ -18,17 +18,7 @@ option(GSPM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(nanoflann REQUIRED)          # its config says 1.4.2 for the 1.4.3 package
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
-# directories without depending on OpenCV; drop include paths that do not exist.
-get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_kept "")
-foreach(_dir IN LISTS _oiio_inc)
-  if(EXISTS "${_dir}")
-    list(APPEND _oiio_kept "${_dir}")
-  endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_kept}")
+include(cmake/OpenImageIO.cmake)          # with Debian 12's config mended
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
