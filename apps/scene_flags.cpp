@@ -85,6 +85,11 @@ void addSceneFlags(CLI::App& cmd, SceneFlags& f, bool renderOnly) {
     std::string help = d.help + " (overrides render." + d.key + ")";
     if (d.key == "samples") help += "; " + sampleSetSpecHelp();
     CLI::Option* option = cmd.add_option(d.flag(), f.settings[d.key], help);
+    // (The value is kept as text until the description reads it; --help
+    // names what it must be.)
+    option->type_name(d.type == SettingType::Integer || d.type == SettingType::Seed ? "INT"
+                      : d.type == SettingType::Radius                               ? "FLOAT"
+                                                                                    : "TEXT");
     // The sample set is checked at load, naming the flag (loadSceneWithFlags).
     if (d.type != SettingType::Text) option->check(settingCheck(d));
     if (d.key == "spp") addResolutionOption(cmd, f.resolution);
