@@ -97,7 +97,7 @@ Command addBenchCommand(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--points", args->bench.points,
                   "random surface gather points per scene (area-weighted; default 200)")
-      ->check(CLI::Range(size_t(1), size_t(10000000)));
+      ->transform(intSetting(kGatherPoints));
   cmd->add_option("--repetitions", args->bench.repetitions,
                   "timed repetitions, interleaved: each runs every pass of a scene in turn; "
                   "rows are their medians (default 5)")

@@ -196,7 +196,7 @@ Command addCompareCommand(CLI::App& app) {
       "compare", "run the projection and the ray gather at the same points and compare them");
   cmd->add_option("scene", args->scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--points", args->points, "random surface points (area-weighted, from --seed)")
-      ->transform(intSetting({1, 100000000}));
+      ->transform(intSetting(kGatherPoints));
   cmd->add_flag("--pixels", args->pixels, "also gather at every pixel's first diffuse hit");
   cmd->add_option("--json", args->jsonPath, "write the results as JSON");
   cmd->add_option("-o,--output", args->imagePath,

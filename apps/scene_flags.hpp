@@ -46,6 +46,9 @@ CLI::Option* addSettingOption(CLI::App& cmd, std::string_view key, std::optional
 // --threads (0 = all cores, up to kThreads.hi), with `note` after its help;
 // --resolution WxH (read by imageSize / parseResolution); --quiet, -q.
 inline constexpr IntRange kThreads{0, 1024};
+// --points of every command that gathers at random surface points (compare,
+// tables, stability, bench gather): one range for all.
+inline constexpr IntRange kGatherPoints{1, 10000000};
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads, const std::string& note = "");
 CLI::Option* addResolutionOption(CLI::App& cmd, std::optional<std::string>& resolution);
 CLI::Option* addQuietFlag(CLI::App& cmd, bool& quiet);

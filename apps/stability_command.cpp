@@ -56,7 +56,7 @@ Command addStabilityCommand(CLI::App& app) {
                   "sample set of the gathers (default geodesic:2113)");
   cmd->add_option("--points", args->suite.cases.pointsPerCase,
                   "random points per case, on top of the designed ones (default 48)")
-      ->transform(intSetting({1, 100000}));
+      ->transform(intSetting(kGatherPoints));
   addSettingOption(*cmd, "seed", args->suite.cases.seed, "of the random points; default 1");
   cmd->add_option("--case", args->suite.only, "run only this case (repeatable)");
   cmd->add_option("--scenes", args->suite.cases.scenesDir, "the repository's scenes/ folder")

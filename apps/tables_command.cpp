@@ -60,7 +60,7 @@ Command addTablesCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "projection", "rays"}));
   cmd->add_option("--points", args->tables.table2Points,
                   "Table 2: Cornell-box gather points (default 4000)")
-      ->transform(intSetting({1, 10000000}));
+      ->transform(intSetting(kGatherPoints));
   cmd->add_option("--repeats", args->tables.table2Repeats,
                   "Table 2: timed passes, the fastest counts (default 5)")
       ->transform(intSetting({1, 1000}));

@@ -187,6 +187,12 @@ TEST(Cli, SharedFlagsTakeTheSameRangeUnderEveryCommand) {
        "--threads: must be in 0..1024, got 1025",
        {"render scenes/cornell-box.json", "compare scenes/cornell-box.json",
         "reference scenes/cornell-box.json", sweep, "bench gather"}},
+      {"--points 0",
+       "--points: must be in 1..10000000, got 0",
+       {"compare scenes/cornell-box.json", "tables", "stability", "bench gather"}},
+      {"--points 10000001",
+       "--points: must be in 1..10000000, got 10000001",
+       {"compare scenes/cornell-box.json", "tables", "stability", "bench gather"}},
   };
   for (const auto& c : cases)
     for (const std::string& command : c.commands) {
