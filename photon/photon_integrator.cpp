@@ -217,8 +217,9 @@ Color PhotonIntegrator::throughSpecularHits(const GatherFrame& frame, const Gath
     // The hit as a ray along sample i would report it (its barycentrics
     // from the point), then on through the specular bounces: one ray less
     // a sample than tracing it again.
-    const Ray ray{frame.origin, glm::normalize(frame.direction(uv[i])), 0.0f, kInfinity};
-    const float t = ctx.hits.height[i] * glm::length(frame.direction(uv[i]));
+    const Vec3 direction = frame.direction(uv[i]);  // at height 1 above the tangent plane
+    const Ray ray{frame.origin, glm::normalize(direction), 0.0f, kInfinity};
+    const float t = ctx.hits.height[i] * glm::length(direction);
     const SurfaceHit y = makeSurfaceHit(scene_, ray, hitAt(tri, ray.origin + t * ray.dir, t));
     SpecularPath path;
     path.depth = 1;  // x's diffuse bounce

@@ -10,12 +10,19 @@ namespace gspm {
 
 namespace {
 
+// The indices on wo's side (i) and on the other (t). Stored normals point
+// outside: the front face is the outside.
+struct Etas {
+  float i, t;
+};
+Etas etasAt(const SurfaceHit& s) {
+  return s.frontFace ? Etas{1.0f, s.material->ior} : Etas{s.material->ior, 1.0f};
+}
+
 // Reflection or refraction at a smooth dielectric about unit normal m on the
 // side of wo, chosen with probability F by u.
 Vec3 scatterDielectric(const SurfaceHit& s, const Vec3& m, float u, bool& reflected) {
-  // Stored normals point outside: the front face is the outside.
-  const float etaI = s.frontFace ? 1.0f : s.material->ior;
-  const float etaT = s.frontFace ? s.material->ior : 1.0f;
+  const auto [etaI, etaT] = etasAt(s);
   const float cosI = glm::dot(s.wo, m);
   reflected = u < fresnelDielectric(cosI, etaI, etaT);
   if (reflected) return reflect(s.wo, m);
@@ -48,8 +55,7 @@ class DielectricBsdf : public Bsdf {
       out.wi = scatterDielectric(s, s.n, u, reflected);
     out.weight = s.material->albedo;
     if (!reflected && mode == TransportMode::Radiance) {
-      const float etaI = s.frontFace ? 1.0f : s.material->ior;
-      const float etaT = s.frontFace ? s.material->ior : 1.0f;
+      const auto [etaI, etaT] = etasAt(s);
       const float ratio = etaI / etaT;
       out.weight *= ratio * ratio;
       out.etaScale = 1.0f / (ratio * ratio);

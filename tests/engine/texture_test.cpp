@@ -29,10 +29,7 @@ using nlohmann::json;
 const Color kRed(1, 0, 0), kGreen(0, 1, 0), kBlue(0, 0, 1), kWhite(1), kGrey(0.5f);
 
 fs::path scratch() {
-  static const fs::path d = [] {
-    const fs::path p = test::freshFolder("gspm-texture");
-    return p;
-  }();
+  static const fs::path d = test::freshFolder("gspm-texture");
   return d;
 }
 
