@@ -135,7 +135,10 @@ struct GradientSpaceGather<Real>::View {
   Real* depth;
   uint32_t* ids;
   Real* coverage;  // SampleCoverage's scratch, or null without one
-  Isa isa;         // of the line and bin rasterisers' kernels
+  // Per cell-ordered sample, 1 / its direction's world x, y, z (three
+  // arrays of SampleCoverage::scratchSize()), once keepEntered listed it.
+  Real* inverse[3];
+  Isa isa;  // of the line and bin rasterisers' kernels
   // The samples that the leaf being projected may still win (SampleCoverage
   // cell-ordered indices), or null: then the grid is asked.
   const int32_t* list = nullptr;
@@ -396,57 +399,59 @@ unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x,
   // Four times project()'s widening, and a nearest depth a hair nearer.
   const Real pad = Real(8) * kEdgeSlack<Real>;
   const Real far = Real(1) / (Real(16) * std::numeric_limits<Real>::epsilon());
-  // Rectangles and depths of polygons 0-3 in lanes 0-3, again in 4-7.
-  alignas(64) Real r[5][kBlock];
   // Per half (polygons 2 half and 2 half + 1, four lanes each), the edge
   // functions e = ea u + eb v + ec of vertex k to k + 1 (a triangle's
-  // repeated last vertex gives one edge of zero, true everywhere).
-  V ea[2] = {}, eb[2] = {}, ec[2] = {}, tol[2] = {};
+  // repeated last vertex gives one edge of zero, true everywhere), and the
+  // rectangle and nearest depth of each polygon in all four of its lanes.
+  V ea[2] = {}, eb[2] = {}, ec[2] = {}, tol[2] = {}, ru0[2] = {}, ru1[2] = {}, rv0[2] = {},
+    rv1[2] = {}, rw[2] = {};
   unsigned kept = 0u;  // not tested: kept whatever the samples
-  for (uint32_t half = 0; 2 * half < count; ++half) {
+  for (uint32_t half = 0; half < 2; ++half) {
+    if (2 * half >= count) {  // (polygons 2 and 3 absent: never taken)
+      ea[1] = ea[0], eb[1] = eb[0], ec[1] = ec[0], tol[1] = tol[0];
+      ru0[1] = ru0[0], ru1[1] = ru1[0], rv0[1] = rv0[0], rv1[1] = rv1[0], rw[1] = rw[0];
+      break;
+    }
     const V X = load<V>(x + kBlock * half), Y = load<V>(y + kBlock * half),
             Z = load<V>(z + kBlock * half);
     const V zmin = groupMin(Z), iz = Real(1) / Z;
     const V U = X * iz, W = Y * iz;
-    {
-      const V Un = __builtin_shufflevector(U, U, 1, 2, 3, 0, 5, 6, 7, 4),
-              Wn = __builtin_shufflevector(W, W, 1, 2, 3, 0, 5, 6, 7, 4);
-      ea[half] = W - Wn;
-      eb[half] = Un - U;
-      ec[half] = -(ea[half] * U + eb[half] * W);
-      // SmallEdges' tolerance, 16 times: rasterizeList's own test, of
-      // either winding, and the line rasteriser's slack (a polygon of the
-      // leaf that takes the lines' path) are inside this one whatever the
-      // rounding; still a millionth of a sample spacing.
-      tol[half] = (Real(16) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
-                  (Real(1) + absV(U) + absV(W));
-    }
+    const V Un = __builtin_shufflevector(U, U, 1, 2, 3, 0, 5, 6, 7, 4),
+            Wn = __builtin_shufflevector(W, W, 1, 2, 3, 0, 5, 6, 7, 4);
+    ea[half] = W - Wn;
+    eb[half] = Un - U;
+    ec[half] = -(ea[half] * U + eb[half] * W);
+    // SmallEdges' tolerance, 16 times: rasterizeList's own test, of
+    // either winding, and the line rasteriser's slack (a polygon of the
+    // leaf that takes the lines' path) are inside this one whatever the
+    // rounding; still a millionth of a sample spacing.
+    tol[half] = (Real(16) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
+                (Real(1) + absV(U) + absV(W));
     V u0 = groupMin(U), u1 = groupMax(U), v0 = groupMin(W), v1 = groupMax(W);
     const I tested = (zmin > Real(0)) & (absV(u0) < far) & (absV(u1) < far) & (absV(v0) < far) &
                      (absV(v1) < far);
-    u0 -= pad * (Real(1) + absV(u0));
-    u1 += pad * (Real(1) + absV(u1));
-    v0 -= pad * (Real(1) + absV(v0));
-    v1 += pad * (Real(1) + absV(v1));
-    const V wNear = (Real(1) + Real(2) * kDepthMargin<Real>) / zmin;
+    // (untested: an empty rectangle, and kept)
+    ru0[half] = tested ? u0 - pad * (Real(1) + absV(u0)) : V{} + Real(1);
+    ru1[half] = tested ? u1 + pad * (Real(1) + absV(u1)) : V{} - Real(1);
+    rv0[half] = v0 - pad * (Real(1) + absV(v0));
+    rv1[half] = v1 + pad * (Real(1) + absV(v1));
+    rw[half] = (Real(1) + Real(2) * kDepthMargin<Real>) / zmin;
     const unsigned bits = laneBits(tested);
-    for (int k = 0; k < 2; ++k) {
-      const int lane = 4 * k, at = int(2 * half) + k;
-      if (!((bits >> lane) & 1u)) kept |= 1u << at;
-      for (const int slot : {at, at + 4}) {
-        r[0][slot] = tested[lane] ? u0[lane] : Real(1);  // (untested: an empty rectangle)
-        r[1][slot] = tested[lane] ? u1[lane] : Real(-1);
-        r[2][slot] = v0[lane];
-        r[3][slot] = v1[lane];
-        r[4][slot] = wNear[lane];
-      }
-    }
+    kept |= ((~bits & 1u) | (~bits >> 3 & 2u)) << (2 * half);
   }
   const uint32_t all = (1u << count) - 1u;
-  for (uint32_t k = count; k < 4; ++k)
-    for (const uint32_t slot : {k, k + 4}) r[0][slot] = Real(1), r[1][slot] = Real(-1);
-  const V u0 = load<V>(r[0]), u1 = load<V>(r[1]), v0 = load<V>(r[2]), v1 = load<V>(r[3]),
-          wNear = load<V>(r[4]);
+  kept &= all;
+  // Polygon p in lanes p and p + 4.
+  const auto spread = [](const V& a, const V& b) {
+    return __builtin_shufflevector(a, b, 0, 4, 8, 12, 0, 4, 8, 12);
+  };
+  V u0 = spread(ru0[0], ru0[1]), u1 = spread(ru1[0], ru1[1]);
+  const V v0 = spread(rv0[0], rv0[1]), v1 = spread(rv1[0], rv1[1]), wNear = spread(rw[0], rw[1]);
+  {  // polygons count..3 absent: empty rectangles
+    const I absent = I{0, 1, 2, 3, 0, 1, 2, 3} >= Int(count);
+    u0 = absent ? V{} + Real(1) : u0;
+    u1 = absent ? V{} - Real(1) : u1;
+  }
   // Of polygons `of` (bit p: polygon p), those whose edges hold (u, v):
   // without branches, bit 4 p + k of ge and le for edge k of polygon p.
   const auto insideEdges = [&](unsigned of, Real u, Real v) {
@@ -507,8 +512,7 @@ unsigned GradientSpaceGather<Real>::hiddenBackFaces(size_t first, uint32_t count
 // nearest corner may be nearer than the sample's own entry point).
 template <typename Real>
 int GradientSpaceGather<Real>::keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz,
-                                           Real grow, int32_t* list, int count,
-                                           const View& view) const {
+                                           Real grow, int32_t* list, int count, View& view) const {
   using V = typename Lanes<Real>::V;
   using I = typename Lanes<Real>::I;
   const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
@@ -536,6 +540,7 @@ int GradientSpaceGather<Real>::keepEntered(Real fx, Real fy, Real fz, Real sx, R
     const V ix = Real(1) / away(U * t.x + W * b.x + n.x),
             iy = Real(1) / away(U * t.y + W * b.y + n.y),
             iz = Real(1) / away(U * t.z + W * b.z + n.z);
+
     const V ax = fx * ix, bx = (fx + sx) * ix, ay = fy * iy, by = (fy + sy) * iy, az = fz * iz,
             bz = (fz + sz) * iz;
     const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
@@ -545,11 +550,59 @@ int GradientSpaceGather<Real>::keepEntered(Real fx, Real fy, Real fz, Real sx, R
     const I in = (tNear <= tFar) & (tFar >= Real(0)) &
                  (tNear * D <=
                   Real(1) + kDepthMargin<Real>)&(lanes < typename Lanes<Real>::I{} + (count - k));
-    for (unsigned bits = laneBits(in); bits != 0u; bits &= bits - 1u)
-      list[kept++] = jj[__builtin_ctz(bits)];
+    for (unsigned bits = laneBits(in); bits != 0u; bits &= bits - 1u) {
+      const int q = __builtin_ctz(bits);
+      const int32_t j = jj[q];
+      list[kept++] = j;
+      // Every list below this one takes its samples from it: their slab
+      // tests (enteredChildren) reuse the inverse direction.
+      view.inverse[0][j] = ix[q];
+      view.inverse[1][j] = iy[q];
+      view.inverse[2][j] = iz[q];
+    }
   }
   return kept;
 }
+
+namespace {
+
+// Below a list the walk is a traversal of the list's rays: each sample's
+// direction through the children's boxes (lane q: the box from (dx, dy,
+// dz)[q] - o of size (sx, sy, sz)[q], grown by grow[q]), eight at once, with
+// the inverse direction keepEntered left, kept where it enters the box no
+// farther than the depth written there. Cheaper than projecting the boxes'
+// corners for the few samples of a list (about 4 a node on the 10k sphere
+// at 2113 samples), and tighter. The children entered, and their lists.
+template <typename Real, typename V, typename I>
+unsigned enteredChildren(const V& dx, const V& dy, const V& dz, const V& sx, const V& sy,
+                         const V& sz, const V& grow, const I& valid, const int32_t* list, int count,
+                         Real* const inverse[3], const Real* depth, int32_t (*childList)[kListMax],
+                         int* childCount) {
+  const V x0 = dx - grow, x1 = dx + sx + grow, y0 = dy - grow, y1 = dy + sy + grow, z0 = dz - grow,
+          z1 = dz + sz + grow;
+  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
+  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
+  std::fill(childCount, childCount + WideNode::kWidth, 0);
+  unsigned entered = 0u;
+  for (int k = 0; k < count; ++k) {
+    const int32_t j = list[k];
+    const Real ix = inverse[0][j], iy = inverse[1][j], iz = inverse[2][j];
+    const V ax = x0 * ix, bx = x1 * ix, ay = y0 * iy, by = y1 * iy, az = z0 * iz, bz = z1 * iz;
+    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
+    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
+    // (t is the height along the direction u t + v b + n: written at 1 / w.)
+    unsigned bits = laneBits(valid & (tNear <= tFar) & (tFar >= Real(0)) &
+                             (tNear * depth[j] <= Real(1) + kDepthMargin<Real>));
+    entered |= bits;
+    for (; bits != 0u; bits &= bits - 1u) {
+      const int q = __builtin_ctz(bits);
+      childList[q][childCount[q]++] = j;
+    }
+  }
+  return entered;
+}
+
+}  // namespace
 
 template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
@@ -611,104 +664,93 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
             sz = __builtin_convertvector(load<typename Lanes<float>::V>(node.hi[2]), V) - lz;
     const I valid = sx >= Real(0);  // empty slots have lo > hi
     const V dx = lx - o.x, dy = ly - o.y, dz = lz - o.z;
-    const V cx = dx * t.x + dy * t.y + dz * t.z, cy = dx * b.x + dy * b.y + dz * b.z,
-            cz = dx * n.x + dy * n.y + dz * n.z;
-    // A world axis' step in the frame, per child.
-    const V xx = sx * t.x, xy = sx * b.x, xz = sx * n.x;
-    const V yx = sy * t.y, yy = sy * b.y, yz = sy * n.y;
-    const V zx = sz * t.z, zy = sz * b.z, zz = sz * n.z;
-    const V big = zero + std::numeric_limits<Real>::max();
-    V zmin = big, zmax = -big, u0 = big, u1 = -big, v0 = big, v1 = -big;
-    V xmin = big, xmax = -big, ymin = big, ymax = -big;
-    for (int corner = 0; corner < 8; ++corner) {
-      V X = cx, Y = cy, Z = cz;
-      if (corner & 1) X += xx, Y += xy, Z += xz;
-      if (corner & 2) X += yx, Y += yy, Z += yz;
-      if (corner & 4) X += zx, Y += zy, Z += zz;
-      zmin = Z < zmin ? Z : zmin;
-      zmax = Z > zmax ? Z : zmax;
-      xmin = X < xmin ? X : xmin;
-      xmax = X > xmax ? X : xmax;
-      ymin = Y < ymin ? Y : ymin;
-      ymax = Y > ymax ? Y : ymax;
-      const V iz = Real(1) / Z;
-      const V U = X * iz, W = Y * iz;
-      u0 = U < u0 ? U : u0;
-      u1 = U > u1 ? U : u1;
-      v0 = W < v0 ? W : v0;
-      v1 = W > v1 ? W : v1;
-    }
     const auto absV = [](const V& x) { return x < Real(0) ? -x : x; };
-    const V reach = absV(cx) + absV(cy) + absV(cz) + sx * view.columnSum.x + sy * view.columnSum.y +
-                    sz * view.columnSum.z;
-    const V rounding = reach * kBoxRounding<Real>;
-    const I above = valid & (zmax > -rounding);
-    const I grazing = above & (zmin * kGrazing<Real> <= reach);  // at the horizon, or holding o
-    // Such a box is still bounded where it lies off the frame's z axis:
-    // inside the window |x|, |y| <= wide z, so its points there have
-    // z >= zLow; then it is projected as the box of its corners' frame
-    // ranges, x / z over [x0, x1] x [zLow, z1]. Only a box too close to o
-    // for that (zLow within the rounding of the horizon) is opened.
-    const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
-    const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
-    const V gapX = vmax(vmax(xmin, -xmax), zero), gapY = vmax(vmax(ymin, -ymax), zero);
-    const V zLow =
-        vmax(zmin, (vmax(gapX, gapY) - rounding) * ((Real(1) - kRectMargin<Real>) / wide)) -
-        rounding;
-    const V zHigh = zmax + rounding;
-    const I open = grazing & (zLow * kGrazing<Real> <= reach);
-    const I bounded = grazing & ~open;
-    I unseen = bounded & (zLow > zHigh);  // no point of it inside the window
-    if (laneBits(bounded) != 0u) {
-      const V izLow = Real(1) / zLow, izHigh = Real(1) / zHigh;
-      u0 = bounded ? vmin(xmin * izLow, xmin * izHigh) : u0;
-      u1 = bounded ? vmax(xmax * izLow, xmax * izHigh) : u1;
-      v0 = bounded ? vmin(ymin * izLow, ymin * izHigh) : v0;
-      v1 = bounded ? vmax(ymax * izLow, ymax * izHigh) : v1;
-      zmin = bounded ? zLow + rounding : zmin;  // (wNear takes the rounding off again)
-    }
-    u0 -= kRectMargin<Real> * (Real(1) + absV(u0));
-    u1 += kRectMargin<Real> * (Real(1) + absV(u1));
-    v0 -= kRectMargin<Real> * (Real(1) + absV(v0));
-    v1 += kRectMargin<Real> * (Real(1) + absV(v1));
-    const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide) & ~unseen;
-    const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
-    // How far the slab test grows a box: its rounding, and the rectangle's
-    // margin (which holds the polygons' edge slack) at the box's reach.
-    const V grow = rounding + reach * (kRectMargin<Real> * (Real(1) + wide));
-    // Without culling every child is visited, in the same order. The
-    // children that may be seen, and their lists: the samples of the
-    // parent's list inside their rectangles, or from the grid.
-    unsigned visit = laneBits(cull_ ? (open | (above & inWindow)) : valid);
     int32_t childList[WideNode::kWidth][kListMax];
     int childCount[WideNode::kWidth];
-    std::fill(std::begin(childCount), std::end(childCount), -1);
-    if (cull_) {
-      const I tested = above & inWindow & ~open;
-      if (list) {
-        std::fill(std::begin(childCount), std::end(childCount), 0);
-        unsigned seen = 0u;  // children with a sample of the list
-        for (int k = 0; k < e.count; ++k) {
-          const int32_t j = list[k];
-          const V U = zero + coverage_->u(j), W = zero + coverage_->v(j),
-                  D = zero + view.coverage[j];
-          unsigned bits =
-              laneBits(tested & (U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) & (D <= wNear));
-          seen |= bits;
-          for (; bits != 0u; bits &= bits - 1u) {
-            const int q = __builtin_ctz(bits);
-            childList[q][childCount[q]++] = j;
-          }
-        }
-        visit &= ~(laneBits(tested) & ~seen);
-        // An open child may be seen at any sample of the parent's.
-        for (unsigned bits = laneBits(open); bits != 0u; bits &= bits - 1u) {
-          const int q = __builtin_ctz(bits);
-          std::copy(list, list + e.count, childList[q]);
-          childCount[q] = e.count;
-        }
-      } else {
-        for (unsigned test = laneBits(tested); test != 0u; test &= test - 1u) {
+    unsigned visit = 0u;
+    if (list) {
+      // The box's reach from o, bounded without the frame (|frame coordinate
+      // sums| <= world coordinates times columnSum); grown by its rounding
+      // (16 times the corners') and by the polygons' edge slack at the
+      // window's edge, at that reach.
+      const V reach = (absV(dx) + sx) * view.columnSum.x + (absV(dy) + sy) * view.columnSum.y +
+                      (absV(dz) + sz) * view.columnSum.z;
+      const V grow = reach * (Real(16) * kBoxRounding<Real> +
+                              Real(8) * kEdgeSlack<Real> * (Real(1) + Real(2) * wide));
+      visit = enteredChildren(dx, dy, dz, sx, sy, sz, grow, valid, list, e.count, view.inverse,
+                              view.coverage, childList, childCount);
+    } else {
+      const V cx = dx * t.x + dy * t.y + dz * t.z, cy = dx * b.x + dy * b.y + dz * b.z,
+              cz = dx * n.x + dy * n.y + dz * n.z;
+      // A world axis' step in the frame, per child.
+      const V xx = sx * t.x, xy = sx * b.x, xz = sx * n.x;
+      const V yx = sy * t.y, yy = sy * b.y, yz = sy * n.y;
+      const V zx = sz * t.z, zy = sz * b.z, zz = sz * n.z;
+      const V big = zero + std::numeric_limits<Real>::max();
+      V zmin = big, zmax = -big, u0 = big, u1 = -big, v0 = big, v1 = -big;
+      V xmin = big, xmax = -big, ymin = big, ymax = -big;
+      for (int corner = 0; corner < 8; ++corner) {
+        V X = cx, Y = cy, Z = cz;
+        if (corner & 1) X += xx, Y += xy, Z += xz;
+        if (corner & 2) X += yx, Y += yy, Z += yz;
+        if (corner & 4) X += zx, Y += zy, Z += zz;
+        zmin = Z < zmin ? Z : zmin;
+        zmax = Z > zmax ? Z : zmax;
+        xmin = X < xmin ? X : xmin;
+        xmax = X > xmax ? X : xmax;
+        ymin = Y < ymin ? Y : ymin;
+        ymax = Y > ymax ? Y : ymax;
+        const V iz = Real(1) / Z;
+        const V U = X * iz, W = Y * iz;
+        u0 = U < u0 ? U : u0;
+        u1 = U > u1 ? U : u1;
+        v0 = W < v0 ? W : v0;
+        v1 = W > v1 ? W : v1;
+      }
+      const V reach = absV(cx) + absV(cy) + absV(cz) + sx * view.columnSum.x +
+                      sy * view.columnSum.y + sz * view.columnSum.z;
+      const V rounding = reach * kBoxRounding<Real>;
+      const I above = valid & (zmax > -rounding);
+      const I grazing = above & (zmin * kGrazing<Real> <= reach);  // at the horizon, or holding o
+      // Such a box is still bounded where it lies off the frame's z axis:
+      // inside the window |x|, |y| <= wide z, so its points there have
+      // z >= zLow; then it is projected as the box of its corners' frame
+      // ranges, x / z over [x0, x1] x [zLow, z1]. Only a box too close to o
+      // for that (zLow within the rounding of the horizon) is opened.
+      const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
+      const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
+      const V gapX = vmax(vmax(xmin, -xmax), zero), gapY = vmax(vmax(ymin, -ymax), zero);
+      const V zLow =
+          vmax(zmin, (vmax(gapX, gapY) - rounding) * ((Real(1) - kRectMargin<Real>) / wide)) -
+          rounding;
+      const V zHigh = zmax + rounding;
+      const I open = grazing & (zLow * kGrazing<Real> <= reach);
+      const I bounded = grazing & ~open;
+      I unseen = bounded & (zLow > zHigh);  // no point of it inside the window
+      if (laneBits(bounded) != 0u) {
+        const V izLow = Real(1) / zLow, izHigh = Real(1) / zHigh;
+        u0 = bounded ? vmin(xmin * izLow, xmin * izHigh) : u0;
+        u1 = bounded ? vmax(xmax * izLow, xmax * izHigh) : u1;
+        v0 = bounded ? vmin(ymin * izLow, ymin * izHigh) : v0;
+        v1 = bounded ? vmax(ymax * izLow, ymax * izHigh) : v1;
+        zmin = bounded ? zLow + rounding : zmin;  // (wNear takes the rounding off again)
+      }
+      u0 -= kRectMargin<Real> * (Real(1) + absV(u0));
+      u1 += kRectMargin<Real> * (Real(1) + absV(u1));
+      v0 -= kRectMargin<Real> * (Real(1) + absV(v0));
+      v1 += kRectMargin<Real> * (Real(1) + absV(v1));
+      const I inWindow = (u0 <= wide) & (u1 >= -wide) & (v0 <= wide) & (v1 >= -wide) & ~unseen;
+      const V wNear = (Real(1) + kDepthMargin<Real>) / (zmin - rounding);
+      // How far the slab test grows a box: its rounding, and the rectangle's
+      // margin (which holds the polygons' edge slack) at the box's reach.
+      const V grow = rounding + reach * (kRectMargin<Real> * (Real(1) + wide));
+      // Without culling every child is visited, in the same order. The
+      // children that may be seen, and, where their rectangle touches few
+      // cells, their lists from the grid.
+      visit = laneBits(cull_ ? (open | (above & inWindow)) : valid);
+      std::fill(std::begin(childCount), std::end(childCount), -1);
+      if (cull_) {
+        for (unsigned test = laneBits(above & inWindow & ~open); test != 0u; test &= test - 1u) {
           const int q = __builtin_ctz(test);
           const Real a0 = std::max(u0[q], -wide), a1 = std::min(u1[q], wide),
                      b0 = std::max(v0[q], -wide), b1 = std::min(v1[q], wide);
@@ -722,8 +764,6 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
           }
           childCount[q] = coverage_->collect(view.coverage, range, a0, a1, b0, b1, wNear[q],
                                              childList[q], kListMax);
-          // (Only here: below a list the same test measured slower, 4-9%
-          // on the 10k sphere, for less gain.)
           if (childCount[q] > 0)
             childCount[q] = keepEntered(dx[q], dy[q], dz[q], sx[q], sy[q], sz[q], grow[q],
                                         childList[q], childCount[q], view);
@@ -799,8 +839,10 @@ template <typename Real>
 struct ProjectionScratch final : GatherScratch {
   std::vector<Real> buffer;
   std::vector<int32_t> sampleLists;
+  std::vector<Real> inverse;  // the listed samples' inverse directions (View::inverse)
   size_t bytes() const override {
-    return buffer.capacity() * sizeof(Real) + sampleLists.capacity() * sizeof(int32_t);
+    return (buffer.capacity() + inverse.capacity()) * sizeof(Real) +
+           sampleLists.capacity() * sizeof(int32_t);
   }
 };
 
@@ -862,6 +904,9 @@ inline void GradientSpaceGather<Real>::gatherWith(const GatherFrame& frame, Gath
       store(view.depth + i, V{});  // up to n + kBlock - 1 < nPad
   }
   if (covered) coverage_->clear(view.coverage);
+  own.inverse.resize(3 * coverageSlots);
+  for (int axis = 0; axis < 3; ++axis)
+    view.inverse[axis] = covered ? own.inverse.data() + axis * coverageSlots : nullptr;
   view.o = V3(frame.origin);
   view.t = V3(frame.frame.t);
   view.b = V3(frame.frame.b);

@@ -123,7 +123,7 @@ class GradientSpaceGather final : public Gather {
   // (from - o, size; grown by grow) before the depth written there; their
   // count (the list compacted in place).
   int keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz, Real grow, int32_t* list,
-                  int count, const View& view) const;
+                  int count, View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;

@@ -258,12 +258,18 @@ class SampleCoverage {
     Real* depth = scratch;
     Real* farthest = scratch + padded_;
     const auto [c0, c1, r0, r1] = cells(u0, u1, v0, v1);
-    for (int r = r0; r <= r1; ++r) {
-      const int cBegin = r * size_ + c0, cEnd = r * size_ + c1;
-      for (int i = start_[size_t(cBegin)], end = start_[size_t(cEnd) + 1]; i < end; ++i)
-        depth[i] = zbuffer[sample_[size_t(i)]];
-      updateFarthest(farthest, cBegin, cEnd, depth);
-    }
+    for (int r = r0; r <= r1; ++r)
+      for (int c = r * size_ + c0, cEnd = r * size_ + c1; c <= cEnd; ++c) {
+        // The cell's farthest as its copies are made (an empty cell: the
+        // largest Real, as farthestOf gives).
+        Real m = std::numeric_limits<Real>::max();
+        for (int i = start_[size_t(c)], end = start_[size_t(c) + 1]; i < end; ++i) {
+          const Real d = zbuffer[sample_[size_t(i)]];
+          depth[i] = d;
+          m = d < m ? d : m;
+        }
+        farthest[c] = m;
+      }
   }
 
   void updateFarthest(Real* farthest, int cBegin, int cEnd, const Real* depth) const {
