@@ -139,6 +139,10 @@ struct GradientSpaceGather<Real>::View {
   // arrays of SampleCoverage::scratchSize()), once keepEntered listed it.
   Real* inverse[3];
   Isa isa;  // of the line and bin rasterisers' kernels
+  // The union of the rectangles whose copies in the grid are older than the
+  // z-buffer (older copies only cost culling power: w only grows).
+  std::array<Real, 4> stale{};
+  bool hasStale = false;
   // The samples that the leaf being projected may still win (SampleCoverage
   // cell-ordered indices), or null: then the grid is asked.
   const int32_t* list = nullptr;
@@ -255,8 +259,6 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   // or those of the leaf's list.
   enum class Small { No, Grid, List } small = Small::No;
   typename SampleCoverage<Real>::CellRange range{};
-  int32_t chosen[kListMax];
-  int chosenCount = 0;
   Real su[4], sv[4], wNear = Real(0);
   std::array<Real, 4> sbox{};
   if (any == 0u && view.coverage) {
@@ -275,10 +277,9 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
       for (int k = 1; k < count; ++k) zmin = std::min(zmin, p[k].z);
       wNear = (Real(1) + kDepthMargin<Real>) / zmin;
       if (view.list) {
-        // Only the leaf's samples can be won, by whichever path.
-        chosenCount =
-            coverage_->select(view.coverage, view.list, view.listCount, sbox.data(), wNear, chosen);
-        if (chosenCount == 0) return true;
+        // Only the leaf's samples can be won, by whichever path; mayTakeListed
+        // found that this polygon may take one (rasterizeList's own tests
+        // drop the others: outside sbox, or nearer than wNear).
         if (coverage_->cells(sbox[0], sbox[1], sbox[2], sbox[3]).count() <= kSmallPolygonCells)
           small = Small::List;
       } else {
@@ -297,12 +298,13 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   const Plane pl = planeOf(index, p, view);
   if (!pl.ok) return false;
   if (small != Small::No) {
+    refreshStale(view);  // (rasterizeSmall and rasterizeList depth-test the copies)
     typename SampleCoverage<Real>::SmallEdges edges;
     if (!edges.set(su, sv, count, kEdgeSlack<Real>)) return true;
     const Real side[3] = {pl.diag.x, pl.diag.y, pl.diag.z};
     view.work.samplesWritten +=
         small == Small::List
-            ? coverage_->rasterizeList(view.coverage, chosen, chosenCount, edges, sbox.data(),
+            ? coverage_->rasterizeList(view.coverage, view.list, view.listCount, edges, sbox.data(),
                                        pl.aU, pl.aV, pl.aC, wNear, side, poly.id, view.depth,
                                        view.ids)
             : coverage_->rasterizeSmall(view.coverage, range, edges, sbox.data(), pl.aU, pl.aV,
@@ -364,12 +366,24 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   else
     bins_.rasterize(u, v, nv, depthPlane, wCap, side, poly.id, view.depth, view.ids, written,
                     view.isa);
-  // The grid's copies stay those of the z-buffer (small polygons read them).
+  // The grid's copies are brought up to date before a small polygon reads
+  // them or the leaf ends (View::stale): a leaf's big polygons are often
+  // neighbours (a box's faces, the room's walls), one refresh for them all.
   if (view.coverage && written != before) {
     const std::array<Real, 4> wide4 = widened(box);
-    coverage_->refresh(view.coverage, view.depth, wide4[0], wide4[1], wide4[2], wide4[3]);
+    if (!view.hasStale) view.stale = wide4, view.hasStale = true;
+    view.stale = {std::min(view.stale[0], wide4[0]), std::max(view.stale[1], wide4[1]),
+                  std::min(view.stale[2], wide4[2]), std::max(view.stale[3], wide4[3])};
   }
   return true;
+}
+
+template <typename Real>
+inline void GradientSpaceGather<Real>::refreshStale(View& view) const {
+  if (!view.hasStale) return;
+  coverage_->refresh(view.coverage, view.depth, view.stale[0], view.stale[1], view.stale[2],
+                     view.stale[3]);
+  view.hasStale = false;
 }
 
 // The test is project()'s for a small polygon with a list (the rectangle
@@ -648,6 +662,7 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
         const uint32_t k = uint32_t(__builtin_ctz(bits));
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
       }
+      if (view.coverage) refreshStale(view);
       view.list = nullptr;
       view.work.polygonsProjected += uint32_t(__builtin_popcount(take));
       continue;

@@ -111,6 +111,8 @@ class GradientSpaceGather final : public Gather {
   // rasterisation (below the horizon, outside the window, edge-on).
   [[gnu::always_inline]] bool project(size_t k, const Real* x, const Real* y, const Real* z,
                                       View& view) const;
+  // Copies the z-buffer into the coverage grid where View::stale says.
+  void refreshStale(View& view) const;
   // Of a leaf's count (<= 4) polygons with vertices (x, y, z), those that
   // may take a sample of the leaf's list (bit k: polygon k), all at once.
   unsigned mayTakeListed(uint32_t count, const Real* x, const Real* y, const Real* z,
