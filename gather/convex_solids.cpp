@@ -82,8 +82,13 @@ ConvexSolids findConvexSolids(const std::vector<SoupPolygon>& soup) {
     vertices.clear();
     for (size_t i = first; i < last; ++i) {
       const uint32_t k = byGroup[i];
-      for (uint32_t j = 0; j < soup[k].count; ++j) {
-        const uint64_t a = corner[4 * k + j], b = corner[4 * k + (j + 1) % soup[k].count];
+      const uint32_t n = soup[k].count;
+      for (uint32_t j = 0; j < n; ++j) {
+        uint64_t a = corner[4 * k + j], b = corner[4 * k + (j + 1) % n];
+        // A quad is stored P, R_A, Q, R_B: against the winding of its
+        // triangle A = (P, Q, R_A), whose normal it has; its edges are run
+        // the other way, in the winding of a triangle's.
+        if (n == 4) std::swap(a, b);
         edges.push_back(a << 32 | b);
         vertices.push_back(uint32_t(a));
       }

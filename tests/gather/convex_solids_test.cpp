@@ -52,6 +52,21 @@ TEST(ConvexSolids, FindsClosedOutwardConvexSets) {
     EXPECT_EQ(c.solidOf.back(), ConvexSolids::kNone);  // the floor
   }
   {
+    // A square pyramid: a quad (the base) and four triangles, one closed
+    // surface of polygons of both kinds (as a UV sphere's caps and bands).
+    SceneBuilder s(test::sceneWithOneMaterial("pyramid"));
+    const uint32_t shape = s.shape();
+    const Vec3 apex(0.5f, 1.0f, 0.5f), c[4] = {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}};
+    s.quad(c[0], c[1], c[2], c[3], 0, shape);  // normal -y
+    for (int k = 0; k < 4; ++k) s.triangle(c[k], apex, c[(k + 1) % 4], 0, shape);
+    const Scene scene = s.finish();
+    const std::vector<SoupPolygon> soup = buildPolygonSoup(scene);
+    ASSERT_EQ(soup.size(), 5u);
+    EXPECT_EQ(soup[0].count, 4u);
+    const ConvexSolids c2 = findConvexSolids(soup);
+    EXPECT_EQ(c2.lo.size(), 1u) << "a quad's edges run in its triangles' winding";
+  }
+  {
     SceneBuilder s(test::sceneWithOneMaterial("inward"));
     test::addBox(s, Vec3(0.0f), Vec3(1.0f), {0, 0, 0, 0, 0, 0}, test::Facing::Inward);
     EXPECT_TRUE(solidsOf(s).lo.empty()) << "normals inward: a room, not a solid";
