@@ -9,6 +9,7 @@
 #include "gather/convex_solids.hpp"
 #include "gather/projected_polygon.hpp"
 #include "gather/sample_coverage.hpp"
+#include "gather/sample_list_tests.hpp"
 #include "gather/sample_window_clip.hpp"
 #include "gather/simd_lanes.hpp"
 
@@ -25,6 +26,11 @@ using projected::clampTo;
 using projected::extent;
 using projected::kEdgeSlack;
 using projected::widened;
+using sample_lists::enteredChildren;
+using sample_lists::kDepthMargin;
+using sample_lists::keepEntered;
+using sample_lists::kListMax;
+using sample_lists::mayTakeListed;
 using simd::F32;
 using simd::I32;
 using simd::kBlock;
@@ -167,18 +173,10 @@ constexpr Real kGrazing = Real(64);
 // below 6.4e-5 (1 + |u|) short of kGrazing.
 template <typename Real>
 constexpr Real kRectMargin = Real(1.0 / 4096);
-// And its nearest depth made nearer by this factor, beyond the rounding of
-// a polygon's w.
-template <typename Real>
-constexpr Real kDepthMargin = Real(1.0 / 4096);
 // A polygon inside the window whose rectangle touches at most this many
 // cells of the coverage grid is rasterised through the grid's few samples
 // rather than by lines.
 constexpr int kSmallPolygonCells = 16;
-// A node whose rectangle holds at most this many samples that it may still
-// win carries them as a list to its children and leaves, which then test
-// those samples instead of asking the grid.
-constexpr int kListMax = 48;
 // Rectangles of more cells than this are not listed. (32 samples and 8
 // cells until the slab test of keepEntered thinned the lists: 48 and 16
 // measured 3% faster on the occlusion box at 2113 samples, 1% on the 10k
@@ -386,118 +384,6 @@ inline void GradientSpaceGather<Real>::refreshStale(View& view) const {
   view.hasStale = false;
 }
 
-// The test is project()'s for a small polygon with a list (the rectangle
-// of its vertices' (u, v), the samples' copies against its nearest
-// vertex), wider by a margin, so it never drops a polygon that would take a
-// sample: four vertices a polygon, two polygons a register, the rectangles
-// then four to a register against two samples at a time. Polygons with a
-// vertex at or below the horizon, or far outside the window, are kept.
-template <typename Real>
-unsigned GradientSpaceGather<Real>::mayTakeListed(uint32_t count, const Real* x, const Real* y,
-                                                  const Real* z, const View& view) const {
-  using V = typename Lanes<Real>::V;
-  using I = typename Lanes<Real>::I;
-  static_assert(kBlock == 8 && PolygonHierarchy::kLeafPolygons == 4);
-  // Per lane, the min / max over its polygon's four lanes.
-  const auto vmin = [](const V& a, const V& b) { return a < b ? a : b; };
-  const auto vmax = [](const V& a, const V& b) { return a > b ? a : b; };
-  const auto groupMin = [&](const V& a) {
-    const V m = vmin(a, __builtin_shufflevector(a, a, 1, 0, 3, 2, 5, 4, 7, 6));
-    return vmin(m, __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5));
-  };
-  const auto groupMax = [&](const V& a) {
-    const V m = vmax(a, __builtin_shufflevector(a, a, 1, 0, 3, 2, 5, 4, 7, 6));
-    return vmax(m, __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5));
-  };
-  const auto absV = [](const V& a) { return a < Real(0) ? -a : a; };
-  // Four times project()'s widening, and a nearest depth a hair nearer.
-  const Real pad = Real(8) * kEdgeSlack<Real>;
-  const Real far = Real(1) / (Real(16) * std::numeric_limits<Real>::epsilon());
-  // Per half (polygons 2 half and 2 half + 1, four lanes each), the edge
-  // functions e = ea u + eb v + ec of vertex k to k + 1 (a triangle's
-  // repeated last vertex gives one edge of zero, true everywhere), and the
-  // rectangle and nearest depth of each polygon in all four of its lanes.
-  V ea[2] = {}, eb[2] = {}, ec[2] = {}, tol[2] = {}, ru0[2] = {}, ru1[2] = {}, rv0[2] = {},
-    rv1[2] = {}, rw[2] = {};
-  unsigned kept = 0u;  // not tested: kept whatever the samples
-  for (uint32_t half = 0; half < 2; ++half) {
-    if (2 * half >= count) {  // (polygons 2 and 3 absent: never taken)
-      ea[1] = ea[0], eb[1] = eb[0], ec[1] = ec[0], tol[1] = tol[0];
-      ru0[1] = ru0[0], ru1[1] = ru1[0], rv0[1] = rv0[0], rv1[1] = rv1[0], rw[1] = rw[0];
-      break;
-    }
-    const V X = load<V>(x + kBlock * half), Y = load<V>(y + kBlock * half),
-            Z = load<V>(z + kBlock * half);
-    const V zmin = groupMin(Z), iz = Real(1) / Z;
-    const V U = X * iz, W = Y * iz;
-    const V Un = __builtin_shufflevector(U, U, 1, 2, 3, 0, 5, 6, 7, 4),
-            Wn = __builtin_shufflevector(W, W, 1, 2, 3, 0, 5, 6, 7, 4);
-    ea[half] = W - Wn;
-    eb[half] = Un - U;
-    ec[half] = -(ea[half] * U + eb[half] * W);
-    // SmallEdges' tolerance, 16 times: rasterizeList's own test, of
-    // either winding, and the line rasteriser's slack (a polygon of the
-    // leaf that takes the lines' path) are inside this one whatever the
-    // rounding; still a millionth of a sample spacing.
-    tol[half] = (Real(16) * kEdgeSlack<Real>)*(absV(ea[half]) + absV(eb[half])) *
-                (Real(1) + absV(U) + absV(W));
-    V u0 = groupMin(U), u1 = groupMax(U), v0 = groupMin(W), v1 = groupMax(W);
-    const I tested = (zmin > Real(0)) & (absV(u0) < far) & (absV(u1) < far) & (absV(v0) < far) &
-                     (absV(v1) < far);
-    // (untested: an empty rectangle, and kept)
-    ru0[half] = tested ? u0 - pad * (Real(1) + absV(u0)) : V{} + Real(1);
-    ru1[half] = tested ? u1 + pad * (Real(1) + absV(u1)) : V{} - Real(1);
-    rv0[half] = v0 - pad * (Real(1) + absV(v0));
-    rv1[half] = v1 + pad * (Real(1) + absV(v1));
-    rw[half] = (Real(1) + Real(2) * kDepthMargin<Real>) / zmin;
-    const unsigned bits = laneBits(tested);
-    kept |= ((~bits & 1u) | (~bits >> 3 & 2u)) << (2 * half);
-  }
-  const uint32_t all = (1u << count) - 1u;
-  kept &= all;
-  // Polygon p in lanes p and p + 4.
-  const auto spread = [](const V& a, const V& b) {
-    return __builtin_shufflevector(a, b, 0, 4, 8, 12, 0, 4, 8, 12);
-  };
-  V u0 = spread(ru0[0], ru0[1]), u1 = spread(ru1[0], ru1[1]);
-  const V v0 = spread(rv0[0], rv0[1]), v1 = spread(rv1[0], rv1[1]), wNear = spread(rw[0], rw[1]);
-  {  // polygons count..3 absent: empty rectangles
-    const I absent = I{0, 1, 2, 3, 0, 1, 2, 3} >= Int(count);
-    u0 = absent ? V{} + Real(1) : u0;
-    u1 = absent ? V{} - Real(1) : u1;
-  }
-  // Of polygons `of` (bit p: polygon p), those whose edges hold (u, v):
-  // without branches, bit 4 p + k of ge and le for edge k of polygon p.
-  const auto insideEdges = [&](unsigned of, Real u, Real v) {
-    const V e0 = eb[0] * v + (ea[0] * u + ec[0]), e1 = eb[1] * v + (ea[1] * u + ec[1]);
-    const unsigned ge = laneBits(e0 >= -tol[0]) | laneBits(e1 >= -tol[1]) << 8;
-    const unsigned le = laneBits(e0 <= tol[0]) | laneBits(e1 <= tol[1]) << 8;
-    const auto allFour = [](unsigned b) {  // bit p: the four bits of group p set
-      b &= b >> 1;
-      b &= b >> 2;
-      return (b & 1u) | (b >> 3 & 2u) | (b >> 6 & 4u) | (b >> 9 & 8u);
-    };
-    return of & (allFour(ge) | allFour(le));
-  };
-  unsigned hit = 0u;
-  const int n = view.listCount;
-  for (int k = 0; k < n && (hit | kept) != all; k += 2) {
-    const int32_t a = view.list[k], b = view.list[k + 1 < n ? k + 1 : k];
-    const Real ua = coverage_->u(a), ub = coverage_->u(b), va = coverage_->v(a),
-               vb = coverage_->v(b), da = view.coverage[a], db = view.coverage[b];
-    const V U = {ua, ua, ua, ua, ub, ub, ub, ub}, W = {va, va, va, va, vb, vb, vb, vb},
-            D = {da, da, da, da, db, db, db, db};
-    unsigned in = laneBits((U >= u0) & (U <= u1) & (W >= v0) & (W <= v1) & (D <= wNear));
-    // Of those, the polygons whose edges hold the sample: a rectangle holds
-    // about twice a small triangle's area, and a polygon kept for nothing
-    // costs project() its whole setup (at 2113 samples on the 10k sphere
-    // almost half of the listed polygons wrote no sample).
-    if (in != 0u) in = insideEdges(in & 15u, ua, va) | insideEdges(in >> 4, ub, vb) << 4;
-    hit |= (in | in >> 4) & 15u;
-  }
-  return (hit | kept) & all;
-}
-
 template <typename Real>
 unsigned GradientSpaceGather<Real>::hiddenBackFaces(size_t first, uint32_t count,
                                                     const View& view) const {
@@ -516,107 +402,6 @@ unsigned GradientSpaceGather<Real>::hiddenBackFaces(size_t first, uint32_t count
   }
   return hidden;
 }
-
-// Of a child's list, the samples whose direction u t + v b + n enters its
-// box (from - o to from - o + size, grown by `grow`) no farther than the
-// depth already written there: a ray's slab test, eight samples at a time.
-// The rectangle test before it bounds the directions only; this one also
-// drops the samples that pass beside a thin or slanted box inside its
-// rectangle, and those where the box lies behind what is drawn (the box's
-// nearest corner may be nearer than the sample's own entry point).
-template <typename Real>
-int GradientSpaceGather<Real>::keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz,
-                                           Real grow, int32_t* list, int count, View& view) const {
-  using V = typename Lanes<Real>::V;
-  using I = typename Lanes<Real>::I;
-  const I lanes = __builtin_convertvector(Lanes<Real>::lanes(), I);
-  const V3 t = view.t, b = view.b, n = view.n;
-  fx -= grow, fy -= grow, fz -= grow;
-  sx += Real(2) * grow, sy += Real(2) * grow, sz += Real(2) * grow;
-  const Real tiny = Real(1e-20);
-  const auto away = [&](const V& d) {  // no component within tiny of 0
-    return d < Real(0) ? (d > -tiny ? V{} - tiny : d) : (d < tiny ? V{} + tiny : d);
-  };
-  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
-  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
-  int kept = 0;
-  for (int k = 0; k < count; k += kBlock) {
-    alignas(64) Real uu[kBlock], vv[kBlock], ww[kBlock];
-    alignas(64) int32_t jj[kBlock];
-    for (int q = 0; q < kBlock; ++q) {
-      const int32_t j = list[k + q < count ? k + q : count - 1];
-      jj[q] = j;
-      uu[q] = coverage_->u(j);
-      vv[q] = coverage_->v(j);
-      ww[q] = view.coverage[j];
-    }
-    const V U = load<V>(uu), W = load<V>(vv), D = load<V>(ww);
-    const V ix = Real(1) / away(U * t.x + W * b.x + n.x),
-            iy = Real(1) / away(U * t.y + W * b.y + n.y),
-            iz = Real(1) / away(U * t.z + W * b.z + n.z);
-
-    const V ax = fx * ix, bx = (fx + sx) * ix, ay = fy * iy, by = (fy + sy) * iy, az = fz * iz,
-            bz = (fz + sz) * iz;
-    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
-    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
-    // Written at height 1 / D: the box may win the sample only if it is
-    // entered before that (D = 0: nothing written).
-    const I in = (tNear <= tFar) & (tFar >= Real(0)) &
-                 (tNear * D <=
-                  Real(1) + kDepthMargin<Real>)&(lanes < typename Lanes<Real>::I{} + (count - k));
-    for (unsigned bits = laneBits(in); bits != 0u; bits &= bits - 1u) {
-      const int q = __builtin_ctz(bits);
-      const int32_t j = jj[q];
-      list[kept++] = j;
-      // Every list below this one takes its samples from it: their slab
-      // tests (enteredChildren) reuse the inverse direction.
-      view.inverse[0][j] = ix[q];
-      view.inverse[1][j] = iy[q];
-      view.inverse[2][j] = iz[q];
-    }
-  }
-  return kept;
-}
-
-namespace {
-
-// Below a list the walk is a traversal of the list's rays: each sample's
-// direction through the children's boxes (lane q: the box from (dx, dy,
-// dz)[q] - o of size (sx, sy, sz)[q], grown by grow[q]), eight at once, with
-// the inverse direction keepEntered left, kept where it enters the box no
-// farther than the depth written there. Cheaper than projecting the boxes'
-// corners for the few samples of a list (about 4 a node on the 10k sphere
-// at 2113 samples), and tighter. The children entered, and their lists.
-template <typename Real, typename V, typename I>
-unsigned enteredChildren(const V& dx, const V& dy, const V& dz, const V& sx, const V& sy,
-                         const V& sz, const V& grow, const I& valid, const int32_t* list, int count,
-                         Real* const inverse[3], const Real* depth, int32_t (*childList)[kListMax],
-                         int* childCount) {
-  const V x0 = dx - grow, x1 = dx + sx + grow, y0 = dy - grow, y1 = dy + sy + grow, z0 = dz - grow,
-          z1 = dz + sz + grow;
-  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
-  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
-  std::fill(childCount, childCount + WideNode::kWidth, 0);
-  unsigned entered = 0u;
-  for (int k = 0; k < count; ++k) {
-    const int32_t j = list[k];
-    const Real ix = inverse[0][j], iy = inverse[1][j], iz = inverse[2][j];
-    const V ax = x0 * ix, bx = x1 * ix, ay = y0 * iy, by = y1 * iy, az = z0 * iz, bz = z1 * iz;
-    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
-    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
-    // (t is the height along the direction u t + v b + n: written at 1 / w.)
-    unsigned bits = laneBits(valid & (tNear <= tFar) & (tFar >= Real(0)) &
-                             (tNear * depth[j] <= Real(1) + kDepthMargin<Real>));
-    entered |= bits;
-    for (; bits != 0u; bits &= bits - 1u) {
-      const int q = __builtin_ctz(bits);
-      childList[q][childCount[q]++] = j;
-    }
-  }
-  return entered;
-}
-
-}  // namespace
 
 template <typename Real>
 void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) const {
@@ -657,7 +442,7 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
       toFrame(e.index, count, view, x, y, z);
       view.list = list;
       view.listCount = e.count;
-      if (list) take &= mayTakeListed(count, x, y, z, view);
+      if (list) take &= mayTakeListed(count, x, y, z, list, e.count, *coverage_, view.coverage);
       for (unsigned bits = take; bits != 0u; bits &= bits - 1u) {
         const uint32_t k = uint32_t(__builtin_ctz(bits));
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
@@ -780,8 +565,9 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
           childCount[q] = coverage_->collect(view.coverage, range, a0, a1, b0, b1, wNear[q],
                                              childList[q], kListMax);
           if (childCount[q] > 0)
-            childCount[q] = keepEntered(dx[q], dy[q], dz[q], sx[q], sy[q], sz[q], grow[q],
-                                        childList[q], childCount[q], view);
+            childCount[q] =
+                keepEntered(dx[q], dy[q], dz[q], sx[q], sy[q], sz[q], grow[q], childList[q],
+                            childCount[q], t, b, n, *coverage_, view.coverage, view.inverse);
           if (childCount[q] == 0) visit &= ~(1u << q);
         }
       }

@@ -113,19 +113,10 @@ class GradientSpaceGather final : public Gather {
                                       View& view) const;
   // Copies the z-buffer into the coverage grid where View::stale says.
   void refreshStale(View& view) const;
-  // Of a leaf's count (<= 4) polygons with vertices (x, y, z), those that
-  // may take a sample of the leaf's list (bit k: polygon k), all at once.
-  unsigned mayTakeListed(uint32_t count, const Real* x, const Real* y, const Real* z,
-                         const View& view) const;
   // Of polygons [first, first + count), those facing away from o on a
   // closed convex solid that o lies outside of (bit k: polygon first + k):
   // never seen.
   unsigned hiddenBackFaces(size_t first, uint32_t count, const View& view) const;
-  // Of a child's sample list, those whose direction may reach its box
-  // (from - o, size; grown by grow) before the depth written there; their
-  // count (the list compacted in place).
-  int keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz, Real grow, int32_t* list,
-                  int count, View& view) const;
   // Walks the hierarchy near to far, projecting the leaves that may be seen
   // (lists: room for the nodes' sample lists).
   void walk(View& view, std::vector<int32_t>& lists) const;
