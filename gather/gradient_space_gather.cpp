@@ -146,9 +146,12 @@ struct GradientSpaceGather<Real>::View {
   Real* inverse[3];
   Isa isa;  // of the line and bin rasterisers' kernels
   // The union of the rectangles whose copies in the grid are older than the
-  // z-buffer (older copies only cost culling power: w only grows).
-  std::array<Real, 4> stale{};
-  bool hasStale = false;
+  // z-buffer (older copies only cost culling power: w only grows); empty
+  // (u0 > u1) when the copies are fresh.
+  static constexpr std::array<Real, 4> kNoStale = {
+      std::numeric_limits<Real>::max(), -std::numeric_limits<Real>::max(),
+      std::numeric_limits<Real>::max(), -std::numeric_limits<Real>::max()};
+  std::array<Real, 4> stale = kNoStale;
   // The samples that the leaf being projected may still win (SampleCoverage
   // cell-ordered indices), or null: then the grid is asked.
   const int32_t* list = nullptr;
@@ -369,7 +372,6 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
   // neighbours (a box's faces, the room's walls), one refresh for them all.
   if (view.coverage && written != before) {
     const std::array<Real, 4> wide4 = widened(box);
-    if (!view.hasStale) view.stale = wide4, view.hasStale = true;
     view.stale = {std::min(view.stale[0], wide4[0]), std::max(view.stale[1], wide4[1]),
                   std::min(view.stale[2], wide4[2]), std::max(view.stale[3], wide4[3])};
   }
@@ -378,10 +380,10 @@ inline bool GradientSpaceGather<Real>::project(size_t index, const Real* x, cons
 
 template <typename Real>
 inline void GradientSpaceGather<Real>::refreshStale(View& view) const {
-  if (!view.hasStale) return;
+  if (view.stale[0] > view.stale[1]) return;  // (empty)
   coverage_->refresh(view.coverage, view.depth, view.stale[0], view.stale[1], view.stale[2],
                      view.stale[3]);
-  view.hasStale = false;
+  view.stale = View::kNoStale;
 }
 
 template <typename Real>
@@ -447,7 +449,7 @@ void GradientSpaceGather<Real>::walk(View& view, std::vector<int32_t>& lists) co
         const uint32_t k = uint32_t(__builtin_ctz(bits));
         project(e.index + k, x + 4 * k, y + 4 * k, z + 4 * k, view);
       }
-      if (view.coverage) refreshStale(view);
+      refreshStale(view);
       view.list = nullptr;
       view.work.polygonsProjected += uint32_t(__builtin_popcount(take));
       continue;

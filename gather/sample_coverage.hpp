@@ -211,7 +211,7 @@ class SampleCoverage {
     return written;
   }
 
-  // rasterizeSmall over the samples of a list (from select()) instead of
+  // rasterizeSmall over the samples of a list (the leaf's) instead of
   // the cells: the same edge functions, rectangle and depth, so the same
   // samples are won.
   unsigned rasterizeList(Real* scratch, const int32_t* list, int n, const SmallEdges& e,

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "engine/math.hpp"
 #include "gather/polygon_hierarchy.hpp"
@@ -145,6 +146,21 @@ unsigned mayTakeListed(uint32_t count, const Real* x, const Real* y, const Real*
   return (hit | kept) & all;
 }
 
+// The lanes whose ray o + t d (d = u t + v b + n, so t is the height that
+// w = 1 / t encodes) meets the box whose slab planes it crosses at t = a
+// and t = b on each axis, ahead of o, and enters it no farther than the
+// depth D written at its sample (D = 0: nothing written there yet).
+template <typename V, typename D>
+inline auto entersBefore(const V& ax, const V& bx, const V& ay, const V& by, const V& az,
+                         const V& bz, const D& depth) {
+  using Real = std::remove_cv_t<std::remove_reference_t<decltype(ax[0])>>;
+  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
+  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
+  const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
+  const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
+  return (tNear <= tFar) & (tFar >= Real(0)) & (tNear * depth <= Real(1) + kDepthMargin<Real>);
+}
+
 // Of a child's list, the samples whose direction u t + v b + n enters its
 // box (from - o to from - o + size, grown by `grow`) no farther than the
 // depth already written there: a ray's slab test, eight samples at a time.
@@ -166,8 +182,6 @@ int keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz, Real grow,
   const auto away = [&](const V& d) {  // no component within tiny of 0
     return d < Real(0) ? (d > -tiny ? V{} - tiny : d) : (d < tiny ? V{} + tiny : d);
   };
-  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
-  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
   int kept = 0;
   for (int k = 0; k < count; k += kBlock) {
     alignas(64) Real uu[kBlock], vv[kBlock], ww[kBlock];
@@ -183,16 +197,9 @@ int keepEntered(Real fx, Real fy, Real fz, Real sx, Real sy, Real sz, Real grow,
     const V ix = Real(1) / away(U * t.x + W * b.x + n.x),
             iy = Real(1) / away(U * t.y + W * b.y + n.y),
             iz = Real(1) / away(U * t.z + W * b.z + n.z);
-
-    const V ax = fx * ix, bx = (fx + sx) * ix, ay = fy * iy, by = (fy + sy) * iy, az = fz * iz,
-            bz = (fz + sz) * iz;
-    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
-    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
-    // Written at height 1 / D: the box may win the sample only if it is
-    // entered before that (D = 0: nothing written).
-    const I in = (tNear <= tFar) & (tFar >= Real(0)) &
-                 (tNear * D <=
-                  Real(1) + kDepthMargin<Real>)&(lanes < typename Lanes<Real>::I{} + (count - k));
+    const I in =
+        entersBefore(fx * ix, (fx + sx) * ix, fy * iy, (fy + sy) * iy, fz * iz, (fz + sz) * iz, D) &
+        (lanes < typename Lanes<Real>::I{} + (count - k));
     for (unsigned bits = laneBits(in); bits != 0u; bits &= bits - 1u) {
       const int q = __builtin_ctz(bits);
       const int32_t j = jj[q];
@@ -221,19 +228,13 @@ unsigned enteredChildren(const V& dx, const V& dy, const V& dz, const V& sx, con
                          int* childCount) {
   const V x0 = dx - grow, x1 = dx + sx + grow, y0 = dy - grow, y1 = dy + sy + grow, z0 = dz - grow,
           z1 = dz + sz + grow;
-  const auto vmin = [](const V& l, const V& r) { return l < r ? l : r; };
-  const auto vmax = [](const V& l, const V& r) { return l > r ? l : r; };
   std::fill(childCount, childCount + WideNode::kWidth, 0);
   unsigned entered = 0u;
   for (int k = 0; k < count; ++k) {
     const int32_t j = list[k];
     const Real ix = inverse[0][j], iy = inverse[1][j], iz = inverse[2][j];
-    const V ax = x0 * ix, bx = x1 * ix, ay = y0 * iy, by = y1 * iy, az = z0 * iz, bz = z1 * iz;
-    const V tNear = vmax(vmax(vmin(ax, bx), vmin(ay, by)), vmin(az, bz));
-    const V tFar = vmin(vmin(vmax(ax, bx), vmax(ay, by)), vmax(az, bz));
-    // (t is the height along the direction u t + v b + n: written at 1 / w.)
-    unsigned bits = laneBits(valid & (tNear <= tFar) & (tFar >= Real(0)) &
-                             (tNear * depth[j] <= Real(1) + kDepthMargin<Real>));
+    unsigned bits = laneBits(
+        valid & entersBefore(x0 * ix, x1 * ix, y0 * iy, y1 * iy, z0 * iz, z1 * iz, depth[j]));
     entered |= bits;
     for (; bits != 0u; bits &= bits - 1u) {
       const int q = __builtin_ctz(bits);
