@@ -98,7 +98,9 @@ void Scene::finalize() {
     const Vec3 extent = glm::max(glm::max(va, vb), vc) - glm::min(glm::min(va, vb), vc);
     triangleOffset[i] = rayOffset(coordinateMagnitude(extent), magnitude);
   }
-  quadPartner = pairQuads(*this);
+  QuadPairs pairs = pairQuads(*this);
+  quadPartner = std::move(pairs.oneSurface);
+  coplanarPartner = std::move(pairs.anySurfaces);
 }
 
 Vec3 Scene::pointOn(uint32_t tri, float b1, float b2) const {

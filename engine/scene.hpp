@@ -97,10 +97,12 @@ class Scene {
   std::vector<float> triangleArea;
   std::vector<float> triangleOffset;
   Bounds bounds;
-  // The triangle each is paired with into a convex planar quad, or itself
-  // (quad_pairs.hpp): one detector for the gather's polygons and the
-  // lookup's charts.
+  // The triangle each is paired with into a convex planar quad, or itself,
+  // by the one quad detector (quad_pairs.hpp) under its two rules: of one
+  // shape and material (the lookup's charts), or of any (the projection
+  // gather's polygons).
   std::vector<uint32_t> quadPartner;
+  std::vector<uint32_t> coplanarPartner;
 
   // Adds a triangle, corners in world coordinates, of material `material`
   // belonging to shape `shape`.

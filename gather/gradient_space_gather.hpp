@@ -12,8 +12,8 @@
 // Culling only removes work: the hits are those of projecting everything.
 //
 // The polygons are the scene's triangles, with each of the scene's quads
-// (Scene::quadPartner: two coplanar triangles of one shape and material
-// forming a convex quad) as one polygon (polygon_soup.hpp: a mesh of quads
+// (Scene::coplanarPartner: two coplanar triangles forming a convex quad,
+// whatever their shapes and materials) as one polygon (polygon_soup.hpp: a mesh of quads
 // costs half as many polygons). A sample inside a quad gets the triangle on its side of the shared
 // diagonal: in gradient space the diagonal is a line, so that is one sign test per covered sample,
 // and the ids are those of the triangles except at float noise on the diagonal. Visibility stays

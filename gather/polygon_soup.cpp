@@ -5,7 +5,7 @@
 namespace gspm {
 
 std::vector<SoupPolygon> buildPolygonSoup(const Scene& scene) {
-  const std::vector<uint32_t>& partner = scene.quadPartner;
+  const std::vector<uint32_t>& partner = scene.coplanarPartner;
   std::vector<SoupPolygon> polygons;
   polygons.reserve(scene.triangleCount());
   for (uint32_t t = 0; t < scene.triangleCount(); ++t) {

@@ -1,7 +1,8 @@
 // The polygons the projection gather projects: the scene's valid triangles
 // (finite, of non-zero area), with each of the scene's quads (two coplanar
-// triangles sharing an edge, forming a strictly convex quad: quad_pairs.hpp)
-// as one polygon, so a mesh of quads costs half as many polygons
+// triangles sharing an edge, forming a strictly convex quad, whatever their
+// shapes and materials: Scene::coplanarPartner, quad_pairs.hpp) as one
+// polygon, so a mesh of quads costs half as many polygons
 // (gradient_space_gather.hpp says how a sample inside a quad gets the
 // triangle on its side of the diagonal).
 #pragma once
